@@ -1,0 +1,81 @@
+// controller.hpp: the interface every controller implements, and two trivial ones (sine and
+// constant) for tests and comparisons. Knows nothing of physics.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "playful/params.hpp"
+
+namespace playful::control {
+
+/// A controller maps n sensor values to m motor values in [-1, 1], once per control step.
+class Controller {
+ public:
+  /// a controller for n sensors and m motors (both > 0)
+  Controller(std::size_t n, std::size_t m);
+  virtual ~Controller() = default;
+  /// n
+  std::size_t sensor_count() const { return n_; }
+  /// m
+  std::size_t motor_count() const { return m_; }
+  /// one control step with learning: reads x (n values), writes y (m values).
+  /// Throws std::invalid_argument on wrong sizes, InputError-free; a non-finite x throws
+  /// std::domain_error naming the channel.
+  virtual void step(std::span<const double> x, std::span<double> y) = 0;
+  /// the same step with every learned quantity held fixed
+  virtual void step_no_learning(std::span<const double> x, std::span<double> y) = 0;
+  /// names of the values worth recording (e.g. "E", "C[0][0]"); fixed after construction
+  virtual const std::vector<std::string>& inspectable_names() const;
+  /// writes the current inspectable values, in the order of inspectable_names()
+  virtual void inspectables(std::span<double> out) const;
+
+ protected:
+  /// throws std::invalid_argument unless x has n and y has m entries
+  void check_sizes(std::span<const double> x, std::span<double> y) const;
+
+ private:
+  std::size_t n_;
+  std::size_t m_;
+};
+
+/// Parameters of the sine controller.
+struct SineConfig {
+  double amplitude = 0.8;   ///< motor amplitude, -, [0, 1]
+  double period = 100;      ///< period in control steps, [2, 1e9]
+  double phase_shift = 0.5; ///< phase between neighbouring motors, rad, [-pi, pi]
+  /// throws InputError naming the bad member
+  void validate() const;
+  /// binds every member under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix = "sine");
+};
+
+/// y_i = amplitude sin(2 pi t / period + i phase_shift), ignoring the sensors.
+class SineController : public Controller {
+ public:
+  /// n sensors, m motors
+  SineController(std::size_t n, std::size_t m, const SineConfig& config = {});
+  void step(std::span<const double> x, std::span<double> y) override;
+  void step_no_learning(std::span<const double> x, std::span<double> y) override;
+
+ private:
+  SineConfig cfg_;
+  std::uint64_t t_ = 0;
+};
+
+/// y_i = a fixed value (0 by default): the body just holds its servos.
+class ConstantController : public Controller {
+ public:
+  /// n sensors, m motors, every motor at `value`
+  ConstantController(std::size_t n, std::size_t m, double value = 0.0);
+  void step(std::span<const double> x, std::span<double> y) override;
+  void step_no_learning(std::span<const double> x, std::span<double> y) override;
+
+ private:
+  double value_;
+};
+
+}  // namespace playful::control

@@ -1,0 +1,109 @@
+// robot.hpp: the Robot interface that the experiment loop drives, and ServoRobot, the building
+// kit for bodies made of shapes, joints and position servos (all library bodies use it, and so
+// can a user's own).
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "playful/physics/world.hpp"
+
+namespace playful::physics {
+
+/// A robot: named sensors and motors, sense and act, a main body for pose and cameras.
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  /// a short name, e.g. "dog"
+  virtual std::string name() const = 0;
+  /// sensor names, fixed after construction (n entries)
+  virtual const std::vector<std::string>& sensor_names() const = 0;
+  /// motor names, fixed after construction (m entries)
+  virtual const std::vector<std::string>& motor_names() const = 0;
+  /// n
+  std::size_t sensor_count() const { return sensor_names().size(); }
+  /// m
+  std::size_t motor_count() const { return motor_names().size(); }
+  /// writes the n sensor values, each about [-1, 1]; throws std::invalid_argument on a wrong size
+  virtual void sense(std::span<double> x) const = 0;
+  /// takes the m motor values in [-1, 1]; throws std::invalid_argument on a wrong size
+  virtual void act(std::span<const double> y) = 0;
+  /// the body whose pose stands for the robot's (trunk, head, shell)
+  virtual const Body& main_body() const = 0;
+  /// holds the main body fixed to the world (true) or releases it (false)
+  virtual void hold(bool held) = 0;
+  /// true while held
+  virtual bool held() const = 0;
+  /// total mass, kg
+  virtual double mass() const = 0;
+  /// degrees of freedom of the joints (not counting the free body's 6)
+  virtual int dof() const = 0;
+};
+
+/// A robot built of bodies, joints and servos. Its sensors are its servos' positions (in the
+/// order added) followed by any extra sensors; its motors are the servo targets followed by any
+/// extra motors. Subclass it, or use it directly from a main.
+class ServoRobot : public Robot {
+ public:
+  /// an empty robot in `world`; `group` tags its shapes in the scene (> 0)
+  ServoRobot(World& world, std::string name, int group = 1);
+  std::string name() const override { return name_; }
+  const std::vector<std::string>& sensor_names() const override { return sensor_names_; }
+  const std::vector<std::string>& motor_names() const override { return motor_names_; }
+  void sense(std::span<double> x) const override;
+  void act(std::span<const double> y) override;
+  const Body& main_body() const override;
+  void hold(bool held) override;
+  bool held() const override { return hold_joint_ != nullptr; }
+  double mass() const override;
+  int dof() const override { return dof_; }
+
+  // building
+  /// adds a body (spec.group is set to the robot's); the first added is the main body unless set
+  Body& add_body(BodySpec spec);
+  /// chooses the main body
+  void set_main_body(Body& body) { main_ = &body; }
+  /// adds a hinge and counts its DOF
+  Joint& add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis);
+  /// adds a universal joint and counts its DOF
+  Joint& add_universal(Body& a, Body* b, const Vec3& anchor, const Vec3& axis1, const Vec3& axis2);
+  /// adds a slider and counts its DOF
+  Joint& add_slider(Body& a, Body* b, const Vec3& axis);
+  /// adds a ball joint and counts its DOF
+  Joint& add_ball(Body& a, Body* b, const Vec3& anchor);
+  /// adds a fixed joint (no DOF)
+  Joint& add_fixed(Body& a, Body* b);
+  /// adds a servo, its sensor and its motor, both named `name`
+  Servo& add_servo(const std::string& name, Joint& joint, int axis, const ServoConfig& config);
+  /// adds a sensor computed by `read` (called in sense(); must not allocate)
+  void add_sensor(const std::string& name, std::function<double()> read);
+  /// adds a motor applied by `apply` (called in act() with the value in [-1, 1])
+  void add_motor(const std::string& name, std::function<void(double)> apply);
+  /// the servos, in order
+  const std::vector<Servo*>& servos() const { return servos_; }
+  /// the bodies, in order
+  const std::vector<Body*>& bodies() const { return bodies_; }
+  /// the world it lives in
+  World& world() const { return *world_; }
+  /// scales every servo's power and damping from its configured values
+  void scale_servos(double power_factor, double damping_factor);
+
+ private:
+  World* world_;
+  std::string name_;
+  int group_;
+  Body* main_ = nullptr;
+  Joint* hold_joint_ = nullptr;
+  int dof_ = 0;
+  std::vector<Body*> bodies_;
+  std::vector<Servo*> servos_;
+  std::vector<ServoConfig> servo_configs_;
+  std::vector<std::function<double()>> extra_sensors_;
+  std::vector<std::function<void(double)>> extra_motors_;
+  std::vector<std::string> sensor_names_;
+  std::vector<std::string> motor_names_;
+};
+
+}  // namespace playful::physics

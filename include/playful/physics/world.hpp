@@ -1,0 +1,341 @@
+// world.hpp: the physics world over ODE. ODE's types stay behind opaque handles here, so that a
+// user's main and the other layers need no ODE header; only src/physics includes ODE.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "playful/params.hpp"
+#include "playful/scene.hpp"
+
+// ODE's opaque handle types (dWorldID = dxWorld*, ...), declared so that no ODE header is needed.
+struct dxWorld;
+struct dxSpace;
+struct dxBody;
+struct dxGeom;
+struct dxJoint;
+struct dxJointGroup;
+
+namespace playful::physics {
+
+/// The numerical stepper: ODE's exact dense `dWorldStep` (cost grows with the cube of the
+/// constraint rows) or the iterative `dWorldQuickStep` (linear cost, `quick_iterations` sweeps).
+enum class Stepper { step, quick };
+
+/// Parameters of the world. All SI units.
+struct WorldConfig {
+  double gravity = 9.81;        ///< downward acceleration, m/s^2, [0, 100]
+  double step = 0.01;           ///< physics step, s, [1e-4, 0.1]
+  double erp = 0.3;             ///< global error reduction parameter, -, [0, 1]
+  double cfm = 1e-5;            ///< global constraint force mixing, -, [0, 1]
+  Stepper stepper = Stepper::quick;  ///< which ODE stepper advances the world
+  int quick_iterations = 30;    ///< QuickStep sweeps per step, [1, 1000]
+  int max_contacts = 8;         ///< contact points per colliding pair, [1, 64]
+  double max_speed = 200;       ///< divergence bound on any body's linear speed, m/s
+  double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
+  /// throws InputError naming the first bad member
+  void validate() const;
+  /// binds every member to `table` under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix = "world");
+};
+
+/// Surface properties of a shape. Two touching shapes combine theirs per contact (see World).
+struct Material {
+  double friction = 0.8;    ///< Coulomb friction coefficient, -, [0, 100]
+  double stiffness = 2e4;   ///< contact spring stiffness, N/m, (0, 1e9]
+  double damping = 200;     ///< contact damping, N s/m, [0, 1e9]
+  double bounce = 0.0;      ///< restitution, -, [0, 1]
+  double slip = 0.0;        ///< force-dependent slip (ODE slip1/slip2), m/(N s), [0, 1]
+  /// throws InputError naming the first bad member
+  void validate() const;
+  /// binds every member to `table` under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix);
+};
+
+/// A pair's combined contact: friction sqrt(mu1 mu2), springs and dampers in series,
+/// the larger bounce, the summed slip.
+Material combine(const Material& a, const Material& b);
+
+/// A shape's geometry. Capsules and cylinders lie along their local z axis.
+struct Shape {
+  ShapeKind kind = ShapeKind::box;  ///< box, sphere, capsule or cylinder
+  Vec3 size{1, 1, 1};  ///< as SceneShape::size: box sides; sphere radius; capsule/cylinder (radius, length)
+  /// a box with full side lengths x, y, z (m)
+  static Shape box(double x, double y, double z) { return {ShapeKind::box, {x, y, z}}; }
+  /// a sphere of radius r (m)
+  static Shape sphere(double r) { return {ShapeKind::sphere, {r, 0, 0}}; }
+  /// a capsule of radius r and straight length l along local z (m)
+  static Shape capsule(double r, double l) { return {ShapeKind::capsule, {r, l, 0}}; }
+  /// a cylinder of radius r and length l along local z (m)
+  static Shape cylinder(double r, double l) { return {ShapeKind::cylinder, {r, l, 0}}; }
+};
+
+/// Collision categories: a geom collides with another when each one's mask has the other's category.
+namespace category {
+inline constexpr std::uint32_t ground = 1u << 0;     ///< the floor
+inline constexpr std::uint32_t obstacle = 1u << 1;   ///< walls, barriers, static obstacles
+inline constexpr std::uint32_t robot = 1u << 2;      ///< robot parts
+inline constexpr std::uint32_t support = 1u << 3;    ///< helpers that must touch only the ground
+inline constexpr std::uint32_t all = 0xffffffffu;    ///< collide with everything
+}  // namespace category
+
+/// How a geometry shape behaves: surface, looks and collision filtering.
+struct GeomSpec {
+  Shape shape;              ///< geometry
+  Pose offset;              ///< pose relative to its body (or in the world for static geoms)
+  Material material;        ///< surface
+  Colour colour;            ///< drawn colour
+  bool visible = true;      ///< drawn by the renderer
+  bool collides = true;     ///< takes part in collision at all
+  std::uint32_t category = category::robot;  ///< what this geom is
+  std::uint32_t mask = category::all;        ///< what it may touch
+  int group = 0;            ///< scene tag (0 environment, > 0 a robot)
+};
+
+/// A rigid body made of one main shape (which gives its mass distribution).
+struct BodySpec {
+  std::string name;         ///< for messages and the scene, e.g. "dog.trunk"
+  Shape shape;              ///< main shape, centred on the body
+  double mass = 1.0;        ///< kg, > 0
+  Pose pose;                ///< initial pose in the world
+  Material material;        ///< surface of the main shape
+  Colour colour;            ///< drawn colour of the main shape
+  bool visible = true;      ///< draw the main shape
+  bool collides = true;     ///< the main shape collides
+  std::uint32_t category = category::robot;  ///< collision category of the main shape
+  std::uint32_t mask = category::all;        ///< collision mask of the main shape
+  int group = 0;            ///< scene tag
+};
+
+class World;
+
+/// A handle to a rigid body owned by a World.
+class Body {
+ public:
+  /// the body's name
+  const std::string& name() const { return name_; }
+  /// centre of mass position, m
+  Vec3 position() const;
+  /// position and orientation
+  Pose pose() const;
+  /// linear velocity of the centre, m/s
+  Vec3 linear_velocity() const;
+  /// angular velocity, rad/s, world frame
+  Vec3 angular_velocity() const;
+  /// mass, kg
+  double mass() const;
+  /// moves the body (teleport), keeping its velocity
+  void set_pose(const Pose& pose);
+  /// sets linear and angular velocity
+  void set_velocity(const Vec3& linear, const Vec3& angular);
+  /// adds a force (N) at the centre, world frame, for the next step
+  void add_force(const Vec3& f);
+  /// adds a torque (N m), world frame, for the next step
+  void add_torque(const Vec3& t);
+  /// converts a point from body to world coordinates
+  Vec3 to_world(const Vec3& local) const;
+  /// the ODE handle (for code inside src/physics)
+  dxBody* id() const { return id_; }
+
+ private:
+  friend class World;
+  Body(dxBody* id, std::string name) : id_(id), name_(std::move(name)) {}
+  dxBody* id_;
+  std::string name_;
+};
+
+/// The joint types.
+enum class JointKind { hinge, universal, slider, ball, fixed };
+
+/// A handle to a joint owned by a World.
+class Joint {
+ public:
+  /// the kind of joint
+  JointKind kind() const { return kind_; }
+  /// joint angle (rad) or slider position (m) on an axis (0, or 1 for a universal joint's second)
+  double position(int axis = 0) const;
+  /// its rate, rad/s or m/s
+  double velocity(int axis = 0) const;
+  /// drives the axis towards `velocity` with at most `max_force` (N or N m): ODE's joint motor
+  void set_motor(int axis, double velocity, double max_force);
+  /// applies a torque (hinge, universal) or force (slider) on the axis for the next step
+  void add_effort(int axis, double effort);
+  /// sets joint stops on an axis (rad or m)
+  void set_limits(int axis, double lo, double hi);
+  /// the ODE handle
+  dxJoint* id() const { return id_; }
+
+ private:
+  friend class World;
+  Joint(dxJoint* id, JointKind kind) : id_(id), kind_(kind) {}
+  dxJoint* id_;
+  JointKind kind_;
+};
+
+/// How a servo produces its effort.
+enum class ServoMode {
+  velocity,  ///< ODE joint motor: velocity target gain*(target-pos), effort capped at power (one solver row)
+  pid        ///< a torque stiffness*(target-pos) - damping*rate, capped at power (no solver row)
+};
+
+/// A position servo on one axis of a hinge, universal or slider joint.
+/// Motor value y in [-1,1] maps linearly onto [min, max] (each half separately when the range is
+/// asymmetric about 0); the sensor is the true position mapped back the same way.
+struct ServoConfig {
+  double min = -1.0;          ///< lower end of the range, rad or m
+  double max = 1.0;           ///< upper end of the range, rad or m
+  double power = 1.0;         ///< maximal torque (N m) or force (N), > 0
+  double damping = 0.1;       ///< viscous damping, N m s/rad (or N s/m), >= 0
+  double max_velocity = 10;   ///< fastest commanded rate, rad/s or m/s, > 0
+  double gain = 20;           ///< velocity mode: 1/s from position error to rate; pid: stiffness = gain*power/range
+  ServoMode mode = ServoMode::velocity;  ///< how effort is produced
+  double stop_margin = 0.1;   ///< joint stops sit this fraction of the range beyond [min, max]
+  /// throws InputError naming the first bad member
+  void validate() const;
+};
+
+/// A position servo; owned by the World and updated by it every physics step.
+class Servo {
+ public:
+  /// sets the target from a motor value in [-1, 1] (clamped)
+  void set_target(double y);
+  /// the last motor value set
+  double target() const { return target_; }
+  /// the true position normalised to the motor scale (about [-1, 1])
+  double sensor() const;
+  /// the true position, rad or m
+  double position() const;
+  /// the joint and axis driven
+  Joint& joint() const { return *joint_; }
+  /// the axis driven (0 or 1)
+  int axis() const { return axis_; }
+  /// the configuration
+  const ServoConfig& config() const { return cfg_; }
+  /// changes power and damping (e.g. scaled by a robot's factors)
+  void set_power(double power, double damping);
+  /// applies the servo's effort for the next physics step (called by World::step)
+  void update();
+
+ private:
+  friend class World;
+  Servo(Joint& j, int axis, const ServoConfig& cfg);
+  double to_position(double y) const;
+  Joint* joint_;
+  int axis_;
+  ServoConfig cfg_;
+  double target_ = 0;
+};
+
+/// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.
+class DivergenceError : public std::runtime_error {
+ public:
+  /// message, simulated time (s) and the name of the body at fault
+  DivergenceError(const std::string& what, double time, std::string body)
+      : std::runtime_error(what), time_(time), body_(std::move(body)) {}
+  /// simulated time of the fault, s
+  double time() const { return time_; }
+  /// name of the body at fault
+  const std::string& body() const { return body_; }
+
+ private:
+  double time_;
+  std::string body_;
+};
+
+/// The world: RAII over ODE's init, world, collision space and contact group. Non-copyable.
+/// Owns every body, geom, joint and servo made through it.
+class World {
+ public:
+  /// creates the world; `seed` seeds ODE's own random generator for this world
+  explicit World(const WorldConfig& config = {}, std::uint64_t seed = 1);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // building
+  /// adds the infinite ground plane z = 0 with a material
+  void add_ground(const Material& material = {});
+  /// adds a dynamic body with its main shape
+  Body& add_body(const BodySpec& spec);
+  /// adds a massless shape fixed to a body (spec.offset relative to the body)
+  void add_geom(Body& body, const GeomSpec& spec);
+  /// adds a static obstacle (spec.offset in world coordinates)
+  void add_static(const GeomSpec& spec);
+  /// a hinge between a and b (b null: the world) at anchor about axis, world coordinates
+  Joint& add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis);
+  /// a universal joint with two axes, world coordinates
+  Joint& add_universal(Body& a, Body* b, const Vec3& anchor, const Vec3& axis1, const Vec3& axis2);
+  /// a slider along axis, world coordinates
+  Joint& add_slider(Body& a, Body* b, const Vec3& axis);
+  /// a ball joint at anchor
+  Joint& add_ball(Body& a, Body* b, const Vec3& anchor);
+  /// a fixed joint holding a to b (or to the world) in their current relative pose
+  Joint& add_fixed(Body& a, Body* b);
+  /// removes a joint (e.g. releases a robot held by a fixed joint); its servos must be gone
+  void remove_joint(Joint& joint);
+  /// a position servo on an axis of a joint
+  Servo& add_servo(Joint& joint, int axis, const ServoConfig& config);
+  /// the two bodies never collide with each other (e.g. neighbours on a joint)
+  void ignore_collision(const Body& a, const Body& b);
+
+  // stepping
+  /// one physics step: servos, collision, contacts, integration, divergence check.
+  /// Throws DivergenceError on a non-finite state or a speed beyond the bounds.
+  void step();
+  /// simulated time, s
+  double time() const { return time_; }
+  /// physics steps taken
+  std::uint64_t steps() const { return steps_; }
+  /// the configuration
+  const WorldConfig& config() const { return cfg_; }
+  /// contact joints made in the last step
+  int last_contacts() const { return last_contacts_; }
+
+  // reading
+  /// every body, in creation order
+  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+  /// appends every visible shape (dynamic and static) to `scene`, without allocating once sized
+  void export_scene(Scene& scene) const;
+  /// a hash of every body's position, rotation and velocities, bit for bit (FNV-1a)
+  std::uint64_t state_hash() const;
+
+  /// the ODE handles, for code inside src/physics
+  dxWorld* world_id() const { return world_; }
+  /// the collision space
+  dxSpace* space_id() const { return space_; }
+
+ private:
+  struct GeomInfo;
+  static void near_callback(void* data, dxGeom* a, dxGeom* b);
+  void collide(dxGeom* a, dxGeom* b);
+  void check_divergence() const;
+  dxGeom* make_geom(const Shape& shape);
+  GeomInfo& info_of(dxGeom* g);
+
+  WorldConfig cfg_;
+  dxWorld* world_ = nullptr;
+  dxSpace* space_ = nullptr;
+  dxJointGroup* contacts_ = nullptr;
+  unsigned long rand_state_ = 0;
+  double time_ = 0;
+  std::uint64_t steps_ = 0;
+  int last_contacts_ = 0;
+  bool has_ground_ = false;
+  std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<std::unique_ptr<Joint>> joints_;
+  std::vector<std::unique_ptr<Servo>> servos_;
+  std::vector<std::unique_ptr<GeomInfo>> geoms_;
+  std::vector<std::pair<const dxBody*, const dxBody*>> ignored_;
+  std::vector<char> contact_buffer_;
+};
+
+/// Converts a motor value y in [-1, 1] onto [min, max], each half separately about 0 when the
+/// range straddles 0, else linearly.
+double motor_to_position(double y, double min, double max);
+/// The inverse of motor_to_position (not clamped).
+double position_to_motor(double p, double min, double max);
+
+}  // namespace playful::physics

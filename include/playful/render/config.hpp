@@ -1,0 +1,73 @@
+// config.hpp: the plain, defaulted, documented settings of the renderer and its camera.
+#pragma once
+
+#include <string>
+
+#include "playful/params.hpp"
+#include "playful/scene.hpp"
+
+namespace playful::render {
+
+/// Which offscreen GL implementation draws the frames.
+enum class Backend {
+  osmesa,  ///< Mesa's off-screen library (software, llvmpipe); the default, always built
+  egl,     ///< EGL on Mesa's surfaceless platform with a pbuffer (built when PLAYFUL_HAVE_EGL)
+};
+
+/// The word naming a backend in the parameter table ("osmesa" or "egl").
+std::string to_string(Backend backend);
+
+/// Size and quality of the rendered frames.
+struct RenderConfig {
+  int width = 640;   ///< frame width, pixels, [16, 4096]
+  int height = 480;  ///< frame height, pixels, [16, 4096]
+  /// supersampling factor, [1, 4]: draw at factor x size and box-filter down (keeps thin legs
+  /// visible); 1 = no anti-aliasing
+  int antialias = 2;
+  bool shadows = true;        ///< cast shadows from a shadow map of the sun light
+  int shadow_map_size = 1024;  ///< side of the square shadow depth map, texels, [256, 8192]
+  /// half side of the square ground region around the camera target that receives shadows, m,
+  /// [1, 100]; smaller gives sharper shadows
+  double shadow_extent = 10.0;
+  double light_azimuth_deg = 35.0;    ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
+  double light_elevation_deg = 60.0;  ///< height of the sun above the horizon, deg, [10, 90]
+  double tile_size = 1.0;             ///< side of one ground checker tile, m, [0.01, 100]
+  /// distance from the camera at which the ground fades fully into the sky colour, m, [1, 10000]
+  double fog_distance = 60.0;
+  Backend backend = Backend::osmesa;  ///< offscreen GL implementation
+
+  /// Throws InputError naming the first out-of-range member and its value.
+  void validate() const;
+  /// Binds every member to `table` as "<prefix>.<member>" (e.g. "render.width").
+  void bind(ParamTable& table, const std::string& prefix = "render");
+};
+
+/// How the camera chooses its viewpoint.
+enum class CameraMode {
+  fixed,   ///< stays at `eye` looking at `target`
+  follow,  ///< keeps the scene's focus in view from `distance`, `height`, `azimuth_deg`, smoothed
+  top,     ///< looks straight down on `target` from `top_height` (whole arenas)
+};
+
+/// Where the camera looks from.
+struct CameraConfig {
+  CameraMode mode = CameraMode::follow;  ///< viewpoint rule
+  Vec3 eye{4.0, -6.0, 3.0};             ///< fixed mode: camera position, m, each in [-1000, 1000]
+  Vec3 target{0.0, 0.0, 0.3};           ///< fixed and top modes: point looked at, m, each in [-1000, 1000]
+  double distance = 3.5;  ///< follow mode: horizontal distance from the focus, m, [0.1, 1000]
+  double height = 1.8;    ///< follow mode: eye height above the focus, m, [-100, 1000]
+  /// follow mode: compass angle of the eye seen from the focus, from +x towards +y, deg, [-360, 360]
+  double azimuth_deg = -60.0;
+  /// follow mode: time constant of the exponential smoothing of the focus, s of simulated time,
+  /// [0, 100]; 0 = no smoothing
+  double smoothing_s = 0.5;
+  double top_height = 22.0;  ///< top mode: eye height above `target`, m, [0.5, 10000]
+  double fov_deg = 45.0;     ///< vertical field of view, deg, [5, 150]
+
+  /// Throws InputError naming the first out-of-range member and its value.
+  void validate() const;
+  /// Binds every member to `table` as "<prefix>.<member>" (vectors as ".x", ".y", ".z").
+  void bind(ParamTable& table, const std::string& prefix = "camera");
+};
+
+}  // namespace playful::render

@@ -1,0 +1,34 @@
+// brains.hpp: the choice of controller an experiment program offers by --set controller.kind=...:
+// the homeokinetic brain (default), a sine wave or constant motors (for comparisons).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "playful/control/controller.hpp"
+#include "playful/control/homeokinesis.hpp"
+#include "playful/params.hpp"
+
+namespace playful::sim {
+
+/// Which controller drives the robot.
+enum class BrainKind { homeokinesis, sine, constant };
+
+/// The controller choice and the parameters of each kind.
+struct BrainConfig {
+  BrainKind kind = BrainKind::homeokinesis;  ///< homeokinesis|sine|constant
+  control::HomeokinesisConfig homeokinesis;  ///< bound as "controller.*"
+  control::SineConfig sine;                  ///< bound as "sine.*"
+  double constant = 0.0;                     ///< every motor's value for kind constant, -, [-1, 1]
+  /// throws InputError naming the bad member
+  void validate() const;
+  /// binds the kind as "controller.kind", the homeokinetic parameters under "controller.",
+  /// the sine's under "sine." and the constant as "constant.value"
+  void bind(ParamTable& table);
+};
+
+/// Makes the chosen controller for n sensors and m motors.
+std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m, const BrainConfig& config);
+
+}  // namespace playful::sim

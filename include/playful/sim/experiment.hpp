@@ -1,0 +1,94 @@
+// experiment.hpp: the loop that wires a world, a robot and a controller. One control step:
+// sense, add seeded noise, controller step, act, physics steps, then tell the observers
+// (recorder, metrics, renderer).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "playful/control/controller.hpp"
+#include "playful/control/noise.hpp"
+#include "playful/params.hpp"
+#include "playful/physics/arena.hpp"
+#include "playful/physics/robot.hpp"
+#include "playful/physics/world.hpp"
+
+namespace playful::sim {
+
+/// Parameters of the loop.
+struct ExperimentConfig {
+  int control_interval = 1;      ///< physics steps per control step, [1, 100]
+  double hold_time = 0.0;        ///< the main body is held fixed this long at the start, s, [0, 1e6]
+  bool learning = true;          ///< false: the controller acts with its learned state frozen
+  control::NoiseConfig noise;    ///< sensor noise added before the controller sees the sensors
+  /// throws InputError naming the bad member
+  void validate() const;
+  /// binds every member under "<prefix>.<member>" and the noise under "noise."
+  void bind(ParamTable& table, const std::string& prefix = "experiment");
+};
+
+class Experiment;
+
+/// Something that looks at the experiment after every control step (recorder, metric, renderer).
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// called once after each control step; must not allocate in steady state
+  virtual void observe(const Experiment& experiment) = 0;
+};
+
+/// The loop. Holds references: world, robot, controller and arena must outlive it.
+class Experiment {
+ public:
+  /// wires the parts; checks that the controller's sizes match the robot's
+  Experiment(physics::World& world, physics::Robot& robot, control::Controller& controller,
+             const physics::Arena* arena, const ExperimentConfig& config, std::uint64_t seed);
+
+  /// one control step: sense, noise, control, act, control_interval physics steps, observers.
+  /// Throws physics::DivergenceError when the world blows up, std::domain_error on a bad sensor.
+  void step();
+
+  /// adds an observer called after every control step (not owned)
+  void add_observer(StepObserver& observer) { observers_.push_back(&observer); }
+  /// forgets every observer
+  void clear_observers() { observers_.clear(); }
+
+  /// simulated time, s
+  double time() const { return world_.time(); }
+  /// duration of one control step, s
+  double control_period() const { return world_.config().step * cfg_.control_interval; }
+  /// control steps taken
+  std::uint64_t control_steps() const { return steps_; }
+  /// the sensor values of the last step, as the robot gave them (before noise)
+  std::span<const double> sensors() const { return x_; }
+  /// the sensor values of the last step with noise (what the controller saw)
+  std::span<const double> noisy_sensors() const { return x_noisy_; }
+  /// the motor values of the last step
+  std::span<const double> motors() const { return y_; }
+  /// the parts
+  physics::World& world() const { return world_; }
+  /// the robot
+  physics::Robot& robot() const { return robot_; }
+  /// the controller
+  control::Controller& controller() const { return controller_; }
+  /// the arena, or null
+  const physics::Arena* arena() const { return arena_; }
+  /// the configuration
+  const ExperimentConfig& config() const { return cfg_; }
+
+ private:
+  physics::World& world_;
+  physics::Robot& robot_;
+  control::Controller& controller_;
+  const physics::Arena* arena_;
+  ExperimentConfig cfg_;
+  control::Noise noise_;
+  std::vector<double> x_, x_noisy_, y_;
+  std::vector<StepObserver*> observers_;
+  std::uint64_t steps_ = 0;
+  bool holding_ = false;
+};
+
+}  // namespace playful::sim

@@ -1,0 +1,116 @@
+// metrics.hpp: what happened in a run, measured while it runs and written into summary.json
+// under "metrics".
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "playful/params.hpp"
+#include "playful/sim/experiment.hpp"
+
+namespace playful::sim {
+
+/// Receives named metric values (the summary writer implements it).
+class MetricsSink {
+ public:
+  virtual ~MetricsSink() = default;
+  /// a number, or null when `value` is empty
+  virtual void number(const std::string& name, std::optional<double> value) = 0;
+  /// an array of numbers, each null when empty
+  virtual void numbers(const std::string& name, std::span<const std::optional<double>> values) = 0;
+};
+
+/// A metric: observes every control step and reports at the end.
+class Metric : public StepObserver {
+ public:
+  /// writes its values
+  virtual void report(MetricsSink& sink) const = 0;
+};
+
+/// Parameters of the standard metrics.
+struct MetricsConfig {
+  double rest_window = 2.0;      ///< window of the activity measure, s, [0.1, 600]
+  double rest_threshold = 0.1;   ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
+  double last_window = 60.0;     ///< "last minute" averages over this much simulated time, s, [1, 1e6]
+  /// throws InputError naming the bad member
+  void validate() const;
+  /// binds every member under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix = "metrics");
+};
+
+/// Activity and learning: left_rest_s (the first time the activity, the RMS over the sensors of
+/// each sensor's deviation from its mean over the last rest_window seconds, exceeded
+/// rest_threshold), mean_activity, mean_tle_last_min and mean_model_error_last_min (averages of
+/// the controller's inspectables "E" and "xi_norm" over the last last_window seconds; null when the
+/// controller has none), distance_m (path length of the main body in the ground plane, sampled
+/// every control step), net_displacement_m and mean_speed_mps.
+class StandardMetrics : public Metric {
+ public:
+  /// sized for the experiment's robot and control period
+  StandardMetrics(const Experiment& experiment, const MetricsConfig& config = {});
+  void observe(const Experiment& experiment) override;
+  void report(MetricsSink& sink) const override;
+  /// the current activity (see the class comment)
+  double activity() const { return activity_; }
+  /// the time the robot left rest, if it has
+  std::optional<double> left_rest() const { return left_rest_; }
+
+ private:
+  MetricsConfig cfg_;
+  std::size_t n_, window_;
+  std::vector<double> history_;  // window_ x n ring buffer of sensor vectors
+  std::vector<double> sum_, sum_sq_;
+  std::size_t filled_ = 0, head_ = 0;
+  double activity_ = 0, activity_sum_ = 0;
+  std::optional<double> left_rest_;
+  int index_e_ = -1, index_xi_ = -1;
+  std::vector<double> inspect_;
+  std::size_t last_n_;
+  std::vector<double> last_e_, last_xi_;  // ring buffers over the last window
+  std::size_t last_filled_ = 0, last_head_ = 0;
+  double distance_ = 0;
+  double start_x_ = 0, start_y_ = 0, prev_x_ = 0, prev_y_ = 0;
+  double start_time_ = 0, time_ = 0;
+  bool started_ = false;
+  std::size_t steps_ = 0;
+};
+
+/// For the barrier arena: barrier_crossed_s (the first simulated second each barrier was crossed,
+/// null if never), final_ring, max_ring, and the time spent in each ring.
+class BarrierMetrics : public Metric {
+ public:
+  /// watches the main body in `arena`
+  explicit BarrierMetrics(const physics::BarrierArena& arena);
+  void observe(const Experiment& experiment) override;
+  void report(MetricsSink& sink) const override;
+  /// when barrier i (0..2) was first crossed
+  std::optional<double> crossed(int i) const { return crossed_[static_cast<std::size_t>(i)]; }
+
+ private:
+  const physics::BarrierArena& arena_;
+  std::optional<double> crossed_[3];
+  int final_ring_ = 0, max_ring_ = 0;
+  double ring_time_[4] = {0, 0, 0, 0};
+  double last_time_ = 0;
+};
+
+/// For bodies that can fall over: falls (times the main body's up axis dropped below fall_up_z
+/// after being above stand_up_z), recoveries, and the fraction of time spent fallen.
+class FallMetrics : public Metric {
+ public:
+  /// thresholds on the z-component of the main body's up axis
+  explicit FallMetrics(double fall_up_z = 0.3, double stand_up_z = 0.7);
+  void observe(const Experiment& experiment) override;
+  void report(MetricsSink& sink) const override;
+
+ private:
+  double fall_, stand_;
+  bool fallen_ = false;
+  int falls_ = 0, recoveries_ = 0;
+  double fallen_time_ = 0, total_time_ = 0, last_time_ = 0;
+};
+
+}  // namespace playful::sim

@@ -1,0 +1,117 @@
+// program.hpp: the shared command line and run driver of every experiment program. A program
+// binds its config structs to params(), then hands main() a function that builds the world,
+// robot, controller and arena and calls Run::execute.
+//
+//   playful::sim::Program program("dog_barriers", "the dog in the barrier arena", "10m");
+//   DogConfig dog; dog.bind(program.params(), "dog");
+//   return program.main(argc, argv, [&](playful::sim::Run& run) { ...; run.execute(experiment); });
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "playful/params.hpp"
+#include "playful/render/config.hpp"
+#include "playful/render/video.hpp"
+#include "playful/sim/experiment.hpp"
+#include "playful/sim/metrics.hpp"
+
+namespace playful::sim {
+
+/// Exit codes of the experiment programs.
+namespace exit_code {
+inline constexpr int ok = 0;           ///< the run finished
+inline constexpr int bad_input = 2;    ///< a flag, --set value or file was wrong; nothing written
+inline constexpr int diverged = 3;     ///< the simulation blew up; summary and series written up to it
+inline constexpr int failed = 4;       ///< an output could not be written, or another runtime error
+inline constexpr int interrupted = 130;  ///< SIGINT or SIGTERM; outputs flushed, status "interrupted"
+}  // namespace exit_code
+
+/// Parses a duration: a number with unit s, m or h ("90s", "10m", "1.5h"; a bare number is
+/// seconds), or a number of control steps ("5000steps"), which needs `control_period` (s).
+/// Throws InputError naming the text.
+double parse_duration(const std::string& text, double control_period);
+
+/// Parses "WxH" (each 16..8192); throws InputError naming the text.
+std::pair<int, int> parse_size(const std::string& text);
+
+/// The shared options of every program, as parsed.
+struct RunOptions {
+  std::string simtime = "60s";       ///< --simtime, as given (resolved by Run::execute)
+  std::uint64_t seed = 1;            ///< --seed
+  std::filesystem::path out;         ///< --out, default out/<program>
+  bool frames = false;               ///< --frames: write frames/frame_%06d.png
+  bool video = false;                ///< --video: write video.mp4 through ffmpeg
+  double fps = 25;                   ///< --fps, frames per simulated second
+  int width = 640;                   ///< --size W
+  int height = 480;                  ///< --size H
+  bool quiet = false;                ///< --quiet: no progress line, no closing line
+  double record_interval = 0.05;     ///< --record-interval, s of simulated time between rows of series.csv
+  bool plots = true;                 ///< write plot.gp and, with gnuplot, the PNG plots
+};
+
+/// One run of a program: what the body function gets.
+class Run {
+ public:
+  /// the options
+  const RunOptions& options() const { return opts_; }
+  /// the seed
+  std::uint64_t seed() const { return opts_.seed; }
+  /// the output folder (created by execute)
+  const std::filesystem::path& out() const { return opts_.out; }
+  /// adds a metric reported in summary.json (not owned; must live until execute returns)
+  void add_metric(Metric& metric) { metrics_.push_back(&metric); }
+  /// adds an extra entry to summary.json's "metrics" computed at the end
+  void add_metric_function(std::function<void(MetricsSink&)> f) { metric_functions_.push_back(std::move(f)); }
+  /// runs the experiment for --simtime with recording, metrics, frames, video, progress and
+  /// summary. Catches divergence (exit status 3) and interruption (130); returns the status.
+  int execute(Experiment& experiment);
+
+ private:
+  friend class Program;
+  Run(std::string program, RunOptions opts, const ParamTable& params, const render::RenderConfig& render,
+      const render::CameraConfig& camera, const render::VideoConfig& video)
+      : program_(std::move(program)), opts_(std::move(opts)), params_(params), render_(render), camera_(camera),
+        video_(video) {}
+  std::string program_;
+  RunOptions opts_;
+  const ParamTable& params_;
+  const render::RenderConfig& render_;
+  const render::CameraConfig& camera_;
+  const render::VideoConfig& video_;
+  std::vector<Metric*> metrics_;
+  std::vector<std::function<void(MetricsSink&)>> metric_functions_;
+};
+
+/// An experiment program's command line and driver.
+class Program {
+ public:
+  /// `name` names the program and its default output folder; `default_simtime` as for --simtime
+  Program(std::string name, std::string description, std::string default_simtime = "60s");
+  /// the table every config is bound to (for --set and --params)
+  ParamTable& params() { return params_; }
+  /// the renderer's settings, bound as "render.*" (width and height come from --size)
+  render::RenderConfig& render() { return render_; }
+  /// the camera, bound as "camera.*"
+  render::CameraConfig& camera() { return camera_; }
+  /// the video encoder, bound as "video.*"
+  render::VideoConfig& video() { return video_; }
+  /// parses the command line, applies --set, handles --params and --help, then calls `body`.
+  /// Returns the exit code: 0, 2 for bad input (one line "error: ..." on stderr), 3 diverged,
+  /// 4 other failures, 130 interrupted.
+  int main(int argc, char** argv, const std::function<int(Run&)>& body);
+
+ private:
+  std::string name_, description_, default_simtime_;
+  ParamTable params_;
+  render::RenderConfig render_;
+  render::CameraConfig camera_;
+  render::VideoConfig video_;
+  bool render_bound_ = false;
+};
+
+}  // namespace playful::sim

@@ -1,0 +1,53 @@
+// recorder.hpp: writes series.csv, one row per record interval of simulated time: time, every
+// sensor and motor by name, the controller's inspectables, the main body's position and the ring.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "playful/sim/experiment.hpp"
+
+namespace playful::sim {
+
+/// Writes series.csv. The file is written under "<name>.part" and renamed when finished, so a
+/// crash never leaves a truncated file that looks complete. Rows are formatted into a buffer
+/// sized once; the file is written in large blocks.
+class SeriesRecorder : public StepObserver {
+ public:
+  /// opens `path` (as path + ".part") and writes the header; `interval` in s (0: every step).
+  /// Throws std::runtime_error if the file cannot be opened.
+  SeriesRecorder(const Experiment& experiment, const std::filesystem::path& path, double interval);
+  ~SeriesRecorder() override;
+  SeriesRecorder(const SeriesRecorder&) = delete;
+  SeriesRecorder& operator=(const SeriesRecorder&) = delete;
+  void observe(const Experiment& experiment) override;
+  /// writes the current step's row now, whatever the interval
+  void record(const Experiment& experiment);
+  /// flushes, closes and renames to the final name; idempotent
+  void finish();
+  /// the column names, in order
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// rows written so far
+  std::size_t rows() const { return rows_; }
+
+ private:
+  void append(double v);
+  void flush_buffer();
+  std::filesystem::path path_, part_;
+  std::FILE* file_ = nullptr;
+  double interval_;
+  double next_time_ = 0;
+  std::vector<std::string> columns_;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  std::vector<double> inspect_;
+  std::size_t rows_ = 0;
+};
+
+/// Writes `text` to `path` atomically: to a temporary name in the same folder, then renamed.
+/// Throws std::runtime_error on failure.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace playful::sim

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, exactly the Debian packages playful needs that are missing:
+# the compiler, CMake, pkg-config, the libraries, and ffmpeg and gnuplot as programs.
+# Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+  g++ make cmake pkg-config
+  libode-dev libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0
+  libgtest-dev libbenchmark-dev libpng-dev libcli11-dev nlohmann-json3-dev
+  ffmpeg gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "error: not root and no sudo to install: ${missing[*]}" >&2; exit 1; }
+  as_root=(sudo)
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

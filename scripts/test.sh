@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds (Release, build/) and runs every test.
+#   scripts/test.sh             the test suite
+#   scripts/test.sh --sanitize  the same suite built with ASan+UBSan in build-sanitize/
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install-deps.sh"
+
+build=$root/build
+extra=()
+if [ "${1:-}" = "--sanitize" ]; then
+  build=$root/build-sanitize
+  extra=(-DPLAYFUL_SANITIZE=ON -DPLAYFUL_BUILD_BENCHMARKS=OFF)
+fi
+"$root/scripts/build.sh" "$build" "${extra[@]}"
+cd "$build"
+ctest --output-on-failure -j "$(nproc)" --timeout 600

@@ -1,0 +1,10 @@
+# one program per folder simulations/<name>/main.cpp, built into <build>/bin/<name>
+file(GLOB mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
+foreach(src IN LISTS mains)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE playful::playful)
+  playful_warnings(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

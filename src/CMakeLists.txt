@@ -1,0 +1,21 @@
+# one static library per layer, each with an alias playful::<layer>; playful::playful is all of them.
+function(playful_layer name)
+  add_library(playful_${name} STATIC ${ARGN})
+  add_library(playful::${name} ALIAS playful_${name})
+  set_target_properties(playful_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME playful_${name})
+  target_include_directories(playful_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(playful_${name} PUBLIC cxx_std_20)
+  playful_warnings(playful_${name})
+endfunction()
+
+add_subdirectory(control)
+add_subdirectory(physics)
+add_subdirectory(render)
+add_subdirectory(sim)
+
+add_library(playful INTERFACE)
+add_library(playful::playful ALIAS playful)
+set_target_properties(playful PROPERTIES EXPORT_NAME playful)
+target_link_libraries(playful INTERFACE playful_control playful_physics playful_render playful_sim)

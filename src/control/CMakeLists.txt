@@ -1,0 +1,5 @@
+# playful::control: controllers, self-model, noise. Eigen (and nlohmann-json for saved state) only:
+# no ODE, no GL.
+file(GLOB PLAYFUL_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+playful_layer(control ${PLAYFUL_CONTROL_SOURCES})
+target_link_libraries(playful_control PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

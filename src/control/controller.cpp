@@ -1,0 +1,71 @@
+#include "playful/control/controller.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace playful::control {
+
+Controller::Controller(std::size_t n, std::size_t m) : n_(n), m_(m) {
+  if (n == 0 || m == 0) throw std::invalid_argument("controller needs at least one sensor and one motor");
+}
+
+const std::vector<std::string>& Controller::inspectable_names() const {
+  static const std::vector<std::string> none;
+  return none;
+}
+
+void Controller::inspectables(std::span<double>) const {}
+
+void Controller::check_sizes(std::span<const double> x, std::span<double> y) const {
+  if (x.size() != n_)
+    throw std::invalid_argument("controller: " + std::to_string(x.size()) + " sensor values, expected " +
+                                std::to_string(n_));
+  if (y.size() != m_)
+    throw std::invalid_argument("controller: " + std::to_string(y.size()) + " motor values, expected " +
+                                std::to_string(m_));
+}
+
+void SineConfig::validate() const {
+  if (!(amplitude >= 0 && amplitude <= 1)) throw InputError("sine.amplitude: " + format_real(amplitude) + " is not in [0, 1]");
+  if (!(period >= 2 && period <= 1e9)) throw InputError("sine.period: " + format_real(period) + " is not in [2, 1e9]");
+  if (!(std::abs(phase_shift) <= std::numbers::pi))
+    throw InputError("sine.phase_shift: " + format_real(phase_shift) + " is not in [-pi, pi]");
+}
+
+void SineConfig::bind(ParamTable& t, const std::string& p) {
+  t.real(p + ".amplitude", amplitude, 0, 1, "-", "motor amplitude");
+  t.real(p + ".period", period, 2, 1e9, "control steps", "period of the sine");
+  t.real(p + ".phase_shift", phase_shift, -std::numbers::pi, std::numbers::pi, "rad",
+         "phase between neighbouring motors");
+}
+
+SineController::SineController(std::size_t n, std::size_t m, const SineConfig& config)
+    : Controller(n, m), cfg_(config) {
+  cfg_.validate();
+}
+
+void SineController::step(std::span<const double> x, std::span<double> y) { step_no_learning(x, y); }
+
+void SineController::step_no_learning(std::span<const double> x, std::span<double> y) {
+  check_sizes(x, y);
+  // a travelling wave over the motors
+  const double phase = 2 * std::numbers::pi * static_cast<double>(t_) / cfg_.period;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    y[i] = cfg_.amplitude * std::sin(phase + static_cast<double>(i) * cfg_.phase_shift);
+  ++t_;
+}
+
+ConstantController::ConstantController(std::size_t n, std::size_t m, double value)
+    : Controller(n, m), value_(value) {
+  if (!(value >= -1 && value <= 1)) throw InputError("constant controller: value " + format_real(value) + " is not in [-1, 1]");
+}
+
+void ConstantController::step(std::span<const double> x, std::span<double> y) { step_no_learning(x, y); }
+
+void ConstantController::step_no_learning(std::span<const double> x, std::span<double> y) {
+  check_sizes(x, y);
+  for (auto& v : y) v = value_;
+}
+
+}  // namespace playful::control

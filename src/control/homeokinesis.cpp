@@ -1,0 +1,450 @@
+#include "playful/control/homeokinesis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace playful::control {
+
+namespace {
+
+// throws InputError unless lo <= v <= hi (or lo < v when open_low)
+void check_real(const std::string& name, double v, double lo, double hi, bool open_low = false) {
+  const bool ok = std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
+  if (!ok)
+    throw InputError("controller." + name + ": " + format_real(v) + " is not in " + (open_low ? "(" : "[") +
+                     format_real(lo) + ", " + format_real(hi) + "]");
+}
+
+void check_int(const std::string& name, long long v, long long lo, long long hi) {
+  if (v < lo || v > hi)
+    throw InputError("controller." + name + ": " + std::to_string(v) + " is not in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+}
+
+// elementwise clip of an update to [-limit, limit]
+template <class Derived>
+auto clipped(const Eigen::MatrixBase<Derived>& d, double limit) {
+  return d.cwiseMax(-limit).cwiseMin(limit);
+}
+
+}  // namespace
+
+void HomeokinesisConfig::validate() const {
+  check_real("epsC", epsC, 0, 10);
+  check_real("c0", c0, -10, 10);
+  check_real("lambda", lambda, 1e-12, 10);
+  check_real("cmax", cmax, 0, 10, true);
+  check_real("hmax", hmax, 0, 10, true);
+  check_real("creativity", creativity, -1, 2);
+  check_real("v_avg_rate", v_avg_rate, 0, 1, true);
+  check_real("harmony", harmony, 0, 10);
+  check_real("epsA", epsA, 0, 10);
+  check_real("amax", amax, 0, 10, true);
+  check_real("damping", damping, 0, 1);
+  check_real("factorS", factorS, 0, 10);
+  check_real("factorb", factorb, 0, 10);
+  check_real("root_scale", root_scale, 0, 100, true);
+  check_real("log_scale", log_scale, 0, 100, true);
+  check_real("norm_eps", norm_eps, 1e-12, 1);
+  check_int("steps4Delay", steps4Delay, 1, 100);
+  check_int("steps4Averaging", steps4Averaging, 1, 100);
+  check_int("feedback_every", feedback_every, 1, 1000000);
+  check_int("inspect_block", inspect_block, 0, 1000);
+}
+
+void HomeokinesisConfig::bind(ParamTable& t, const std::string& p) {
+  const std::vector<std::pair<std::string, ErrorNorm>> norms = {
+      {"plain", ErrorNorm::plain}, {"root", ErrorNorm::root}, {"log", ErrorNorm::log}};
+  t.real(p + ".epsC", epsC, 0, 10, "1/step", "controller learning rate (0 freezes C, h)");
+  t.real(p + ".c0", c0, -10, 10, "-", "initial feedback strength, C = c0 I; below 1 the body rests at start");
+  t.real(p + ".lambda", lambda, 1e-12, 10, "-", "regulariser of (L L^T + lambda I)^-1");
+  t.real(p + ".cmax", cmax, 1e-12, 10, "-", "elementwise clip of one update of C");
+  t.real(p + ".hmax", hmax, 1e-12, 10, "-", "elementwise clip of one update of h");
+  t.choice(p + ".ctrl_norm", ctrl_norm, norms, "controller step normalisation by |v|: plain|root|log");
+  t.real(p + ".creativity", creativity, -1, 2, "-", "act and learn at x + creativity v_avg (0: plain rule)");
+  t.real(p + ".v_avg_rate", v_avg_rate, 1e-12, 1, "1/step", "averaging rate of v_avg");
+  t.real(p + ".harmony", harmony, 0, 10, "-", "weight of C, h descending |xi|^2/2 through y (0: plain rule)");
+  t.real(p + ".epsA", epsA, 0, 10, "1/step", "model learning rate (0 freezes A, S, b)");
+  t.real(p + ".amax", amax, 1e-12, 10, "-", "elementwise clip of one update of A, S, b");
+  t.real(p + ".damping", damping, 0, 1, "1/step", "relaxation of A, S, b towards their initial values");
+  t.real(p + ".factorS", factorS, 0, 10, "-", "learning-rate factor of S (0: plain model without S)");
+  t.real(p + ".factorb", factorb, 0, 10, "-", "learning-rate factor of b (0: no model bias)");
+  t.choice(p + ".model_norm", model_norm, norms, "model step normalisation by |xi|: plain|root|log");
+  t.real(p + ".root_scale", root_scale, 1e-12, 100, "-", "root normalisation: step times root_scale / sqrt(e^2 + norm_eps)");
+  t.real(p + ".log_scale", log_scale, 1e-12, 100, "-", "log normalisation: step times log_scale / (e^2 + norm_eps)");
+  t.real(p + ".norm_eps", norm_eps, 1e-12, 1, "-", "floor under e^2 in the root and log normalisations");
+  t.integer(p + ".steps4Delay", steps4Delay, 1, 100, "steps", "delay d: learn at x_{t-d}, y_{t-d}");
+  t.integer(p + ".steps4Averaging", steps4Averaging, 1, 100, "steps", "act on the mean of this many sensor vectors");
+  t.flag(p + ".learning", learning, "learn (false: frozen, step() does not change C, h, A, S, b)");
+  t.integer(p + ".feedback_every", feedback_every, 1, 1000000, "steps", "compute the spectral radius of L every this many steps");
+  t.flag(p + ".inspect_all", inspect_all, "inspect every matrix entry (else diagonals and a leading block)");
+  t.integer(p + ".inspect_block", inspect_block, 0, 1000, "-", "size of the inspected leading block of each matrix");
+}
+
+TleWorkspace::TleWorkspace(std::size_t n_sensors, std::size_t m_motors) {
+  const auto n = static_cast<Eigen::Index>(n_sensors);
+  const auto m = static_cast<Eigen::Index>(m_motors);
+  z.setZero(m);
+  y.setZero(m);
+  gp.setZero(m);
+  AG.setZero(n, m);
+  L.setZero(n, n);
+  M.setZero(n, n);
+  llt = Eigen::LLT<Eigen::MatrixXd>(n);
+  chi.setZero(n);
+  v.setZero(n);
+  mu.setZero(m);
+  Cv.setZero(m);
+  rho.setZero(m);
+  dE_dC.setZero(m, n);
+  dE_dh.setZero(m);
+}
+
+void TleWorkspace::evaluate(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
+                            const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
+                            double lambda) {
+  // controller at the learning point: z = C x + h, y = g(z), g' = 1 - y^2
+  z.noalias() = C * x;
+  z += h;
+  y = z.array().tanh();
+  gp = 1.0 - y.array().square();
+
+  // loop jacobian L = A G' C + S
+  AG.noalias() = A * gp.asDiagonal();
+  L.noalias() = AG * C;
+  L += S;
+
+  // chi = (L L^T + lambda I)^{-1} xi, v = L^T chi
+  M.noalias() = L * L.transpose();
+  M.diagonal().array() += lambda;
+  llt.compute(M);
+  if (llt.info() != Eigen::Success) {
+    // lambda too small for the scale of L: no direction to learn in
+    chi.setZero();
+    v.setZero();
+    mu.setZero();
+    Cv.setZero();
+    rho.setZero();
+    dE_dC.setZero();
+    dE_dh.setZero();
+    E = 0;
+    E_lambda = 0;
+    return;
+  }
+  chi = xi;
+  llt.solveInPlace(chi);
+  v.noalias() = L.transpose() * chi;
+
+  // error: E = v^T v, E_lambda = xi^T chi
+  E = v.squaredNorm();
+  E_lambda = xi.dot(chi);
+
+  // gradient: mu = G' A^T chi, rho = mu y (C v), dE/dC = -2 mu v^T + 4 rho x^T, dE/dh = 4 rho
+  mu.noalias() = A.transpose() * chi;
+  mu.array() *= gp.array();
+  Cv.noalias() = C * v;
+  rho = mu.cwiseProduct(y).cwiseProduct(Cv);
+  dE_dC.noalias() = -2.0 * mu * v.transpose();
+  dE_dC.noalias() += 4.0 * rho * x.transpose();
+  dE_dh = 4.0 * rho;
+}
+
+TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
+                         const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
+                         double lambda) {
+  const auto m = C.rows();
+  const auto n = C.cols();
+  if (h.size() != m || A.rows() != n || A.cols() != m || S.rows() != n || S.cols() != n || x.size() != n ||
+      xi.size() != n)
+    throw std::invalid_argument("tle_gradient: inconsistent shapes");
+  TleWorkspace ws(static_cast<std::size_t>(n), static_cast<std::size_t>(m));
+  ws.evaluate(C, h, A, S, x, xi, lambda);
+  return {ws.E, ws.E_lambda, ws.dE_dC, ws.dE_dh, ws.v};
+}
+
+Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfig& config)
+    : Controller(n, m),
+      cfg_(config),
+      n_(static_cast<Eigen::Index>(n)),
+      m_(static_cast<Eigen::Index>(m)),
+      buffer_size_(0),
+      ws_(n, m),
+      eig_(static_cast<Eigen::Index>(n)) {
+  cfg_.validate();
+  buffer_size_ = static_cast<std::uint64_t>(std::max(cfg_.steps4Delay + 1, cfg_.steps4Averaging));
+
+  // juvenile state: C = c0 I, h = 0, A = I, S = 0, b = 0
+  C_ = cfg_.c0 * Eigen::MatrixXd::Identity(m_, n_);
+  h_.setZero(m_);
+  A_ = Eigen::MatrixXd::Identity(n_, m_);
+  S_.setZero(n_, n_);
+  b_.setZero(n_);
+  A0_ = A_;
+  S0_ = S_;
+  b0_ = b_;
+  v_avg_.setZero(n_);
+
+  // history and step buffers
+  const auto slots = static_cast<Eigen::Index>(buffer_size_);
+  x_buf_.setZero(n_, slots);
+  y_buf_.setZero(m_, slots);
+  xi_.setZero(n_);
+  x_learn_.setZero(n_);
+  x_act_.setZero(n_);
+  z_act_.setZero(m_);
+  Atxi_.setZero(m_);
+  dC_.setZero(m_, n_);
+  dA_.setZero(n_, m_);
+  dS_.setZero(n_, n_);
+  dh_.setZero(m_);
+  db_.setZero(n_);
+
+  // the loop as it stands at rest
+  ws_.evaluate(C_, h_, A_, S_, x_learn_, xi_, cfg_.lambda);
+  update_feedback();
+  build_inspectables();
+}
+
+void Homeokinesis::build_inspectables() {
+  names_ = {"E", "xi_norm", "feedback"};
+  entries_.clear();
+  const Eigen::Index k = cfg_.inspect_block;
+  auto matrix = [&](char what, Eigen::Index rows, Eigen::Index cols) {
+    for (Eigen::Index i = 0; i < rows; ++i)
+      for (Eigen::Index j = 0; j < cols; ++j)
+        if (cfg_.inspect_all || i == j || (i < k && j < k)) {
+          entries_.push_back({what, i, j});
+          names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        }
+  };
+  auto vector = [&](char what, Eigen::Index size) {
+    for (Eigen::Index i = 0; i < size; ++i) {
+      entries_.push_back({what, i, 0});
+      names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "]");
+    }
+  };
+  matrix('C', m_, n_);
+  vector('h', m_);
+  matrix('A', n_, m_);
+  matrix('S', n_, n_);
+  vector('b', n_);
+}
+
+const std::vector<std::string>& Homeokinesis::inspectable_names() const { return names_; }
+
+void Homeokinesis::inspectables(std::span<double> out) const {
+  if (out.size() != names_.size())
+    throw std::invalid_argument("homeokinesis: " + std::to_string(out.size()) + " inspectable slots, expected " +
+                                std::to_string(names_.size()));
+  out[0] = E_;
+  out[1] = xi_norm_;
+  out[2] = feedback_;
+  std::size_t k = 3;
+  for (const auto& e : entries_) {
+    switch (e.what) {
+      case 'C': out[k] = C_(e.i, e.j); break;
+      case 'h': out[k] = h_(e.i); break;
+      case 'A': out[k] = A_(e.i, e.j); break;
+      case 'S': out[k] = S_(e.i, e.j); break;
+      default: out[k] = b_(e.i); break;
+    }
+    ++k;
+  }
+}
+
+void Homeokinesis::set_controller(const Eigen::MatrixXd& C, const Eigen::VectorXd& h) {
+  if (C.rows() != m_ || C.cols() != n_ || h.size() != m_)
+    throw std::invalid_argument("homeokinesis: set_controller needs C of m x n and h of m");
+  if (!C.allFinite() || !h.allFinite()) throw std::invalid_argument("homeokinesis: set_controller with non-finite values");
+  C_ = C;
+  h_ = h;
+}
+
+void Homeokinesis::set_model(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S, const Eigen::VectorXd& b) {
+  if (A.rows() != n_ || A.cols() != m_ || S.rows() != n_ || S.cols() != n_ || b.size() != n_)
+    throw std::invalid_argument("homeokinesis: set_model needs A of n x m, S of n x n and b of n");
+  if (!A.allFinite() || !S.allFinite() || !b.allFinite())
+    throw std::invalid_argument("homeokinesis: set_model with non-finite values");
+  A_ = A;
+  S_ = S;
+  b_ = b;
+}
+
+double Homeokinesis::norm_factor(ErrorNorm kind, double e2, const HomeokinesisConfig& cfg) {
+  switch (kind) {
+    case ErrorNorm::root: return cfg.root_scale / std::sqrt(e2 + cfg.norm_eps);
+    case ErrorNorm::log: return cfg.log_scale / (e2 + cfg.norm_eps);
+    default: return 1.0;
+  }
+}
+
+void Homeokinesis::step(std::span<const double> x, std::span<double> y) { run(x, y, cfg_.learning); }
+
+void Homeokinesis::step_no_learning(std::span<const double> x, std::span<double> y) { run(x, y, false); }
+
+void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool learn) {
+  check_sizes(x, y);
+
+  // reject a faulty body before anything is stored or learned
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw std::domain_error("homeokinesis: sensor " + std::to_string(i) + " is " +
+                              (std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf")));
+
+  // remember x_t
+  const Eigen::Index now = slot(t_);
+  x_buf_.col(now) = Eigen::Map<const Eigen::VectorXd>(x.data(), n_);
+
+  const auto d = static_cast<std::uint64_t>(cfg_.steps4Delay);
+  if (t_ >= d) {
+    const Eigen::Index past = slot(t_ - d);
+
+    // model error xi = x_t - (A y_{t-d} + S x_{t-d} + b), with the old model
+    xi_ = x_buf_.col(now) - b_;
+    xi_.noalias() -= A_ * y_buf_.col(past);
+    xi_.noalias() -= S_ * x_buf_.col(past);
+    xi_norm_ = xi_.norm();
+
+    // time loop error and its gradient at the delayed point (shifted by creativity)
+    x_learn_ = x_buf_.col(past) + cfg_.creativity * v_avg_;
+    ws_.evaluate(C_, h_, A_, S_, x_learn_, xi_, cfg_.lambda);
+    E_ = ws_.E;
+    v_avg_ += cfg_.v_avg_rate * (ws_.v - v_avg_);
+
+    if (learn) {
+      learn_controller(norm_factor(cfg_.ctrl_norm, ws_.E, cfg_));
+      learn_model(past, norm_factor(cfg_.model_norm, xi_norm_ * xi_norm_, cfg_));
+    }
+    if (t_ % static_cast<std::uint64_t>(cfg_.feedback_every) == 0) update_feedback();
+  }
+
+  // act on the mean of the last steps4Averaging sensor vectors
+  const std::uint64_t k = std::min<std::uint64_t>(static_cast<std::uint64_t>(cfg_.steps4Averaging), t_ + 1);
+  x_act_.setZero();
+  for (std::uint64_t i = 0; i < k; ++i) x_act_ += x_buf_.col(slot(t_ - i));
+  x_act_ /= static_cast<double>(k);
+  x_act_ += cfg_.creativity * v_avg_;
+  z_act_.noalias() = C_ * x_act_;
+  z_act_ += h_;
+  for (Eigen::Index i = 0; i < m_; ++i) {
+    const double yi = std::isnan(z_act_(i)) ? 0.0 : std::tanh(z_act_(i));
+    y_buf_(i, now) = yi;
+    y[static_cast<std::size_t>(i)] = yi;
+  }
+  ++t_;
+}
+
+void Homeokinesis::learn_controller(double factor) {
+  // descend the time loop error: dC = -epsC/2 dE/dC = epsC (mu v^T - 2 rho x^T), dh = -2 epsC rho
+  const double rate = -0.5 * cfg_.epsC * factor;
+  dC_ = rate * ws_.dE_dC;
+  dh_ = rate * ws_.dE_dh;
+
+  // harmony: C and h also descend |xi|^2 / 2 through y = g(C x + h)
+  if (cfg_.harmony != 0) {
+    Atxi_.noalias() = A_.transpose() * xi_;
+    Atxi_.array() *= ws_.gp.array();
+    dC_.noalias() += (cfg_.epsC * cfg_.harmony) * Atxi_ * x_learn_.transpose();
+    dh_ += (cfg_.epsC * cfg_.harmony) * Atxi_;
+  }
+
+  // clip elementwise and apply
+  if (!dC_.allFinite() || !dh_.allFinite()) {
+    ++skipped_;
+    return;
+  }
+  C_ += clipped(dC_, cfg_.cmax);
+  h_ += clipped(dh_, cfg_.hmax);
+}
+
+void Homeokinesis::learn_model(Eigen::Index past, double factor) {
+  // delta rule on xi with damping towards the initial model
+  const double rate = cfg_.epsA * factor;
+  dA_.noalias() = rate * xi_ * y_buf_.col(past).transpose();
+  dA_ -= cfg_.damping * (A_ - A0_);
+  dS_.noalias() = (rate * cfg_.factorS) * xi_ * x_buf_.col(past).transpose();
+  dS_ -= cfg_.damping * (S_ - S0_);
+  db_ = (rate * cfg_.factorb) * xi_;
+  db_ -= cfg_.damping * (b_ - b0_);
+
+  // clip elementwise and apply
+  if (!dA_.allFinite() || !dS_.allFinite() || !db_.allFinite()) {
+    ++skipped_;
+    return;
+  }
+  A_ += clipped(dA_, cfg_.amax);
+  S_ += clipped(dS_, cfg_.amax);
+  b_ += clipped(db_, cfg_.amax);
+}
+
+void Homeokinesis::update_feedback() {
+  // spectral radius of L (the eigen solver was sized at construction)
+  eig_.compute(ws_.L, false);
+  if (eig_.info() != Eigen::Success) return;
+  feedback_ = eig_.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+void OneDimConfig::validate() const {
+  if (steps < 1 || steps > 1000000000ULL)
+    throw InputError("one_dim.steps: " + std::to_string(steps) + " is not in [1, 1000000000]");
+  noise.validate();
+}
+
+void OneDimConfig::bind(ParamTable& t, const std::string& p) {
+  t.integer(p + ".steps", steps, 1, 1000000000, "steps", "control steps to run");
+  noise.bind(t, p + ".noise");
+}
+
+HomeokinesisConfig one_dim_controller_config() {
+  HomeokinesisConfig c;
+  c.c0 = 0.1;
+  c.epsC = 0.1;
+  c.epsA = 0.1;
+  c.cmax = 0.05;
+  c.hmax = 0.05;
+  c.amax = 0.05;
+  c.factorS = 0;
+  c.factorb = 0;
+  return c;
+}
+
+std::vector<OneDimSample> run_one_dim(const OneDimConfig& config, const HomeokinesisConfig& controller,
+                                      std::uint64_t seed, std::uint64_t record_every) {
+  config.validate();
+  if (record_every == 0) throw InputError("one_dim: record_every must be positive");
+  Homeokinesis brain(1, 1, controller);
+  Noise noise(1, config.noise, seed);
+  std::vector<OneDimSample> samples;
+  samples.reserve(static_cast<std::size_t>(config.steps / record_every));
+
+  // start at rest, disturbed by one noise sample
+  double x = 0;
+  noise.add({&x, 1});
+  double y = 0;
+  double sum_x2 = 0;
+  double sum_n2 = 0;
+  std::uint64_t count = 0;
+  for (std::uint64_t s = 1; s <= config.steps; ++s) {
+    // sense, control, and the body: x_{t+1} = y_t + noise
+    brain.step({&x, 1}, {&y, 1});
+    double u = 0;
+    noise.add({&u, 1});
+    x = y + u;
+
+    // record the window's RMS amplitude
+    sum_x2 += x * x;
+    sum_n2 += u * u;
+    ++count;
+    if (s % record_every == 0) {
+      const auto c = static_cast<double>(count);
+      samples.push_back({s, brain.C()(0, 0), brain.h()(0), std::sqrt(sum_x2 / c), std::sqrt(sum_n2 / c), brain.E(),
+                         brain.xi_norm()});
+      sum_x2 = sum_n2 = 0;
+      count = 0;
+    }
+  }
+  return samples;
+}
+
+}  // namespace playful::control

@@ -1,0 +1,42 @@
+#include "playful/control/noise.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace playful::control {
+
+void NoiseConfig::validate() const {
+  if (!(strength >= 0 && strength <= 10)) throw InputError("noise.strength: " + format_real(strength) + " is not in [0, 10]");
+  if (!(tau > 0 && tau <= 1)) throw InputError("noise.tau: " + format_real(tau) + " is not in (0, 1]");
+}
+
+void NoiseConfig::bind(ParamTable& t, const std::string& p) {
+  t.choice(p + ".kind", kind, {{"none", NoiseKind::none}, {"white", NoiseKind::white}, {"coloured", NoiseKind::coloured}},
+           "sensor noise: none, white (uniform) or coloured (m += sqrt(tau) u - tau m)");
+  t.real(p + ".strength", strength, 0, 10, "-", "u is uniform in [-strength, strength]");
+  t.real(p + ".tau", tau, 1e-6, 1, "-", "coloured noise: relaxation rate of the mean per control step");
+}
+
+Noise::Noise(std::size_t channels, const NoiseConfig& config, std::uint64_t seed)
+    : cfg_(config), rng_(seed), mean_(channels, 0.0) {
+  cfg_.validate();
+}
+
+void Noise::add(std::span<double> x) {
+  if (x.size() != mean_.size()) throw std::invalid_argument("noise: wrong number of channels");
+  if (cfg_.kind == NoiseKind::none) return;
+  const double root_tau = std::sqrt(cfg_.tau);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    // uniform in [-strength, strength] from the top 53 bits: the same numbers on every platform
+    const double unit = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+    const double u = cfg_.strength * (2.0 * unit - 1.0);
+    if (cfg_.kind == NoiseKind::white) {
+      x[i] += u;
+    } else {
+      mean_[i] += root_tau * u - cfg_.tau * mean_[i];
+      x[i] += mean_[i];
+    }
+  }
+}
+
+}  // namespace playful::control

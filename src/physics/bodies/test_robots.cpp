@@ -1,0 +1,68 @@
+// test_robots.cpp: the three-segment test robot.
+#include "playful/physics/bodies/test_robots.hpp"
+
+namespace playful::physics {
+
+namespace {
+void check(const std::string& name, double v, double lo, double hi, bool open_lo) {
+  const bool ok = (open_lo ? v > lo : v >= lo) && v <= hi;
+  if (!ok)
+    throw InputError(name + ": " + format_real(v) + " is out of range " + (open_lo ? "(" : "[") +
+                     format_real(lo) + ", " + format_real(hi) + "]");
+}
+}  // namespace
+
+void ThreeSegmentConfig::validate() const {
+  check("three.radius", radius, 0, 1, true);
+  check("three.length", length, 0, 5, true);
+  check("three.mass", mass, 0, 100, true);
+  check("three.range", range, 0, 2.5, true);
+  check("three.power", power, 0, 1e4, true);
+  check("three.damping", damping, 0, 100, false);
+}
+
+void ThreeSegmentConfig::bind(ParamTable& table, const std::string& prefix) {
+  table.real(prefix + ".radius", radius, 1e-3, 1, "m", "capsule radius of each segment");
+  table.real(prefix + ".length", length, 1e-3, 5, "m", "straight length of each segment");
+  table.real(prefix + ".mass", mass, 1e-3, 100, "kg", "mass of each segment");
+  table.real(prefix + ".range", range, 1e-3, 2.5, "rad", "hinge servo range is +-range");
+  table.real(prefix + ".power", power, 1e-6, 1e4, "N m", "servo torque limit");
+  table.real(prefix + ".damping", damping, 0, 100, "N m s/rad", "servo viscous damping");
+  table.choice(prefix + ".mode", mode, {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
+               "servo kind: joint motor (velocity) or direct torque (pid)");
+}
+
+ThreeSegmentRobot::ThreeSegmentRobot(World& world, const ThreeSegmentConfig& config, double x,
+                                     double y, int group)
+    : ServoRobot(world, "three", group), cfg_(config) {
+  cfg_.validate();
+
+  // three capsules end to end along x (capsule axis z turned onto world x), resting on the ground
+  const Mat3 along_x = {0, 0, 1, 0, 1, 0, -1, 0, 0};
+  const double pitch = cfg_.length + 2 * cfg_.radius;
+  Body* seg[3];
+  for (int i = 0; i < 3; ++i) {
+    BodySpec s;
+    s.name = "three.segment" + std::to_string(i);
+    s.shape = Shape::capsule(cfg_.radius, cfg_.length);
+    s.mass = cfg_.mass;
+    s.pose = {{x + i * pitch, y, cfg_.radius}, along_x};
+    s.colour = {0.9f, 0.5f - 0.15f * static_cast<float>(i), 0.2f, 1.0f};
+    seg[i] = &add_body(s);
+  }
+
+  // two hinges about the vertical at the touching ends, each with a servo
+  ServoConfig sc;
+  sc.min = -cfg_.range;
+  sc.max = cfg_.range;
+  sc.power = cfg_.power;
+  sc.damping = cfg_.damping;
+  sc.mode = cfg_.mode;
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 anchor = {x + (i + 0.5) * pitch, y, cfg_.radius};
+    Joint& j = add_hinge(*seg[i], seg[i + 1], anchor, {0, 0, 1});
+    add_servo("three.hinge" + std::to_string(i), j, 0, sc);
+  }
+}
+
+}  // namespace playful::physics

@@ -1,0 +1,86 @@
+// servo.cpp: position servos on joint axes (a velocity-controlled joint motor or a direct pid
+// torque) and the mapping between motor values in [-1, 1] and joint positions.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "playful/physics/world.hpp"
+
+namespace playful::physics {
+
+double motor_to_position(double y, double min, double max) {
+  // each half separately when the range straddles 0, so that y = 0 is position 0
+  if (min < 0 && max > 0) return y >= 0 ? y * max : -y * min;
+  return min + 0.5 * (y + 1.0) * (max - min);
+}
+
+double position_to_motor(double p, double min, double max) {
+  if (min < 0 && max > 0) return p >= 0 ? p / max : -p / min;
+  return 2.0 * (p - min) / (max - min) - 1.0;
+}
+
+void ServoConfig::validate() const {
+  auto fail = [](const std::string& what) { throw InputError(what); };
+  if (!std::isfinite(min) || !std::isfinite(max))
+    fail("servo.min/max: " + format_real(min) + ", " + format_real(max) + " are not finite");
+  if (!(min < max))
+    fail("servo.min: " + format_real(min) + " is not below servo.max " + format_real(max));
+  if (!(power > 0 && std::isfinite(power)))
+    fail("servo.power: " + format_real(power) + " is out of range (0, inf)");
+  if (!(damping >= 0 && std::isfinite(damping)))
+    fail("servo.damping: " + format_real(damping) + " is out of range [0, inf)");
+  if (!(max_velocity > 0 && std::isfinite(max_velocity)))
+    fail("servo.max_velocity: " + format_real(max_velocity) + " is out of range (0, inf)");
+  if (!(gain > 0 && std::isfinite(gain)))
+    fail("servo.gain: " + format_real(gain) + " is out of range (0, inf)");
+  if (!(stop_margin >= 0 && stop_margin <= 1))
+    fail("servo.stop_margin: " + format_real(stop_margin) + " is out of range [0, 1]");
+}
+
+Servo::Servo(Joint& j, int axis, const ServoConfig& cfg) : joint_(&j), axis_(axis), cfg_(cfg) {
+  // joint stops a margin beyond the range (hinge stops must stay within [-pi, pi])
+  const double margin = cfg_.stop_margin * (cfg_.max - cfg_.min);
+  double lo = cfg_.min - margin;
+  double hi = cfg_.max + margin;
+  if (j.kind() != JointKind::slider) {
+    lo = std::max(lo, -std::numbers::pi);
+    hi = std::min(hi, std::numbers::pi);
+  }
+  j.set_limits(axis, lo, hi);
+  // start at the motor value of the current position, so that a new servo holds still
+  target_ = std::clamp(position_to_motor(position(), cfg_.min, cfg_.max), -1.0, 1.0);
+  j.set_motor(axis, 0, cfg_.mode == ServoMode::velocity ? cfg_.power : 0.0);
+}
+
+void Servo::set_target(double y) { target_ = std::clamp(y, -1.0, 1.0); }
+
+double Servo::position() const { return joint_->position(axis_); }
+
+double Servo::sensor() const { return position_to_motor(position(), cfg_.min, cfg_.max); }
+
+double Servo::to_position(double y) const { return motor_to_position(y, cfg_.min, cfg_.max); }
+
+void Servo::set_power(double power, double damping) {
+  cfg_.power = power;
+  cfg_.damping = damping;
+}
+
+void Servo::update() {
+  const double error = to_position(target_) - position();
+  const double rate = joint_->velocity(axis_);
+  if (cfg_.mode == ServoMode::velocity) {
+    // joint motor towards the target at a capped rate, plus viscous damping
+    const double vel = std::clamp(cfg_.gain * error, -cfg_.max_velocity, cfg_.max_velocity);
+    joint_->set_motor(axis_, vel, cfg_.power);
+    joint_->add_effort(axis_, -cfg_.damping * rate);
+  } else {
+    // spring towards the target with damping, capped at the power
+    const double stiffness = cfg_.gain * cfg_.power / (cfg_.max - cfg_.min);
+    const double effort =
+        std::clamp(stiffness * error - cfg_.damping * rate, -cfg_.power, cfg_.power);
+    joint_->set_motor(axis_, 0, 0);
+    joint_->add_effort(axis_, effort);
+  }
+}
+
+}  // namespace playful::physics

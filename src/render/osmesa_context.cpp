@@ -1,0 +1,66 @@
+// osmesa_context.cpp: the OSMesa backend: a software GL context drawing into our own RGBA buffer.
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "gl_api.hpp"
+
+namespace playful::render::detail {
+
+namespace {
+
+struct OsmesaDeleter {
+  void operator()(osmesa_context* c) const { OSMesaDestroyContext(c); }
+};
+
+class OsmesaContext final : public Context {
+ public:
+  OsmesaContext(int width, int height)
+      : width_(width), height_(height),
+        buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
+    // a compatibility-profile context with a 24-bit depth buffer, RGBA bytes
+    const int attributes[] = {OSMESA_FORMAT,  OSMESA_RGBA,           OSMESA_DEPTH_BITS, 24,
+                              OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    context_.reset(OSMesaCreateContextAttribs(attributes, nullptr));
+    if (!context_) context_.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
+    if (!context_) throw std::runtime_error("OSMesa: cannot create a context");
+    make_current();
+  }
+
+  void make_current() override {
+    if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+      throw std::runtime_error("OSMesa: cannot make the context current (" +
+                               std::to_string(width_) + "x" + std::to_string(height_) + ")");
+  }
+
+  void* proc_address(const char* name) override {
+    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  }
+
+  std::span<const std::uint8_t> read_pixels() override {
+    // the framebuffer is our buffer, bottom row first (OSMESA_Y_UP default): finish and hand it out
+    if (!finish_) finish_ = reinterpret_cast<decltype(&glFinish)>(proc_address("glFinish"));
+    finish_();
+    return {buffer_.data(), buffer_.size()};
+  }
+
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  Backend backend() const override { return Backend::osmesa; }
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> buffer_;
+  std::unique_ptr<osmesa_context, OsmesaDeleter> context_;
+  decltype(&glFinish) finish_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Context> make_osmesa_context(int width, int height) {
+  return std::make_unique<OsmesaContext>(width, height);
+}
+
+}  // namespace playful::render::detail

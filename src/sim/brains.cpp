@@ -1,0 +1,34 @@
+#include "playful/sim/brains.hpp"
+
+namespace playful::sim {
+
+void BrainConfig::validate() const {
+  homeokinesis.validate();
+  sine.validate();
+  if (!(constant >= -1 && constant <= 1))
+    throw InputError("constant.value: " + format_real(constant) + " is out of range [-1, 1]");
+}
+
+void BrainConfig::bind(ParamTable& t) {
+  t.choice("controller.kind", kind,
+           {{"homeokinesis", BrainKind::homeokinesis}, {"sine", BrainKind::sine}, {"constant", BrainKind::constant}},
+           "which controller drives the robot");
+  homeokinesis.bind(t, "controller");
+  sine.bind(t, "sine");
+  t.real("constant.value", constant, -1, 1, "-", "every motor's value when controller.kind=constant");
+}
+
+std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m, const BrainConfig& config) {
+  config.validate();
+  switch (config.kind) {
+    case BrainKind::sine:
+      return std::make_unique<control::SineController>(n, m, config.sine);
+    case BrainKind::constant:
+      return std::make_unique<control::ConstantController>(n, m, config.constant);
+    case BrainKind::homeokinesis:
+      break;
+  }
+  return std::make_unique<control::Homeokinesis>(n, m, config.homeokinesis);
+}
+
+}  // namespace playful::sim

@@ -1,0 +1,69 @@
+#include "playful/sim/experiment.hpp"
+
+#include <stdexcept>
+
+namespace playful::sim {
+
+void ExperimentConfig::validate() const {
+  if (control_interval < 1 || control_interval > 100)
+    throw InputError("experiment.control_interval: " + std::to_string(control_interval) + " is out of range [1, 100]");
+  if (!(hold_time >= 0 && hold_time <= 1e6))
+    throw InputError("experiment.hold_time: " + format_real(hold_time) + " is out of range [0, 1e6]");
+  noise.validate();
+}
+
+void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
+  t.integer(p + ".control_interval", control_interval, 1, 100, "physics steps", "physics steps per control step");
+  t.real(p + ".hold_time", hold_time, 0, 1e6, "s", "the robot's main body is held fixed this long at the start");
+  t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
+  noise.bind(t, "noise");
+}
+
+Experiment::Experiment(physics::World& world, physics::Robot& robot, control::Controller& controller,
+                       const physics::Arena* arena, const ExperimentConfig& config, std::uint64_t seed)
+    : world_(world),
+      robot_(robot),
+      controller_(controller),
+      arena_(arena),
+      cfg_(config),
+      noise_(robot.sensor_count(), config.noise, seed ^ 0x9e3779b97f4a7c15ull),
+      x_(robot.sensor_count(), 0.0),
+      x_noisy_(robot.sensor_count(), 0.0),
+      y_(robot.motor_count(), 0.0) {
+  cfg_.validate();
+  if (controller.sensor_count() != robot.sensor_count() || controller.motor_count() != robot.motor_count())
+    throw std::invalid_argument("experiment: the controller has " + std::to_string(controller.sensor_count()) +
+                                " sensors and " + std::to_string(controller.motor_count()) +
+                                " motors, the robot " + std::to_string(robot.sensor_count()) + " and " +
+                                std::to_string(robot.motor_count()));
+  // hold the robot at the start if asked
+  if (cfg_.hold_time > 0) {
+    robot_.hold(true);
+    holding_ = true;
+  }
+}
+
+void Experiment::step() {
+  // release the robot once the hold time is over
+  if (holding_ && world_.time() >= cfg_.hold_time) {
+    robot_.hold(false);
+    holding_ = false;
+  }
+  // sense and add noise
+  robot_.sense(x_);
+  x_noisy_ = x_;
+  noise_.add(x_noisy_);
+  // control
+  if (cfg_.learning)
+    controller_.step(x_noisy_, y_);
+  else
+    controller_.step_no_learning(x_noisy_, y_);
+  // act and step the physics
+  robot_.act(y_);
+  for (int i = 0; i < cfg_.control_interval; ++i) world_.step();
+  ++steps_;
+  // let the observers look
+  for (auto* o : observers_) o->observe(*this);
+}
+
+}  // namespace playful::sim

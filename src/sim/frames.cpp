@@ -1,0 +1,46 @@
+#include "frames.hpp"
+
+namespace playful::sim {
+
+namespace {
+render::RenderConfig sized(render::RenderConfig c, const RunOptions& o) {
+  c.width = o.width;
+  c.height = o.height;
+  return c;
+}
+}  // namespace
+
+FrameObserver::FrameObserver(const Experiment& e, const RunOptions& options, const render::RenderConfig& render,
+                             const render::CameraConfig& camera, const render::VideoConfig& video)
+    : renderer_(sized(render, options), camera), period_(1.0 / options.fps) {
+  if (options.video && (options.width % 2 || options.height % 2))
+    throw InputError("--size: " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                     " must be even in both directions for --video");
+  if (options.frames) png_ = std::make_unique<render::FrameWriter>(options.out);
+  if (options.video)
+    video_ = std::make_unique<render::VideoWriter>(options.out / "video.mp4", options.width, options.height,
+                                                   options.fps, video);
+  // size the scene once
+  e.world().export_scene(scene_);
+  scene_.shapes.reserve(scene_.shapes.size() + 16);
+  next_ = e.time();
+}
+
+void FrameObserver::observe(const Experiment& e) {
+  if (e.time() + 1e-9 < next_) return;
+  next_ += period_;
+  // export the world and draw it
+  scene_.clear();
+  e.world().export_scene(scene_);
+  scene_.focus = e.robot().main_body().position();
+  const auto& image = renderer_.render(scene_, e.time());
+  if (png_) png_->write(image);
+  if (video_) video_->write(image);
+  ++frames_;
+}
+
+void FrameObserver::finish() {
+  if (video_) video_->close();
+}
+
+}  // namespace playful::sim

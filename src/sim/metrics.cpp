@@ -1,0 +1,155 @@
+#include "playful/sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace playful::sim {
+
+void MetricsConfig::validate() const {
+  if (!(rest_window >= 0.1 && rest_window <= 600))
+    throw InputError("metrics.rest_window: " + format_real(rest_window) + " is out of range [0.1, 600]");
+  if (!(rest_threshold > 0 && rest_threshold <= 10))
+    throw InputError("metrics.rest_threshold: " + format_real(rest_threshold) + " is out of range (0, 10]");
+  if (!(last_window >= 1 && last_window <= 1e6))
+    throw InputError("metrics.last_window: " + format_real(last_window) + " is out of range [1, 1e6]");
+}
+
+void MetricsConfig::bind(ParamTable& t, const std::string& p) {
+  t.real(p + ".rest_window", rest_window, 0.1, 600, "s", "window of the activity measure (sensor RMS about the window mean)");
+  t.real(p + ".rest_threshold", rest_threshold, 1e-6, 10, "-", "left_rest_s is the first time the activity exceeds this");
+  t.real(p + ".last_window", last_window, 1, 1e6, "s", "the 'last minute' averages cover this much simulated time");
+}
+
+StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& config)
+    : cfg_(config), n_(e.robot().sensor_count()) {
+  cfg_.validate();
+  const double dt = e.control_period();
+  window_ = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(cfg_.rest_window / dt)));
+  history_.assign(window_ * n_, 0.0);
+  sum_.assign(n_, 0.0);
+  sum_sq_.assign(n_, 0.0);
+  // find the learning inspectables by name
+  const auto& names = e.controller().inspectable_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == "E") index_e_ = static_cast<int>(i);
+    if (names[i] == "xi_norm") index_xi_ = static_cast<int>(i);
+  }
+  inspect_.assign(names.size(), 0.0);
+  last_n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(cfg_.last_window / dt)));
+  last_e_.assign(last_n_, 0.0);
+  last_xi_.assign(last_n_, 0.0);
+}
+
+void StandardMetrics::observe(const Experiment& e) {
+  const auto x = e.sensors();
+  // activity: sliding-window variance of each sensor, kept as running sums over a ring buffer
+  double* slot = history_.data() + head_ * n_;
+  if (filled_ == window_) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      sum_[i] -= slot[i];
+      sum_sq_[i] -= slot[i] * slot[i];
+    }
+  } else {
+    ++filled_;
+  }
+  for (std::size_t i = 0; i < n_; ++i) {
+    slot[i] = x[i];
+    sum_[i] += x[i];
+    sum_sq_[i] += x[i] * x[i];
+  }
+  head_ = (head_ + 1) % window_;
+  double var = 0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double mean = sum_[i] / static_cast<double>(filled_);
+    var += std::max(0.0, sum_sq_[i] / static_cast<double>(filled_) - mean * mean);
+  }
+  activity_ = std::sqrt(var / static_cast<double>(n_));
+  activity_sum_ += activity_;
+  if (!left_rest_ && filled_ == window_ && activity_ > cfg_.rest_threshold) left_rest_ = e.time();
+
+  // learning measures over the last window
+  if (!inspect_.empty()) {
+    e.controller().inspectables(inspect_);
+    last_e_[last_head_] = index_e_ >= 0 ? inspect_[static_cast<std::size_t>(index_e_)] : 0.0;
+    last_xi_[last_head_] = index_xi_ >= 0 ? inspect_[static_cast<std::size_t>(index_xi_)] : 0.0;
+    last_head_ = (last_head_ + 1) % last_n_;
+    last_filled_ = std::min(last_filled_ + 1, last_n_);
+  }
+
+  // path of the main body in the ground plane
+  const auto p = e.robot().main_body().position();
+  if (!started_) {
+    start_x_ = prev_x_ = p[0];
+    start_y_ = prev_y_ = p[1];
+    start_time_ = e.time();
+    started_ = true;
+  }
+  distance_ += std::hypot(p[0] - prev_x_, p[1] - prev_y_);
+  prev_x_ = p[0];
+  prev_y_ = p[1];
+  time_ = e.time();
+  ++steps_;
+}
+
+void StandardMetrics::report(MetricsSink& sink) const {
+  const auto mean_of = [this](const std::vector<double>& v, int index) -> std::optional<double> {
+    if (index < 0 || last_filled_ == 0) return std::nullopt;
+    double s = 0;
+    for (std::size_t i = 0; i < last_filled_; ++i) s += v[i];
+    return s / static_cast<double>(last_filled_);
+  };
+  sink.number("left_rest_s", left_rest_);
+  sink.number("mean_activity", steps_ ? std::optional<double>(activity_sum_ / static_cast<double>(steps_)) : std::nullopt);
+  sink.number("mean_tle_last_min", mean_of(last_e_, index_e_));
+  sink.number("mean_model_error_last_min", mean_of(last_xi_, index_xi_));
+  sink.number("distance_m", distance_);
+  sink.number("net_displacement_m", std::hypot(prev_x_ - start_x_, prev_y_ - start_y_));
+  const double span = time_ - start_time_;
+  sink.number("mean_speed_mps", span > 0 ? std::optional<double>(distance_ / span) : std::nullopt);
+}
+
+BarrierMetrics::BarrierMetrics(const physics::BarrierArena& arena) : arena_(arena) {}
+
+void BarrierMetrics::observe(const Experiment& e) {
+  const auto p = e.robot().main_body().position();
+  for (int i = 0; i < 3; ++i)
+    if (!crossed_[i] && arena_.crossed(i, p)) crossed_[i] = e.time();
+  final_ring_ = arena_.ring(p);
+  max_ring_ = std::max(max_ring_, final_ring_);
+  ring_time_[final_ring_] += e.time() - last_time_;
+  last_time_ = e.time();
+}
+
+void BarrierMetrics::report(MetricsSink& sink) const {
+  sink.numbers("barrier_crossed_s", std::span<const std::optional<double>>(crossed_, 3));
+  sink.number("final_ring", final_ring_);
+  sink.number("max_ring", max_ring_);
+  const std::optional<double> rings[4] = {ring_time_[0], ring_time_[1], ring_time_[2], ring_time_[3]};
+  sink.numbers("time_in_ring_s", std::span<const std::optional<double>>(rings, 4));
+}
+
+FallMetrics::FallMetrics(double fall_up_z, double stand_up_z) : fall_(fall_up_z), stand_(stand_up_z) {}
+
+void FallMetrics::observe(const Experiment& e) {
+  // hysteresis between the fall and the stand thresholds on the up axis
+  const double up = e.robot().main_body().pose().rotation[8];
+  const double dt = e.time() - last_time_;
+  last_time_ = e.time();
+  total_time_ += dt;
+  if (fallen_) fallen_time_ += dt;
+  if (!fallen_ && up < fall_) {
+    fallen_ = true;
+    ++falls_;
+  } else if (fallen_ && up > stand_) {
+    fallen_ = false;
+    ++recoveries_;
+  }
+}
+
+void FallMetrics::report(MetricsSink& sink) const {
+  sink.number("falls", falls_);
+  sink.number("recoveries", recoveries_);
+  sink.number("fallen_fraction", total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
+}
+
+}  // namespace playful::sim

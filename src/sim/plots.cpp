@@ -1,0 +1,129 @@
+#include "plots.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "playful/sim/recorder.hpp"
+
+namespace playful::sim {
+
+std::filesystem::path find_program(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream ss(path ? path : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    if (dir.empty()) continue;
+    const auto candidate = std::filesystem::path(dir) / name;
+    if (access(candidate.c_str(), X_OK) == 0 && std::filesystem::is_regular_file(candidate)) return candidate;
+  }
+  return {};
+}
+
+int run_program(const std::filesystem::path& program, const std::vector<std::string>& args,
+                const std::filesystem::path& cwd) {
+  // build argv before forking: the child only calls async-signal-safe functions
+  std::vector<std::string> all{program.string()};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string dir = cwd.string();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int null = open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      dup2(null, STDIN_FILENO);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+    }
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+namespace {
+
+// a gnuplot column reference by 1-based index
+std::string col(std::size_t index0) { return std::to_string(index0 + 1); }
+
+}  // namespace
+
+bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns, std::size_t n,
+                 std::size_t m, const physics::Arena* arena) {
+  // where each group of columns is
+  const std::size_t first_x = 1, first_y = 1 + n, first_inspect = 1 + n + m;
+  const std::size_t body_x = columns.size() - 5;
+  auto index_of = [&](const std::string& name) -> long {
+    for (std::size_t i = first_inspect; i < body_x; ++i)
+      if (columns[i] == name) return static_cast<long>(i);
+    return -1;
+  };
+
+  std::ostringstream gp;
+  gp << "# gnuplot script for series.csv; run in this folder: gnuplot plot.gp\n"
+     << "set datafile separator ','\n"
+     << "set terminal pngcairo size 1000,600 noenhanced\n"
+     << "set key outside right top\n"
+     << "set grid\n"
+     << "set xlabel 't [s]'\n";
+  // sensors and motors over time
+  gp << "set output 'sensors.png'\nset title 'sensors x over time'\nset ylabel 'x'\n"
+     << "plot for [i=" << col(first_x) << ":" << col(first_x + n - 1)
+     << "] 'series.csv' using 1:i with lines title columnhead(i)\n";
+  gp << "set output 'motors.png'\nset title 'motors y over time'\nset ylabel 'y'\n"
+     << "plot for [i=" << col(first_y) << ":" << col(first_y + m - 1)
+     << "] 'series.csv' using 1:i with lines title columnhead(i)\n";
+  // learning: feedback strength, time loop error, model error
+  const long e = index_of("E"), xi = index_of("xi_norm"), fb = index_of("feedback");
+  if (e >= 0 || xi >= 0 || fb >= 0) {
+    gp << "set output 'learning.png'\nset title 'feedback strength, time loop error E and model error |xi|'\n"
+       << "set ylabel 'feedback strength'\nset y2label 'E, |xi|'\nset y2tics\nset logscale y2\nplot ";
+    std::string sep;
+    if (fb >= 0) {
+      gp << "'series.csv' using 1:" << col(static_cast<std::size_t>(fb)) << " axes x1y1 with lines lw 2 title 'feedback'";
+      sep = ", ";
+    }
+    if (e >= 0) {
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(e)) << ")+1e-12) axes x1y2 with lines title 'E'";
+      sep = ", ";
+    }
+    if (xi >= 0)
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(xi)) << ")+1e-12) axes x1y2 with lines title '|xi|'";
+    gp << "\nunset logscale y2\nunset y2tics\nunset y2label\n";
+  }
+  // the track from above, over the arena's rings
+  gp << "set output 'track.png'\nset terminal pngcairo size 800,800 noenhanced\nset title 'track of the main body seen from above'\n"
+     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nunset key\n";
+  double extent = 3;
+  if (const auto* b = dynamic_cast<const physics::BarrierArena*>(arena)) {
+    int k = 1;
+    std::vector<double> rings(b->config().positions.begin(), b->config().positions.end());
+    if (b->config().outer_wall) rings.push_back(b->config().outer_position);
+    for (double r : rings) {
+      gp << "set object " << k++ << " rect from " << -r << "," << -r << " to " << r << "," << r
+         << " fillstyle empty border lc rgb '#b05030' lw 2\n";
+      extent = std::max(extent, r + 0.5);
+    }
+    gp << "set xrange [" << -extent << ":" << extent << "]\nset yrange [" << -extent << ":" << extent << "]\n";
+  } else if (const auto* w = dynamic_cast<const physics::WalledSquare*>(arena)) {
+    (void)w;
+    gp << "set autoscale\n";
+  }
+  gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " with lines lc rgb '#2060c0' title 'track'\n";
+
+  write_file_atomically(dir / "plot.gp", gp.str());
+  const auto gnuplot = find_program("gnuplot");
+  if (gnuplot.empty()) return false;
+  return run_program(gnuplot, {"plot.gp"}, dir) == 0;
+}
+
+}  // namespace playful::sim

@@ -1,0 +1,25 @@
+# one test program per file tests/<layer>/test_*.cpp, linked to its layer; ctest runs each.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(PLAYFUL_TEST_LAYERS control physics render sim)
+foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
+  foreach(src IN LISTS tests)
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${layer}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE playful::${layer} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE
+      PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    playful_warnings(${target})
+    gtest_discover_tests(${target} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 300)
+  endforeach()
+endforeach()
+
+# end-to-end tests of the programs and the installed package
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+  add_subdirectory(e2e)
+endif()

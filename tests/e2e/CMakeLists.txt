@@ -1,0 +1,13 @@
+# end-to-end tests: the programs' command line, and an outside project built against the
+# installed package.
+find_program(BASH bash REQUIRED)
+if(PLAYFUL_BUILD_SIMULATIONS)
+  add_test(NAME e2e.command_line
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/command_line.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/command_line)
+  set_tests_properties(e2e.command_line PROPERTIES TIMEOUT 600)
+endif()
+add_test(NAME e2e.install
+         COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(e2e.install PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

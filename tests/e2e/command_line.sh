@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The shared command line, seen from outside: every bad input gives exit 2, one line
+# "error: ..." naming the bad value, and leaves no output; a good run writes its outputs.
+#   command_line.sh BIN_DIR SCRATCH_DIR
+set -uo pipefail
+bin=$1 scratch=$2
+prog=$bin/crawler
+rm -rf "$scratch"
+mkdir -p "$scratch"
+failures=0 passes=0
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_bad NEEDLE ARGS...: exit 2, one stderr line starting with "error:" containing NEEDLE,
+# and no output folder made
+expect_bad() {
+  local needle=$1; shift
+  local out="$scratch/bad"
+  rm -rf "$out"
+  local err code
+  err=$("$prog" --quiet --simtime 1s --out "$out" "$@" 2>&1 >/dev/null)
+  code=$?
+  if [ $code -ne 2 ]; then fail "$* -> exit $code, expected 2 ($err)"; return; fi
+  if [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then fail "$* -> not one line: $err"; return; fi
+  case "$err" in error:*) ;; *) fail "$* -> '$err' does not start with error:"; return ;; esac
+  case "$err" in *"$needle"*) ;; *) fail "$* -> '$err' does not name '$needle'"; return ;; esac
+  if [ -e "$out" ]; then fail "$* -> left $out behind"; return; fi
+  passes=$((passes + 1))
+}
+
+expect_bad "nosuch.key" --set nosuch.key=1
+expect_bad "abc" --set world.step=abc
+expect_bad "world.step" --set world.step=5
+expect_bad "nan" --set world.step=nan
+expect_bad "inf" --set world.gravity=inf
+expect_bad "world.step" --set world.step=
+expect_bad "novalue" --set novalue
+expect_bad "1.5" --set world.quick_iterations=1.5
+expect_bad "maybe" --set experiment.learning=maybe
+expect_bad "fast" --set world.stepper=fast
+expect_bad "10x" --simtime 10x
+expect_bad "-5s" --simtime -5s
+expect_bad "abc" --simtime abc
+expect_bad "-1" --seed -1
+expect_bad "abc" --seed abc
+expect_bad "99999999999999999999999" --seed 99999999999999999999999
+expect_bad "fps" --fps 0
+expect_bad "fps" --fps -3
+expect_bad "10x10" --size 10x10
+expect_bad "abc" --size abc
+expect_bad "--bogus" --bogus
+expect_bad "controller.epsC" --set controller.epsC=-1
+
+# the output folder: a file in the way, a folder under a file
+touch "$scratch/a_file"
+err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file" 2>&1 >/dev/null); code=$?
+[ $code -eq 2 ] && [[ $err == error:*a_file* ]] && passes=$((passes + 1)) || fail "--out file -> $code $err"
+err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file/sub" 2>&1 >/dev/null); code=$?
+[ $code -eq 2 ] && [[ $err == error:*a_file* ]] && passes=$((passes + 1)) || fail "--out under a file -> $code $err"
+
+# --params lists the body's, the controller's, the world's and the experiment's parameters
+list=$("$prog" --params)
+for key in crawler.power controller.epsC controller.c0 world.step experiment.control_interval noise.strength render.width camera.mode; do
+  grep -q "^$key = " <<<"$list" && passes=$((passes + 1)) || fail "--params lacks $key"
+done
+
+# a good run, into a folder whose name has spaces, quotes, $ and ;
+out="$scratch/run with 'quotes' \$HOME; and more"
+"$prog" --quiet --simtime 3s --seed 7 --out "$out"; code=$?
+if [ $code -ne 0 ]; then fail "good run -> exit $code"; else
+  for f in series.csv summary.json plot.gp; do
+    [ -s "$out/$f" ] && passes=$((passes + 1)) || fail "good run wrote no $f"
+  done
+  [ "$(ls "$out" | grep -c '\.part$')" -eq 0 ] && passes=$((passes + 1)) || fail "a .part file was left"
+  grep -q '"status": "ok"' "$out/summary.json" && passes=$((passes + 1)) || fail "summary status not ok"
+  grep -q '"seed": 7' "$out/summary.json" && passes=$((passes + 1)) || fail "summary lacks the seed"
+  header=$(head -1 "$out/series.csv")
+  [[ $header == t,x_* ]] && passes=$((passes + 1)) || fail "series header: $header"
+  rows=$(($(wc -l < "$out/series.csv") - 1))
+  # 3 s at the default 0.05 s interval, plus the first row
+  [ $rows -ge 60 ] && [ $rows -le 62 ] && passes=$((passes + 1)) || fail "series has $rows rows"
+fi
+[ ! -e "$scratch/run with 'quotes' " ] && [ ! -e "$HOME; and more" ] && passes=$((passes + 1)) || fail "a path was split"
+
+# the same seed twice gives the same series, another seed a different one
+"$prog" --quiet --simtime 3s --seed 7 --out "$scratch/again" --no-plots
+cmp -s "$out/series.csv" "$scratch/again/series.csv" && passes=$((passes + 1)) || fail "same seed, different series"
+"$prog" --quiet --simtime 3s --seed 8 --out "$scratch/other" --no-plots
+cmp -s "$out/series.csv" "$scratch/other/series.csv" && fail "other seed, same series" || passes=$((passes + 1))
+
+# a blow-up: exit 3, a message with the time and the body, the summary written
+err=$("$prog" --quiet --simtime 5s --out "$scratch/boom" --set world.max_speed=0.01 --set crawler.power=50 \
+      --set controller.kind=sine 2>&1 >/dev/null); code=$?
+[ $code -eq 3 ] && passes=$((passes + 1)) || fail "blow-up -> exit $code ($err)"
+[[ $err == error:*three.segment* ]] && passes=$((passes + 1)) || fail "blow-up message: $err"
+grep -q '"status": "diverged"' "$scratch/boom/summary.json" 2>/dev/null && passes=$((passes + 1)) || fail "blow-up summary"
+[ -s "$scratch/boom/series.csv" ] && passes=$((passes + 1)) || fail "blow-up series"
+
+echo "command line: $passes passed, $failures failed"
+[ $failures -eq 0 ]

@@ -1,0 +1,137 @@
+// the experiment loop: stages, recording, determinism by seed
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/sim/brains.hpp"
+#include "playful/sim/experiment.hpp"
+#include "playful/sim/metrics.hpp"
+#include "playful/sim/recorder.hpp"
+
+using namespace playful;
+
+namespace {
+
+struct Rig {
+  explicit Rig(std::uint64_t seed, sim::BrainKind kind = sim::BrainKind::homeokinesis, double hold = 0)
+      : world(physics::WorldConfig{}, seed), floor(world), robot(world) {
+    brain.kind = kind;
+    controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
+    cfg.hold_time = hold;
+    cfg.control_interval = 2;
+    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, &floor, cfg, seed);
+  }
+  physics::World world;
+  physics::FlatFloor floor;
+  physics::ThreeSegmentRobot robot;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig cfg;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+std::uint64_t run_hash(std::uint64_t seed, int steps) {
+  Rig rig(seed);
+  for (int i = 0; i < steps; ++i) rig.experiment->step();
+  return rig.world.state_hash();
+}
+
+}  // namespace
+
+TEST(Experiment, StepsTheWorldControlIntervalTimes) {
+  Rig rig(1);
+  for (int i = 0; i < 10; ++i) rig.experiment->step();
+  EXPECT_EQ(rig.experiment->control_steps(), 10u);
+  EXPECT_EQ(rig.world.steps(), 20u);
+  EXPECT_NEAR(rig.experiment->time(), 0.2, 1e-12);
+  EXPECT_NEAR(rig.experiment->control_period(), 0.02, 1e-15);
+}
+
+TEST(Experiment, NoiseReachesTheControllerNotTheRecord) {
+  Rig rig(3);
+  rig.experiment->step();
+  const auto x = rig.experiment->sensors();
+  const auto xn = rig.experiment->noisy_sensors();
+  double diff = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) diff += std::abs(x[i] - xn[i]);
+  EXPECT_GT(diff, 0.0);
+  EXPECT_LT(diff, 0.1 * static_cast<double>(x.size()));
+}
+
+TEST(Experiment, SameSeedSameStateOtherSeedOther) {
+  const auto a = run_hash(42, 2000);
+  const auto b = run_hash(42, 2000);
+  const auto c = run_hash(43, 2000);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(Experiment, HoldKeepsTheBodyThenReleases) {
+  Rig rig(5, sim::BrainKind::sine, 1.0);
+  const auto start = rig.robot.main_body().position();
+  for (int i = 0; i < 45; ++i) rig.experiment->step();
+  const auto held = rig.robot.main_body().position();
+  EXPECT_NEAR(held[0], start[0], 1e-3);
+  EXPECT_NEAR(held[1], start[1], 1e-3);
+  EXPECT_TRUE(rig.robot.held());
+  for (int i = 0; i < 10; ++i) rig.experiment->step();
+  EXPECT_FALSE(rig.robot.held());
+}
+
+TEST(Experiment, MismatchedControllerThrows) {
+  physics::World world;
+  physics::FlatFloor floor(world);
+  physics::ThreeSegmentRobot robot(world);
+  control::ConstantController wrong(3, 2);
+  EXPECT_THROW(sim::Experiment(world, robot, wrong, &floor, {}, 1), std::invalid_argument);
+}
+
+TEST(Recorder, WritesHeaderAndRowsAtTheInterval) {
+  const auto dir = std::filesystem::temp_directory_path() / "playful_test_recorder";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "series.csv";
+  std::filesystem::remove(path);
+  {
+    Rig rig(1);
+    sim::SeriesRecorder rec(*rig.experiment, path, 0.1);
+    rig.experiment->add_observer(rec);
+    for (int i = 0; i < 100; ++i) rig.experiment->step();  // 2 s
+    EXPECT_TRUE(std::filesystem::exists(path.string() + ".part"));
+    EXPECT_FALSE(std::filesystem::exists(path));
+    rec.finish();
+    EXPECT_EQ(rec.rows(), 20u);
+  }
+  std::ifstream is(path);
+  std::string header, line;
+  std::getline(is, header);
+  EXPECT_EQ(header.rfind("t,x_three.hinge0,x_three.hinge1,y_three.hinge0,y_three.hinge1,E,xi_norm,feedback", 0), 0u) << header;
+  EXPECT_NE(header.find("C[0][0]"), std::string::npos);
+  EXPECT_NE(header.find(",body_x,body_y,body_z,body_up_z,ring"), std::string::npos);
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  int rows = 0;
+  while (std::getline(is, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 20);
+}
+
+TEST(Metrics, LeftRestOnlyWhenMoving) {
+  // a sine-driven body is active at once; a constant one never leaves rest
+  for (auto kind : {sim::BrainKind::sine, sim::BrainKind::constant}) {
+    Rig rig(1, kind);
+    sim::StandardMetrics m(*rig.experiment);
+    rig.experiment->add_observer(m);
+    for (int i = 0; i < 500; ++i) rig.experiment->step();
+    if (kind == sim::BrainKind::sine) {
+      ASSERT_TRUE(m.left_rest().has_value());
+      EXPECT_LT(*m.left_rest(), 3.0);
+    } else {
+      EXPECT_FALSE(m.left_rest().has_value());
+      EXPECT_LT(m.activity(), 0.01);
+    }
+  }
+}
