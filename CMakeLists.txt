@@ -8,6 +8,7 @@ option(PLAYFUL_WITH_EGL "Build the EGL surfaceless render backend (needs libegl-
 option(PLAYFUL_BUILD_TESTS "Build the tests (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(PLAYFUL_BUILD_BENCHMARKS "Build the benchmarks (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(PLAYFUL_BUILD_SIMULATIONS "Build the experiment programs" ${PROJECT_IS_TOP_LEVEL})
+option(PLAYFUL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,7 +30,17 @@ if(PLAYFUL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# fuzzing: the whole library with coverage for libFuzzer and the sanitizers
+if(PLAYFUL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
+
+if(PLAYFUL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(PLAYFUL_BUILD_SIMULATIONS)
   add_subdirectory(simulations)

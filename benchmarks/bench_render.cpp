@@ -1,8 +1,10 @@
 // bench_render.cpp: milliseconds per rendered frame of a dog-like body in the barrier arena, at
-// 640x480 and 1280x720, shadows on and off, anti-aliasing 1 and 2. The scene is synthetic (sizes
+// 640x480 and 1280x720, shadows on and off, multisampling and supersampling on and off. Wall time
+// per frame, and the process CPU time per frame (llvmpipe's threads included). The scene is synthetic (sizes
 // from the dog and arena figures) so that the benchmark needs only the render layer.
 // Set PLAYFUL_BENCH_RENDER_PNG=<file> to also write one frame of it for a look.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -86,16 +88,26 @@ Scene dog_in_arena(double x, double y) {
   return scene;
 }
 
-// args: width, height, shadows (0/1), antialias factor
+// process CPU time (all threads, llvmpipe's included), ms
+double process_cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
+// args: width, height, shadows (0/1), GL multisamples (0 = off), supersampling factor
 void BM_RenderDogArena(benchmark::State& state) {
   playful::render::RenderConfig config;
   config.width = static_cast<int>(state.range(0));
   config.height = static_cast<int>(state.range(1));
   config.shadows = state.range(2) != 0;
-  config.antialias = static_cast<int>(state.range(3));
+  config.msaa_samples = static_cast<int>(state.range(3));
+  config.antialias = static_cast<int>(state.range(4));
   playful::render::Renderer renderer(config);
   Scene scene = dog_in_arena(0, 0);
+  renderer.render(scene, 0);
   double t = 0;
+  double cpu_start = process_cpu_ms();
   for (auto _ : state) {
     // the dog walks a little each frame so the camera and shadows move
     t += 0.04;
@@ -103,22 +115,24 @@ void BM_RenderDogArena(benchmark::State& state) {
     const auto& image = renderer.render(scene, t);
     benchmark::DoNotOptimize(image.rgb.data());
   }
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  double frames = static_cast<double>(state.iterations());
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(frames * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["cpu_ms_per_frame"] = (process_cpu_ms() - cpu_start) / frames;
   state.counters["shapes"] = static_cast<double>(scene.shapes.size());
   state.SetLabel(renderer.gl_renderer());
 }
 
 BENCHMARK(BM_RenderDogArena)
-    ->ArgNames({"w", "h", "shadows", "aa"})
-    ->Args({640, 480, 1, 1})
-    ->Args({640, 480, 0, 1})
-    ->Args({640, 480, 1, 2})
-    ->Args({640, 480, 0, 2})
-    ->Args({1280, 720, 1, 1})
-    ->Args({1280, 720, 0, 1})
-    ->Args({1280, 720, 1, 2})
+    ->ArgNames({"w", "h", "shadows", "msaa", "ss"})
+    ->Args({640, 480, 1, 0, 1})
+    ->Args({640, 480, 0, 0, 1})
+    ->Args({640, 480, 1, 4, 1})
+    ->Args({640, 480, 0, 4, 1})
+    ->Args({640, 480, 1, 0, 2})
+    ->Args({1280, 720, 1, 0, 1})
+    ->Args({1280, 720, 0, 0, 1})
+    ->Args({1280, 720, 1, 4, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

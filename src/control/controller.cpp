@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace playful::control {
 
 Controller::Controller(std::size_t n, std::size_t m) : n_(n), m_(m) {
@@ -16,6 +18,14 @@ const std::vector<std::string>& Controller::inspectable_names() const {
 }
 
 void Controller::inspectables(std::span<double>) const {}
+
+std::string Controller::state_json() const { return "{}"; }
+
+void Controller::restore_state_json(const std::string& text) {
+  // a stateless controller accepts only an empty object
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object() || !j.empty()) throw InputError("controller state: expected {} for a controller without state");
+}
 
 void Controller::check_sizes(std::span<const double> x, std::span<double> y) const {
   if (x.size() != n_)
@@ -54,6 +64,16 @@ void SineController::step_no_learning(std::span<const double> x, std::span<doubl
   for (std::size_t i = 0; i < y.size(); ++i)
     y[i] = cfg_.amplitude * std::sin(phase + static_cast<double>(i) * cfg_.phase_shift);
   ++t_;
+}
+
+std::string SineController::state_json() const { return nlohmann::json{{"kind", "sine"}, {"t", t_}}.dump(); }
+
+void SineController::restore_state_json(const std::string& text) {
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object() || j.size() != 2 || j.value("kind", nlohmann::json()) != "sine" || !j.contains("t") ||
+      !j["t"].is_number_unsigned())
+    throw InputError("sine controller state: expected {\"kind\": \"sine\", \"t\": steps}");
+  t_ = j["t"].get<std::uint64_t>();
 }
 
 ConstantController::ConstantController(std::size_t n, std::size_t m, double value)

@@ -174,6 +174,17 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
     }
   }
 
+  // the matrices sized by n and m must be in the text before anything is allocated for them
+  auto check_shape = [&](const std::string& key, std::uint64_t rows, std::uint64_t cols) {
+    const json& j = r.member(key);
+    const std::string shape = std::to_string(rows) + " x " + std::to_string(cols);
+    if (!j.is_array() || j.size() != rows) r.fail("'" + key + "' is not " + shape);
+    for (const auto& row : j)
+      if (!row.is_array() || row.size() != cols) r.fail("'" + key + "' is not " + shape);
+  };
+  check_shape("C", m, n);
+  check_shape("S", n, n);
+
   Homeokinesis brain(static_cast<std::size_t>(n), static_cast<std::size_t>(m), cfg);
   const Eigen::Index ni = brain.n_;
   const Eigen::Index mi = brain.m_;
@@ -197,6 +208,15 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
   brain.feedback_ = r.real("feedback");
   brain.skipped_ = r.count("skipped");
   return brain;
+}
+
+void Homeokinesis::restore_state_json(const std::string& text) {
+  Homeokinesis brain = from_state_json(text, "checkpoint");
+  if (brain.n_ != n_ || brain.m_ != m_)
+    throw InputError("homeokinesis state checkpoint: " + std::to_string(brain.n_) + " sensors and " +
+                     std::to_string(brain.m_) + " motors, this brain has " + std::to_string(n_) + " and " +
+                     std::to_string(m_));
+  *this = std::move(brain);
 }
 
 Homeokinesis Homeokinesis::load_state(const std::filesystem::path& file) {

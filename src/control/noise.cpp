@@ -1,6 +1,7 @@
 #include "playful/control/noise.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace playful::control {
@@ -37,6 +38,27 @@ void Noise::add(std::span<double> x) {
       x[i] += mean_[i];
     }
   }
+}
+
+std::string Noise::rng_state() const {
+  std::ostringstream os;
+  os << rng_;
+  return os.str();
+}
+
+void Noise::restore(const std::string& rng_state, const std::vector<double>& means) {
+  if (means.size() != mean_.size())
+    throw InputError("noise state: " + std::to_string(means.size()) + " means, expected " +
+                     std::to_string(mean_.size()));
+  for (double m : means)
+    if (!std::isfinite(m)) throw InputError("noise state: a mean is not finite");
+  // the generator's text form: 312 words and an index; anything else is rejected
+  std::istringstream is(rng_state);
+  std::mt19937_64 rng;
+  is >> rng;
+  if (is.fail() || !(is >> std::ws).eof()) throw InputError("noise state: the generator state is malformed");
+  rng_ = rng;
+  mean_ = means;
 }
 
 }  // namespace playful::control

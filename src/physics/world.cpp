@@ -540,12 +540,15 @@ void World::collide(dxGeom* a, dxGeom* b) {
   last_contacts_ += n;
 }
 
+void World::add_step_hook(std::function<void()> hook) { hooks_.push_back(std::move(hook)); }
+
 void World::step() {
   // this world's random state (ode's is global) in, for the solver's constraint shuffling
   dRandSetSeed(rand_state_);
 
   // servos
   for (const auto& s : servos_) s->update();
+  for (const auto& hook : hooks_) hook();
 
   // collision and contacts
   last_contacts_ = 0;
@@ -617,6 +620,97 @@ std::uint64_t World::state_hash() const {
     fnv(h, dBodyGetAngularVel(b), 3 * sizeof(dReal));
   }
   return h;
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// checkpoints
+
+WorldState World::state() const {
+  WorldState s;
+  s.time = time_;
+  s.steps = steps_;
+  s.rand_state = rand_state_;
+  // bodies: position, ode's own quaternion and rotation matrix, velocities
+  for (const auto& body : bodies_) {
+    dBodyID b = body->id();
+    BodyState bs;
+    bs.name = body->name();
+    std::copy_n(dBodyGetPosition(b), 3, bs.position.begin());
+    std::copy_n(dBodyGetQuaternion(b), 4, bs.quaternion.begin());
+    std::copy_n(dBodyGetRotation(b), 12, bs.rotation.begin());
+    std::copy_n(dBodyGetLinearVel(b), 3, bs.linear_velocity.begin());
+    std::copy_n(dBodyGetAngularVel(b), 3, bs.angular_velocity.begin());
+    s.bodies.push_back(std::move(bs));
+  }
+  for (const auto& servo : servos_) s.servo_targets.push_back(servo->target());
+  // the space's geom order decides the order of collisions and so of the contact rows
+  const int count = dSpaceGetNumGeoms(space_);
+  for (int i = 0; i < count; ++i) {
+    dGeomID g = dSpaceGetGeom(space_, i);
+    const auto it = std::find_if(geoms_.begin(), geoms_.end(),
+                                 [g](const std::unique_ptr<GeomInfo>& info) { return info->geom == g; });
+    s.geom_order.push_back(static_cast<int>(it - geoms_.begin()));
+  }
+  return s;
+}
+
+void World::restore(const WorldState& s) {
+  // check everything before changing anything
+  auto fail = [](const std::string& what) { throw InputError("world state: " + what); };
+  if (s.bodies.size() != bodies_.size())
+    fail(std::to_string(s.bodies.size()) + " bodies, the world has " + std::to_string(bodies_.size()));
+  if (s.servo_targets.size() != servos_.size())
+    fail(std::to_string(s.servo_targets.size()) + " servo targets, the world has " +
+         std::to_string(servos_.size()) + " servos");
+  if (s.geom_order.size() != geoms_.size())
+    fail(std::to_string(s.geom_order.size()) + " geoms, the world has " + std::to_string(geoms_.size()));
+  std::vector<char> seen(geoms_.size(), 0);
+  for (int i : s.geom_order) {
+    if (i < 0 || static_cast<std::size_t>(i) >= geoms_.size() || seen[static_cast<std::size_t>(i)])
+      fail("geom order is not a permutation");
+    seen[static_cast<std::size_t>(i)] = 1;
+  }
+  if (!(std::isfinite(s.time) && s.time >= 0)) fail("time " + format_real(s.time) + " is not finite and >= 0");
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const BodyState& b = s.bodies[i];
+    if (b.name != bodies_[i]->name())
+      fail("body " + std::to_string(i) + " is '" + b.name + "', the world's is '" + bodies_[i]->name() + "'");
+    if (!finite(b.position.data(), 3) || !finite(b.quaternion.data(), 4) || !finite(b.rotation.data(), 12) ||
+        !finite(b.linear_velocity.data(), 3) || !finite(b.angular_velocity.data(), 3))
+      fail("body '" + b.name + "' has a value that is not finite");
+    const double qq = b.quaternion[0] * b.quaternion[0] + b.quaternion[1] * b.quaternion[1] +
+                      b.quaternion[2] * b.quaternion[2] + b.quaternion[3] * b.quaternion[3];
+    if (std::abs(qq - 1) > 1e-6) fail("body '" + b.name + "' has a quaternion that is not of unit length");
+  }
+  for (double t : s.servo_targets)
+    if (!(t >= -1 && t <= 1)) fail("servo target " + format_real(t) + " is not in [-1, 1]");
+
+  // bodies: the setters move the geoms; then ode's quaternion and matrix are overwritten exactly
+  // (dBodySetQuaternion normalises again, which may change the last bit)
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const BodyState& b = s.bodies[i];
+    dBodyID id = bodies_[i]->id();
+    dBodySetPosition(id, b.position[0], b.position[1], b.position[2]);
+    dQuaternion q = {b.quaternion[0], b.quaternion[1], b.quaternion[2], b.quaternion[3]};
+    dBodySetQuaternion(id, q);
+    std::copy_n(b.quaternion.begin(), 4, const_cast<dReal*>(dBodyGetQuaternion(id)));
+    std::copy_n(b.rotation.begin(), 12, const_cast<dReal*>(dBodyGetRotation(id)));
+    dBodySetLinearVel(id, b.linear_velocity[0], b.linear_velocity[1], b.linear_velocity[2]);
+    dBodySetAngularVel(id, b.angular_velocity[0], b.angular_velocity[1], b.angular_velocity[2]);
+    dBodySetForce(id, 0, 0, 0);
+    dBodySetTorque(id, 0, 0, 0);
+  }
+  for (std::size_t i = 0; i < servos_.size(); ++i) servos_[i]->set_target(s.servo_targets[i]);
+  // the space's order: re-adding puts a geom first, so re-add from the last to the first
+  for (auto it = s.geom_order.rbegin(); it != s.geom_order.rend(); ++it) {
+    dGeomID g = geoms_[static_cast<std::size_t>(*it)]->geom;
+    dSpaceRemove(space_, g);
+    dSpaceAdd(space_, g);
+  }
+  time_ = s.time;
+  steps_ = s.steps;
+  rand_state_ = static_cast<unsigned long>(s.rand_state);
 }
 
 }  // namespace playful::physics

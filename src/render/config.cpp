@@ -22,6 +22,7 @@ void RenderConfig::validate() const {
   check("render.width", width, 16, 4096);
   check("render.height", height, 16, 4096);
   check("render.antialias", antialias, 1, 4);
+  check("render.msaa_samples", msaa_samples, 0, 16);
   check("render.shadow_map_size", shadow_map_size, 256, 8192);
   check("render.shadow_extent", shadow_extent, 1, 100);
   check("render.light_azimuth_deg", light_azimuth_deg, -360, 360);
@@ -41,6 +42,8 @@ void RenderConfig::bind(ParamTable& t, const std::string& p) {
   t.integer(p + ".height", height, 16, 4096, "pixel", "frame height");
   t.integer(p + ".antialias", antialias, 1, 4, "-",
             "supersampling factor: draw at factor x size, box-filter down; 1 = off");
+  t.integer(p + ".msaa_samples", msaa_samples, 0, 16, "-",
+            "GL multisamples per pixel (edge anti-aliasing); 0 = off, reduced to the GL's maximum");
   t.flag(p + ".shadows", shadows, "cast shadows (shadow map of the sun)");
   t.integer(p + ".shadow_map_size", shadow_map_size, 256, 8192, "texel",
             "side of the square shadow depth map");

@@ -117,8 +117,10 @@ class EglContext final : public Context {
   ~EglContext() override { release(); }
 
   void make_current() override {
+    if (current_context == this) return;
     if (!eglMakeCurrent(display_->handle(), surface_, surface_, context_))
       fail("eglMakeCurrent failed");
+    current_context = this;
   }
 
   void* proc_address(const char* name) override {
@@ -137,6 +139,7 @@ class EglContext final : public Context {
 
  private:
   void release() {
+    if (current_context == this) current_context = nullptr;
     EGLDisplay d = display_->handle();
     if (eglGetCurrentContext() == context_)
       eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

@@ -33,7 +33,7 @@ namespace playful::render::detail {
   X(decltype(&glGetString), GetString)                               \
   X(decltype(&glGetError), GetError)                                 \
   X(decltype(&glGetIntegerv), GetIntegerv)                           \
-  X(decltype(&glDrawArrays), DrawArrays)                             \
+  X(decltype(&glDrawElements), DrawElements)                             \
   X(decltype(&glBindTexture), BindTexture)                           \
   X(decltype(&glGenTextures), GenTextures)                           \
   X(decltype(&glDeleteTextures), DeleteTextures)                     \
@@ -75,7 +75,13 @@ namespace playful::render::detail {
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                       \
   X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)             \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)         \
-  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                 \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                     \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                     \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)       \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                       \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)
 
 // the table itself: every member non-null after load()
 struct GlApi {
@@ -86,6 +92,10 @@ struct GlApi {
   // looks every function up in `context` (current); throws std::runtime_error naming a missing one
   void load(Context& context);
 };
+
+// the context this thread last made current through a backend (both backends share the GL
+// dispatch, so each checks this rather than its own library's idea of "current")
+inline thread_local const Context* current_context = nullptr;
 
 // the backend factories behind make_context
 std::unique_ptr<Context> make_osmesa_context(int width, int height);

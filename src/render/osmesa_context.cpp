@@ -11,7 +11,9 @@ namespace playful::render::detail {
 namespace {
 
 struct OsmesaDeleter {
-  void operator()(osmesa_context* c) const { OSMesaDestroyContext(c); }
+  void operator()(osmesa_context* c) const {
+    OSMesaDestroyContext(c);
+  }
 };
 
 class OsmesaContext final : public Context {
@@ -25,13 +27,19 @@ class OsmesaContext final : public Context {
     context_.reset(OSMesaCreateContextAttribs(attributes, nullptr));
     if (!context_) context_.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
     if (!context_) throw std::runtime_error("OSMesa: cannot create a context");
-    make_current();
+    bind();
+  }
+
+  ~OsmesaContext() override {
+    // unbind first: a later context must not be mistaken for this one by make_current
+    if (current_context == this) {
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      current_context = nullptr;
+    }
   }
 
   void make_current() override {
-    if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
-      throw std::runtime_error("OSMesa: cannot make the context current (" +
-                               std::to_string(width_) + "x" + std::to_string(height_) + ")");
+    if (current_context != this) bind();
   }
 
   void* proc_address(const char* name) override {
@@ -50,6 +58,13 @@ class OsmesaContext final : public Context {
   Backend backend() const override { return Backend::osmesa; }
 
  private:
+  void bind() {
+    if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+      throw std::runtime_error("OSMesa: cannot make the context current (" +
+                               std::to_string(width_) + "x" + std::to_string(height_) + ")");
+    current_context = this;
+  }
+
   int width_;
   int height_;
   std::vector<std::uint8_t> buffer_;

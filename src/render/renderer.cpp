@@ -1,6 +1,7 @@
 // renderer.cpp: draws a Scene with GLSL 1.20 shaders (compatibility GL 2.1 + framebuffer objects):
-// lit shapes from pre-built unit meshes, a procedurally checkered ground, shadow mapping from a sun
-// light, supersampled anti-aliasing (draw at k x size, box-filter down on the CPU).
+// lit shapes from pre-built unit meshes (levels of detail), a procedurally checkered ground, shadow
+// mapping from a sun light, anti-aliasing by GL multisampling and/or supersampling (draw at k x
+// size, box-filter down on the CPU).
 #include "playful/render/renderer.hpp"
 
 #include <algorithm>
@@ -15,31 +16,41 @@ namespace playful::render {
 
 namespace {
 
-// tessellation of the unit meshes: modest, llvmpipe is a software rasteriser
-constexpr int kSlices = 20;  // around the z axis
-constexpr int kStacks = 12;  // pole to pole, even so that the sphere splits into two hemispheres
+// levels of detail of the round unit meshes: llvmpipe pays per triangle, so a shape takes the
+// first level whose limit exceeds its projected radius (pixels); slices around z, stacks pole to
+// pole (even); each keeps the silhouette within about half a pixel of the true outline
+struct Detail {
+  int slices;
+  int stacks;
+  double below_pixels;
+};
+constexpr Detail kDetails[] = {{8, 4, 6}, {12, 6, 16}, {18, 10, 40}, {28, 14, 1e30}};
+constexpr int kLevels = static_cast<int>(std::size(kDetails));
 
 // the sky (clear and fog) colour, linear 0..1
 constexpr float kSky[3] = {0.70f, 0.79f, 0.88f};
+
+// depth of the sun's view volume around the ground point looked at, m
+constexpr double kShadowDepthRange = 120.0;
 
 // attribute locations shared by both programs
 constexpr GLuint kPosition = 0;
 constexpr GLuint kNormal = 1;
 
 const char* const kShapeVertex = R"(#version 120
-attribute vec3 a_pos;
+attribute vec4 a_pos;
 attribute vec3 a_normal;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_matrix;
 uniform mat3 u_rot;
 uniform vec3 u_pos;
 uniform vec3 u_scale;
-uniform vec3 u_offset;
+uniform float u_stretch;
 varying vec3 v_world;
 varying vec3 v_normal;
 varying vec4 v_shadow;
 void main() {
-  vec3 world = u_rot * (a_pos * u_scale + u_offset) + u_pos;
+  vec3 world = u_rot * (a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch)) + u_pos;
   v_world = world;
   v_normal = u_rot * (a_normal / u_scale);
   v_shadow = u_light_matrix * vec4(world, 1.0);
@@ -55,6 +66,7 @@ uniform vec3 u_eye;
 uniform vec3 u_sky;
 uniform vec2 u_fog;
 uniform sampler2DShadow u_shadow_map;
+uniform float u_shadow_bias;
 varying vec3 v_world;
 varying vec3 v_normal;
 varying vec4 v_shadow;
@@ -65,10 +77,19 @@ void main() {
   // sun (diffuse + specular, shadowed) and a sky/ground hemisphere ambient
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float lit = 1.0;
-  if (u_shadows == 1 && diffuse > 0.0) lit = shadow2D(u_shadow_map, v_shadow.xyz).r;
+  // faces at a grazing angle to the sun compare with more bias (no acne)
+  if (u_shadows == 1 && diffuse > 0.0)
+    lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias * (5.0 - 4.0 * diffuse))).r;
   vec3 ambient = mix(vec3(0.20, 0.19, 0.17), vec3(0.36, 0.40, 0.46), 0.5 + 0.5 * n.z);
+  // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is slow on llvmpipe)
   vec3 h = normalize(u_light_dir + normalize(to_eye));
-  float spec = 0.25 * lit * pow(max(dot(n, h), 0.0), 40.0);
+  float spec = max(dot(n, h), 0.0);
+  spec *= spec;
+  spec *= spec;
+  spec *= spec;
+  spec *= spec;
+  spec *= spec;
+  spec *= 0.25 * lit;
   vec3 c = u_colour.rgb * (ambient + (0.72 * diffuse * lit) * vec3(1.0, 0.97, 0.92)) + vec3(spec);
   // distance fog into the sky colour, ramped on the squared distance
   float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
@@ -85,6 +106,7 @@ uniform float u_inv_tile;
 uniform vec3 u_sun;
 uniform vec3 u_ambient;
 uniform sampler2DShadow u_shadow_map;
+uniform float u_shadow_bias;
 varying vec3 v_world;
 varying vec4 v_shadow;
 void main() {
@@ -95,7 +117,7 @@ void main() {
   vec3 base = mix(vec3(0.66, 0.67, 0.63), vec3(0.44, 0.47, 0.45), 0.5 - 0.5 * i.x * i.y);
   // the ground faces up: its sun and ambient light are constants
   float lit = 1.0;
-  if (u_shadows == 1) lit = shadow2D(u_shadow_map, v_shadow.xyz).r;
+  if (u_shadows == 1) lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias)).r;
   vec3 c = base * (u_ambient + lit * u_sun);
   vec3 to_eye = u_eye - v_world;
   float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
@@ -104,14 +126,15 @@ void main() {
 )";
 
 const char* const kDepthVertex = R"(#version 120
-attribute vec3 a_pos;
+attribute vec4 a_pos;
 uniform mat4 u_view_proj;
 uniform mat3 u_rot;
 uniform vec3 u_pos;
 uniform vec3 u_scale;
-uniform vec3 u_offset;
+uniform float u_stretch;
 void main() {
-  gl_Position = u_view_proj * vec4(u_rot * (a_pos * u_scale + u_offset) + u_pos, 1.0);
+  vec3 local = a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch);
+  gl_Position = u_view_proj * vec4(u_rot * local + u_pos, 1.0);
 }
 )";
 
@@ -119,114 +142,149 @@ const char* const kDepthFragment = R"(#version 120
 void main() { gl_FragColor = vec4(1.0); }
 )";
 
-// a contiguous run of vertices in the mesh buffer
+// a contiguous run of indices in the index buffer
 struct Range {
-  GLint first = 0;
+  GLsizei first = 0;
   GLsizei count = 0;
 };
 
-// all unit meshes, interleaved position + normal, triangles
-struct Meshes {
-  std::vector<float> data;
-  Range box, sphere, upper_hemisphere, lower_hemisphere, tube, caps, quad;
+// the round meshes at one level of detail
+struct RoundMeshes {
+  Range sphere, capsule, cylinder;
+};
 
-  void vertex(float x, float y, float z, float nx, float ny, float nz) {
-    data.insert(data.end(), {x, y, z, nx, ny, nz});
+// all unit meshes: vertices and triangle indices. A vertex is a position (x, y, z), a stretch w and
+// a normal; the shader places it at rotation * (scale * xyz + (0, 0, w * stretch)) + position, so
+// a capsule is a sphere whose halves move apart by its length and a cylinder a stretched disc pair.
+struct Meshes {
+  static constexpr int kFloats = 7;
+  std::vector<float> vertices;
+  std::vector<GLushort> indices;
+  Range box, quad;
+  RoundMeshes levels[kLevels];
+
+  GLushort vertex(double x, double y, double z, double w, double nx, double ny, double nz) {
+    for (double v : {x, y, z, w, nx, ny, nz}) vertices.push_back(static_cast<float>(v));
+    return static_cast<GLushort>(vertices.size() / kFloats - 1);
   }
-  GLint size() const { return static_cast<GLint>(data.size() / 6); }
-  Range since(GLint first) const { return {first, size() - first}; }
+  GLushort next() const { return static_cast<GLushort>(vertices.size() / kFloats); }
+  void triangle(int a, int b, int c) {
+    indices.insert(indices.end(), {static_cast<GLushort>(a), static_cast<GLushort>(b),
+                                   static_cast<GLushort>(c)});
+  }
+  GLsizei mark() const { return static_cast<GLsizei>(indices.size()); }
+  Range since(GLsizei first) const { return {first, mark() - first}; }
 
   Meshes() {
     // unit cube [-0.5, 0.5]^3, one normal per face, counter-clockwise seen from outside
-    GLint first = size();
+    GLsizei first = mark();
     for (int axis = 0; axis < 3; ++axis)
       for (int sign = -1; sign <= 1; sign += 2) {
-        float n[3] = {0, 0, 0};
-        n[axis] = static_cast<float>(sign);
+        double n[3] = {0, 0, 0};
+        n[axis] = sign;
         int u = (axis + 1) % 3;
         int w = (axis + 2) % 3;
-        float corners[4][2] = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, 0.5f}};
-        int order[6] = {0, 1, 2, 0, 2, 3};
-        for (int k : order) {
-          float p[3];
-          p[axis] = 0.5f * static_cast<float>(sign);
-          // flip one tangent on the negative side to keep the winding outward
-          p[u] = corners[k][0] * static_cast<float>(sign);
+        const double corners[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+        GLushort id[4];
+        for (int k = 0; k < 4; ++k) {
+          double p[3];
+          p[axis] = 0.5 * sign;
+          // one tangent flips on the negative side to keep the winding outward
+          p[u] = corners[k][0] * sign;
           p[w] = corners[k][1];
-          vertex(p[0], p[1], p[2], n[0], n[1], n[2]);
+          id[k] = vertex(p[0], p[1], p[2], 0, n[0], n[1], n[2]);
         }
+        triangle(id[0], id[1], id[2]);
+        triangle(id[0], id[2], id[3]);
       }
     box = since(first);
-    // unit sphere, stacks from the north pole down: the first half is the upper hemisphere
-    first = size();
-    auto sphere_point = [](int i, int j, float* p) {
-      double phi = std::numbers::pi * i / kStacks;
-      double theta = 2 * std::numbers::pi * j / kSlices;
-      p[0] = static_cast<float>(std::sin(phi) * std::cos(theta));
-      p[1] = static_cast<float>(std::sin(phi) * std::sin(theta));
-      p[2] = static_cast<float>(std::cos(phi));
-    };
-    for (int i = 0; i < kStacks; ++i) {
-      if (i == kStacks / 2) upper_hemisphere = since(first);
-      for (int j = 0; j < kSlices; ++j) {
-        float a[3], b[3], c[3], d[3];
-        sphere_point(i, j, a);
-        sphere_point(i + 1, j, b);
-        sphere_point(i + 1, j + 1, c);
-        sphere_point(i, j + 1, d);
-        for (const float* p : {a, b, c, a, c, d}) vertex(p[0], p[1], p[2], p[0], p[1], p[2]);
+    // unit square in the xy plane, facing +z
+    first = mark();
+    GLushort q[4] = {vertex(-0.5, -0.5, 0, 0, 0, 0, 1), vertex(0.5, -0.5, 0, 0, 0, 0, 1),
+                     vertex(0.5, 0.5, 0, 0, 0, 0, 1), vertex(-0.5, 0.5, 0, 0, 0, 0, 1)};
+    triangle(q[0], q[1], q[2]);
+    triangle(q[0], q[2], q[3]);
+    quad = since(first);
+    for (int i = 0; i < kLevels; ++i) levels[i] = round(kDetails[i].slices, kDetails[i].stacks);
+  }
+
+  // a latitude-longitude sphere; rows [row0, row1] of `stacks`, stretched by w; triangles touching
+  // a pole are single; returns the first vertex
+  int sphere_rows(int slices, int stacks, int row0, int row1, double w) {
+    const double pi = std::numbers::pi;
+    int base = next();
+    for (int i = row0; i <= row1; ++i)
+      for (int j = 0; j <= slices; ++j) {
+        double phi = pi * i / stacks;
+        double theta = 2 * pi * j / slices;
+        double x = std::sin(phi) * std::cos(theta), y = std::sin(phi) * std::sin(theta),
+               z = std::cos(phi);
+        vertex(x, y, z, w, x, y, z);
+      }
+    auto at = [&](int i, int j) { return base + (i - row0) * (slices + 1) + j; };
+    for (int i = row0; i < row1; ++i)
+      for (int j = 0; j < slices; ++j) {
+        if (i != 0) triangle(at(i, j), at(i + 1, j), at(i, j + 1));
+        if (i != stacks - 1) triangle(at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
+      }
+    return base;
+  }
+
+  // a band of quads between two rings of slices + 1 vertices starting at `top` and `bottom`
+  void band(int slices, int top, int bottom) {
+    for (int j = 0; j < slices; ++j) {
+      triangle(bottom + j, bottom + j + 1, top + j + 1);
+      triangle(bottom + j, top + j + 1, top + j);
+    }
+  }
+
+  RoundMeshes round(int slices, int stacks) {
+    const double pi = std::numbers::pi;
+    RoundMeshes m;
+    GLsizei first = mark();
+    sphere_rows(slices, stacks, 0, stacks, 0);
+    m.sphere = since(first);
+    // capsule: the upper half moved up, the lower half down, a tube between their equators
+    first = mark();
+    int upper = sphere_rows(slices, stacks, 0, stacks / 2, 0.5);
+    int lower = sphere_rows(slices, stacks, stacks / 2, stacks, -0.5);
+    band(slices, upper + (stacks / 2) * (slices + 1), lower);
+    m.capsule = since(first);
+    // cylinder: a tube with smooth normals and two flat end discs
+    first = mark();
+    int rings[2];
+    for (int k = 0; k < 2; ++k) {
+      rings[k] = next();
+      for (int j = 0; j <= slices; ++j) {
+        double theta = 2 * pi * j / slices;
+        vertex(std::cos(theta), std::sin(theta), 0, k == 0 ? 0.5 : -0.5, std::cos(theta),
+               std::sin(theta), 0);
       }
     }
-    sphere = since(first);
-    lower_hemisphere = {upper_hemisphere.first + upper_hemisphere.count,
-                        sphere.count - upper_hemisphere.count};
-    // unit-radius tube along z from -0.5 to 0.5, smooth normals
-    first = size();
-    for (int j = 0; j < kSlices; ++j) {
-      double t0 = 2 * std::numbers::pi * j / kSlices;
-      double t1 = 2 * std::numbers::pi * (j + 1) / kSlices;
-      float x0 = static_cast<float>(std::cos(t0)), y0 = static_cast<float>(std::sin(t0));
-      float x1 = static_cast<float>(std::cos(t1)), y1 = static_cast<float>(std::sin(t1));
-      vertex(x0, y0, -0.5f, x0, y0, 0);
-      vertex(x1, y1, -0.5f, x1, y1, 0);
-      vertex(x1, y1, 0.5f, x1, y1, 0);
-      vertex(x0, y0, -0.5f, x0, y0, 0);
-      vertex(x1, y1, 0.5f, x1, y1, 0);
-      vertex(x0, y0, 0.5f, x0, y0, 0);
+    band(slices, rings[0], rings[1]);
+    for (int side = 1; side >= -1; side -= 2) {
+      int centre = vertex(0, 0, 0, 0.5 * side, 0, 0, side);
+      for (int j = 0; j <= slices; ++j) {
+        double theta = 2 * pi * j / slices;
+        vertex(std::cos(theta), std::sin(theta), 0, 0.5 * side, 0, 0, side);
+      }
+      for (int j = 0; j < slices; ++j) {
+        if (side > 0)
+          triangle(centre, centre + 1 + j, centre + 2 + j);
+        else
+          triangle(centre, centre + 2 + j, centre + 1 + j);
+      }
     }
-    tube = since(first);
-    // the two end discs of the tube
-    first = size();
-    for (int j = 0; j < kSlices; ++j) {
-      double t0 = 2 * std::numbers::pi * j / kSlices;
-      double t1 = 2 * std::numbers::pi * (j + 1) / kSlices;
-      float x0 = static_cast<float>(std::cos(t0)), y0 = static_cast<float>(std::sin(t0));
-      float x1 = static_cast<float>(std::cos(t1)), y1 = static_cast<float>(std::sin(t1));
-      vertex(0, 0, 0.5f, 0, 0, 1);
-      vertex(x0, y0, 0.5f, 0, 0, 1);
-      vertex(x1, y1, 0.5f, 0, 0, 1);
-      vertex(0, 0, -0.5f, 0, 0, -1);
-      vertex(x1, y1, -0.5f, 0, 0, -1);
-      vertex(x0, y0, -0.5f, 0, 0, -1);
-    }
-    caps = since(first);
-    // unit square in the xy plane, facing +z
-    first = size();
-    vertex(-0.5f, -0.5f, 0, 0, 0, 1);
-    vertex(0.5f, -0.5f, 0, 0, 0, 1);
-    vertex(0.5f, 0.5f, 0, 0, 0, 1);
-    vertex(-0.5f, -0.5f, 0, 0, 0, 1);
-    vertex(0.5f, 0.5f, 0, 0, 0, 1);
-    vertex(-0.5f, 0.5f, 0, 0, 0, 1);
-    quad = since(first);
+    m.cylinder = since(first);
+    return m;
   }
 };
 
 // uniform locations of one program
 struct Uniforms {
-  GLint view_proj = -1, light_matrix = -1, rot = -1, pos = -1, scale = -1, offset = -1;
+  GLint view_proj = -1, light_matrix = -1, rot = -1, pos = -1, scale = -1, stretch = -1;
   GLint colour = -1, shadows = -1, light_dir = -1, eye = -1, sky = -1, fog = -1;
-  GLint inv_tile = -1, sun = -1, ambient = -1, shadow_map = -1;
+  GLint inv_tile = -1, sun = -1, ambient = -1, shadow_map = -1, shadow_bias = -1;
 };
 
 // column-major double matrix to GL floats
@@ -251,8 +309,13 @@ struct Renderer::Impl {
   Uniforms ground;
   Uniforms depth;
   GLuint vertex_buffer = 0;
+  GLuint index_buffer = 0;
+  double focal_pixels = 1.0;
   GLuint shadow_texture = 0;
   GLuint shadow_framebuffer = 0;
+  GLuint msaa_framebuffer = 0;
+  GLuint msaa_buffers[2] = {0, 0};
+  int samples = 0;
   Meshes meshes;
   Image image;
   std::vector<std::uint32_t> row_sums;
@@ -282,12 +345,16 @@ struct Renderer::Impl {
     if (!context) return;
     context->make_current();
     if (shadow_framebuffer) gl.DeleteFramebuffers(1, &shadow_framebuffer);
+    if (msaa_framebuffer) gl.DeleteFramebuffers(1, &msaa_framebuffer);
+    if (msaa_buffers[0]) gl.DeleteRenderbuffers(2, msaa_buffers);
+    msaa_framebuffer = msaa_buffers[0] = msaa_buffers[1] = 0;
     if (shadow_texture) gl.DeleteTextures(1, &shadow_texture);
     if (vertex_buffer) gl.DeleteBuffers(1, &vertex_buffer);
+    if (index_buffer) gl.DeleteBuffers(1, &index_buffer);
     if (shape_program) gl.DeleteProgram(shape_program);
     if (ground_program) gl.DeleteProgram(ground_program);
     if (depth_program) gl.DeleteProgram(depth_program);
-    shadow_framebuffer = shadow_texture = vertex_buffer = 0;
+    shadow_framebuffer = shadow_texture = vertex_buffer = index_buffer = 0;
     shape_program = ground_program = depth_program = 0;
   }
 
@@ -333,9 +400,10 @@ struct Renderer::Impl {
     }
     auto at = [&](const char* name) { return gl.GetUniformLocation(p, name); };
     u = {at("u_view_proj"), at("u_light_matrix"), at("u_rot"),      at("u_pos"),
-         at("u_scale"),     at("u_offset"),       at("u_colour"),   at("u_shadows"),
+         at("u_scale"),     at("u_stretch"),       at("u_colour"),   at("u_shadows"),
          at("u_light_dir"), at("u_eye"),          at("u_sky"),      at("u_fog"),
-         at("u_inv_tile"),  at("u_sun"),          at("u_ambient"),  at("u_shadow_map")};
+         at("u_inv_tile"),  at("u_sun"),          at("u_ambient"),  at("u_shadow_map"),
+         at("u_shadow_bias")};
     return p;
   }
 
@@ -346,13 +414,19 @@ struct Renderer::Impl {
     // the meshes go to the GL once
     gl.GenBuffers(1, &vertex_buffer);
     gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
-    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshes.data.size() * sizeof(float)),
-                  meshes.data.data(), GL_STATIC_DRAW);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshes.vertices.size() * sizeof(float)),
+                  meshes.vertices.data(), GL_STATIC_DRAW);
+    gl.GenBuffers(1, &index_buffer);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(meshes.indices.size() * sizeof(GLushort)),
+                  meshes.indices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(kPosition);
     gl.EnableVertexAttribArray(kNormal);
-    gl.VertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    gl.VertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    constexpr GLsizei stride = Meshes::kFloats * sizeof(float);
+    gl.VertexAttribPointer(kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.VertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(4 * sizeof(float)));
     // the shadow map: a depth texture compared in the shader, drawn through its own framebuffer
     if (config.shadows) {
       gl.GenTextures(1, &shadow_texture);
@@ -379,6 +453,31 @@ struct Renderer::Impl {
       if (status != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("render: the shadow-map framebuffer is incomplete (status " +
                                  std::to_string(status) + "); run with render.shadows=false");
+    }
+    // multisampled anti-aliasing: draw into a multisample framebuffer, resolve into the context's
+    GLint max_samples = 0;
+    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples = std::min(config.msaa_samples, static_cast<int>(max_samples));
+    if (samples >= 2) {
+      gl.GenRenderbuffers(2, msaa_buffers);
+      gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_buffers[0]);
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, context->width(),
+                                        context->height());
+      gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_buffers[1]);
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24,
+                                        context->width(), context->height());
+      gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+      gl.GenFramebuffers(1, &msaa_framebuffer);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_buffers[0]);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_buffers[1]);
+      GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("render: the multisample framebuffer is incomplete (status " +
+                                 std::to_string(status) + "); run with render.msaa_samples=0");
+    } else {
+      samples = 0;
     }
     // constant uniforms: fog ramp on the squared distance, the sun, the ground's fixed lighting
     float fog_start = static_cast<float>(0.3 * config.fog_distance);
@@ -420,7 +519,7 @@ struct Renderer::Impl {
 
   // the sun's view-projection around the ground point below `centre`, snapped to whole texels so
   // shadows do not shimmer while the camera follows
-  Mat4 light_view_projection(const Vec3& centre) const {
+  Mat4 light_view_projection(const Vec3& centre, double e) const {
     Vec3 l = light_direction();
     constexpr double kDistance = 100.0;
     Vec3 up = std::abs(l[2]) > 0.99 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
@@ -429,47 +528,50 @@ struct Renderer::Impl {
     for (int r = 0; r < 3; ++r)
       c[r] = view[static_cast<std::size_t>(r)] * centre[0] + view[static_cast<std::size_t>(4 + r)] * centre[1] +
              view[static_cast<std::size_t>(12 + r)];
-    double e = config.shadow_extent;
     double texel = 2 * e / config.shadow_map_size;
     double cx = std::round(c[0] / texel) * texel;
     double cy = std::round(c[1] / texel) * texel;
     double centre_depth = -c[2];
-    Mat4 projection = orthographic(cx - e, cx + e, cy - e, cy + e, centre_depth - 60, centre_depth + 60);
+    Mat4 projection = orthographic(cx - e, cx + e, cy - e, cy + e, centre_depth - kShadowDepthRange / 2,
+                                   centre_depth + kShadowDepthRange / 2);
     return multiply(projection, view);
   }
 
-  // how one shape is drawn: scale and offset of the unit mesh, and which meshes
+  // how one shape is drawn: which unit mesh, its scale and stretch
   struct Part {
     Range range;
     float scale[3];
-    float offset[3];
+    float stretch;
   };
 
-  int parts_of(const SceneShape& s, Part* parts) const {
+  Part part_of(const SceneShape& s, int level) const {
     auto positive = [](double v) { return static_cast<float>(std::max(v, 1e-6)); };
+    const RoundMeshes& round = meshes.levels[level];
     float r = positive(s.size[0]);
-    float len = positive(s.size[1]);
+    float len = std::max(0.0f, static_cast<float>(s.size[1]));
     switch (s.kind) {
       case ShapeKind::box:
-        parts[0] = {meshes.box, {positive(s.size[0]), positive(s.size[1]), positive(s.size[2])}, {0, 0, 0}};
-        return 1;
+        return {meshes.box, {positive(s.size[0]), positive(s.size[1]), positive(s.size[2])}, 0};
       case ShapeKind::sphere:
-        parts[0] = {meshes.sphere, {r, r, r}, {0, 0, 0}};
-        return 1;
+        return {round.sphere, {r, r, r}, 0};
       case ShapeKind::capsule:
-        parts[0] = {meshes.tube, {r, r, len}, {0, 0, 0}};
-        parts[1] = {meshes.upper_hemisphere, {r, r, r}, {0, 0, 0.5f * len}};
-        parts[2] = {meshes.lower_hemisphere, {r, r, r}, {0, 0, -0.5f * len}};
-        return 3;
+        return {round.capsule, {r, r, r}, len};
       case ShapeKind::cylinder:
-        parts[0] = {meshes.tube, {r, r, len}, {0, 0, 0}};
-        parts[1] = {meshes.caps, {r, r, len}, {0, 0, 0}};
-        return 2;
+        return {round.cylinder, {r, r, r}, len};
       case ShapeKind::plane:
-        parts[0] = {meshes.quad, {2 * positive(s.size[0]), 2 * positive(s.size[1]), 1}, {0, 0, 0}};
-        return 1;
+        return {meshes.quad, {2 * positive(s.size[0]), 2 * positive(s.size[1]), 1}, 0};
     }
-    return 0;
+    return {};
+  }
+
+  // the level of detail for the shape's radius as seen from the eye
+  int level_of(const SceneShape& s, const Vec3& eye) const {
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) d2 += (s.pose.position[i] - eye[i]) * (s.pose.position[i] - eye[i]);
+    double pixels = s.size[0] * focal_pixels / std::max(std::sqrt(d2), Camera::kNear);
+    int level = 0;
+    while (level < kLevels - 1 && pixels >= kDetails[level].below_pixels) ++level;
+    return level;
   }
 
   static bool finite_pose(const SceneShape& s) {
@@ -482,56 +584,64 @@ struct Renderer::Impl {
     return true;
   }
 
-  void draw_shape(const SceneShape& s, const Uniforms& u, bool with_colour) {
+  void draw_shape(const SceneShape& s, const Uniforms& u, bool with_colour, const Vec3& eye) {
     if (!finite_pose(s)) return;
-    Part parts[3];
-    int n = parts_of(s, parts);
+    Part part = part_of(s, level_of(s, eye));
     float rot[9];
-    for (int i = 0; i < 9; ++i) rot[i] = static_cast<float>(s.pose.rotation[static_cast<std::size_t>(i)]);
+    for (std::size_t i = 0; i < 9; ++i) rot[i] = static_cast<float>(s.pose.rotation[i]);
     // the scene's rotation is row-major: let GL transpose it
     gl.UniformMatrix3fv(u.rot, 1, GL_TRUE, rot);
-    gl.Uniform3f(u.pos, static_cast<float>(s.pose.position[0]), static_cast<float>(s.pose.position[1]),
-                 static_cast<float>(s.pose.position[2]));
+    gl.Uniform3f(u.pos, static_cast<float>(s.pose.position[0]),
+                 static_cast<float>(s.pose.position[1]), static_cast<float>(s.pose.position[2]));
+    gl.Uniform3f(u.scale, part.scale[0], part.scale[1], part.scale[2]);
+    gl.Uniform1f(u.stretch, part.stretch);
     if (with_colour) gl.Uniform4f(u.colour, s.colour.r, s.colour.g, s.colour.b, s.colour.a);
+    // planes are seen, and cast shadows, from both sides
     bool two_sided = s.kind == ShapeKind::plane;
     if (two_sided) gl.Disable(GL_CULL_FACE);
-    for (int i = 0; i < n; ++i) {
-      gl.Uniform3f(u.scale, parts[i].scale[0], parts[i].scale[1], parts[i].scale[2]);
-      gl.Uniform3f(u.offset, parts[i].offset[0], parts[i].offset[1], parts[i].offset[2]);
-      gl.DrawArrays(GL_TRIANGLES, parts[i].range.first, parts[i].range.count);
-    }
+    gl.DrawElements(GL_TRIANGLES, part.range.count, GL_UNSIGNED_SHORT,
+                    reinterpret_cast<const void*>(static_cast<std::size_t>(part.range.first) * sizeof(GLushort)));
     if (two_sided) gl.Enable(GL_CULL_FACE);
   }
 
-  void shadow_pass(const Scene& scene, const Mat4& light_vp) {
+  void shadow_pass(const Scene& scene, const Mat4& light_vp, const Vec3& eye) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer);
     gl.Viewport(0, 0, config.shadow_map_size, config.shadow_map_size);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(depth_program);
     auto m = to_float(light_vp);
     gl.UniformMatrix4fv(depth.view_proj, 1, GL_FALSE, m.data());
-    // back faces into the map, pushed a little away: no acne on lit faces
+    // front faces into the map (thin walls keep a solid shadow), pushed away by their slope
     gl.Enable(GL_CULL_FACE);
-    gl.CullFace(GL_FRONT);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(1.5f, 3.0f);
+    gl.PolygonOffset(2.0f, 4.0f);
     for (const auto& s : scene.shapes)
-      if (s.colour.a > 0.5f) draw_shape(s, depth, false);
+      if (s.colour.a > 0.5f) draw_shape(s, depth, false, eye);
     gl.Disable(GL_POLYGON_OFFSET_FILL);
-    gl.CullFace(GL_BACK);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 
   const Image& render(const Scene& scene, double sim_time_s) {
     context->make_current();
     const CameraPose& pose = camera.update(scene, sim_time_s);
+    // pixels per metre at unit distance, for choosing mesh detail
+    focal_pixels = 0.5 * context->height() / std::tan(camera.config().fov_deg * std::numbers::pi / 360);
     Vec3 ground_centre{pose.target[0], pose.target[1], 0};
-    Mat4 light_vp = light_view_projection(ground_centre);
+    // shadows cover the configured region, or all the ground a top-down view sees
+    double extent = config.shadow_extent;
+    if (camera.config().mode == CameraMode::top) {
+      double half_height = camera.config().top_height * std::tan(camera.config().fov_deg * std::numbers::pi / 360);
+      double aspect = static_cast<double>(config.width) / config.height;
+      extent = std::max(extent, 1.05 * half_height * std::max(aspect, 1.0));
+    }
+    Mat4 light_vp = light_view_projection(ground_centre, extent);
+    // receivers compare a texel and a half nearer the sun: no acne where shapes touch the ground
+    auto bias_depth = static_cast<float>(1.5 * 2 * extent / config.shadow_map_size / kShadowDepthRange);
     // pass 1: depth from the sun
-    if (config.shadows) shadow_pass(scene, light_vp);
+    if (config.shadows) shadow_pass(scene, light_vp, pose.eye);
     // pass 2: the view, sky first
     int w = context->width();
     int h = context->height();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
     gl.Viewport(0, 0, w, h);
     gl.ClearColor(kSky[0], kSky[1], kSky[2], 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -552,13 +662,14 @@ struct Renderer::Impl {
       gl.UniformMatrix4fv(u.light_matrix, 1, GL_FALSE, lm.data());
       gl.Uniform3f(u.eye, static_cast<float>(pose.eye[0]), static_cast<float>(pose.eye[1]),
                    static_cast<float>(pose.eye[2]));
+      gl.Uniform1f(u.shadow_bias, bias_depth);
     }
     gl.Enable(GL_CULL_FACE);
     // opaque shapes, then the ground (hidden parts fail the depth test early), then translucent ones
     translucent.clear();
     for (const auto& s : scene.shapes) {
       if (s.colour.a >= 0.999f)
-        draw_shape(s, shape, true);
+        draw_shape(s, shape, true, pose.eye);
       else if (s.colour.a > 0.0f)
         translucent.push_back(&s);
     }
@@ -567,12 +678,19 @@ struct Renderer::Impl {
       gl.UseProgram(shape_program);
       gl.Enable(GL_BLEND);
       gl.DepthMask(GL_FALSE);
-      for (const SceneShape* s : translucent) draw_shape(*s, shape, true);
+      for (const SceneShape* s : translucent) draw_shape(*s, shape, true, pose.eye);
       gl.DepthMask(GL_TRUE);
       gl.Disable(GL_BLEND);
     }
     gl.UseProgram(0);
-    downsample(context->read_pixels(), w, h);
+    // resolve the samples into the context's framebuffer, then read and filter it
+    if (msaa_framebuffer) {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_framebuffer);
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    downsample(context->read_pixels(), w);
     return image;
   }
 
@@ -585,18 +703,18 @@ struct Renderer::Impl {
     gl.UniformMatrix3fv(ground.rot, 1, GL_TRUE, rot);
     gl.Uniform3f(ground.pos, static_cast<float>(pose.target[0]), static_cast<float>(pose.target[1]), 0);
     gl.Uniform3f(ground.scale, static_cast<float>(2 * half), static_cast<float>(2 * half), 1);
-    gl.Uniform3f(ground.offset, 0, 0, 0);
+    gl.Uniform1f(ground.stretch, 0);
     gl.Disable(GL_CULL_FACE);
-    gl.DrawArrays(GL_TRIANGLES, meshes.quad.first, meshes.quad.count);
+    gl.DrawElements(GL_TRIANGLES, meshes.quad.count, GL_UNSIGNED_SHORT,
+                    reinterpret_cast<const void*>(static_cast<std::size_t>(meshes.quad.first) * sizeof(GLushort)));
     gl.Enable(GL_CULL_FACE);
   }
 
   // box filter k x k blocks of the RGBA framebuffer (bottom row first) into the RGB image (top first)
-  void downsample(std::span<const std::uint8_t> rgba, int w, int h) {
+  void downsample(std::span<const std::uint8_t> rgba, int w) {
     const int k = config.antialias;
     const int out_w = image.width;
     const int out_h = image.height;
-    (void)h;
     if (k == 1) {
       for (int y = 0; y < out_h; ++y) {
         const std::uint8_t* src = rgba.data() + static_cast<std::size_t>(out_h - 1 - y) * w * 4;

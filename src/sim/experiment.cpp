@@ -1,5 +1,6 @@
 #include "playful/sim/experiment.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace playful::sim {
@@ -64,6 +65,34 @@ void Experiment::step() {
   ++steps_;
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
+}
+
+ExperimentState Experiment::state() const {
+  return {steps_, holding_, noise_.rng_state(), noise_.means(), x_, x_noisy_, y_};
+}
+
+void Experiment::restore(const ExperimentState& s) {
+  auto check = [](const std::vector<double>& v, std::size_t size, const std::string& what) {
+    if (v.size() != size)
+      throw InputError("experiment state: " + what + " has " + std::to_string(v.size()) + " values, expected " +
+                       std::to_string(size));
+    for (double d : v)
+      if (!std::isfinite(d)) throw InputError("experiment state: " + what + " has a value that is not finite");
+  };
+  check(s.x, x_.size(), "x");
+  check(s.x_noisy, x_noisy_.size(), "x_noisy");
+  check(s.y, y_.size(), "y");
+  if (s.holding && !holding_) throw InputError("experiment state: the body is held, but this run holds it not");
+  noise_.restore(s.noise_rng, s.noise_means);
+  // release the hold as the saved run had
+  if (holding_ && !s.holding) {
+    robot_.hold(false);
+    holding_ = false;
+  }
+  steps_ = s.control_steps;
+  x_ = s.x;
+  x_noisy_ = s.x_noisy;
+  y_ = s.y;
 }
 
 }  // namespace playful::sim

@@ -18,8 +18,9 @@ FrameObserver::FrameObserver(const Experiment& e, const RunOptions& options, con
                      " must be even in both directions for --video");
   if (options.frames) png_ = std::make_unique<render::FrameWriter>(options.out);
   if (options.video)
-    video_ = std::make_unique<render::VideoWriter>(options.out / "video.mp4", options.width, options.height,
+    video_ = std::make_unique<render::VideoWriter>(options.out / "video.part.mp4", options.width, options.height,
                                                    options.fps, video);
+  out_ = options.out;
   // size the scene once
   e.world().export_scene(scene_);
   scene_.shapes.reserve(scene_.shapes.size() + 16);
@@ -40,7 +41,19 @@ void FrameObserver::observe(const Experiment& e) {
 }
 
 void FrameObserver::finish() {
-  if (video_) video_->close();
+  if (!video_) return;
+  // the video is encoded under a temporary name and renamed once ffmpeg has finished it
+  const auto part = out_ / "video.part.mp4";
+  try {
+    video_->close();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(part, ec);
+    video_.reset();
+    throw;
+  }
+  video_.reset();
+  std::filesystem::rename(part, out_ / "video.mp4");
 }
 
 }  // namespace playful::sim

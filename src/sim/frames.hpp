@@ -2,6 +2,7 @@
 // PNG files and/or the video pipe.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 
 #include "playful/render/config.hpp"
@@ -19,7 +20,7 @@ class FrameObserver : public StepObserver {
   FrameObserver(const Experiment& e, const RunOptions& options, const render::RenderConfig& render,
                 const render::CameraConfig& camera, const render::VideoConfig& video);
   void observe(const Experiment& e) override;
-  /// closes the video (throws with ffmpeg's message if it failed)
+  /// closes the video and renames it to video.mp4 (throws with ffmpeg's message if it failed)
   void finish();
   /// frames rendered
   long frames() const { return frames_; }
@@ -32,6 +33,7 @@ class FrameObserver : public StepObserver {
   double period_;
   double next_ = 0;
   long frames_ = 0;
+  std::filesystem::path out_;
 };
 
 }  // namespace playful::sim

@@ -136,9 +136,13 @@ void FallMetrics::observe(const Experiment& e) {
   const double dt = e.time() - last_time_;
   last_time_ = e.time();
   total_time_ += dt;
-  if (fallen_) fallen_time_ += dt;
+  if (fallen_) {
+    fallen_time_ += dt;
+    longest_ = std::max(longest_, e.time() - fall_start_);
+  }
   if (!fallen_ && up < fall_) {
     fallen_ = true;
+    fall_start_ = e.time();
     ++falls_;
   } else if (fallen_ && up > stand_) {
     fallen_ = false;
@@ -150,6 +154,7 @@ void FallMetrics::report(MetricsSink& sink) const {
   sink.number("falls", falls_);
   sink.number("recoveries", recoveries_);
   sink.number("fallen_fraction", total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
+  sink.number("longest_fall_s", longest_);
 }
 
 }  // namespace playful::sim

@@ -93,11 +93,11 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
       sep = ", ";
     }
     if (e >= 0) {
-      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(e)) << ")+1e-12) axes x1y2 with lines title 'E'";
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(e)) << ") > 0 ? column(" << col(static_cast<std::size_t>(e)) << ") : NaN) axes x1y2 with lines title 'E'";
       sep = ", ";
     }
     if (xi >= 0)
-      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(xi)) << ")+1e-12) axes x1y2 with lines title '|xi|'";
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(xi)) << ") > 0 ? column(" << col(static_cast<std::size_t>(xi)) << ") : NaN) axes x1y2 with lines title '|xi|'";
     gp << "\nunset logscale y2\nunset y2tics\nunset y2label\n";
   }
   // the track from above, over the arena's rings
@@ -114,9 +114,6 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
       extent = std::max(extent, r + 0.5);
     }
     gp << "set xrange [" << -extent << ":" << extent << "]\nset yrange [" << -extent << ":" << extent << "]\n";
-  } else if (const auto* w = dynamic_cast<const physics::WalledSquare*>(arena)) {
-    (void)w;
-    gp << "set autoscale\n";
   }
   gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " with lines lc rgb '#2060c0' title 'track'\n";
 

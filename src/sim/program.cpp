@@ -112,7 +112,7 @@ std::string format_seconds(double s) {
 
 }  // namespace
 
-double parse_duration(const std::string& text, double control_period) {
+double parse_duration(const std::string& text, double control_period, const std::string& what) {
   // split the number from its unit
   std::size_t i = 0;
   while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
@@ -122,11 +122,11 @@ double parse_duration(const std::string& text, double control_period) {
   const std::string number = text.substr(0, i), unit = text.substr(i);
   double v = 0;
   try {
-    v = parse_real(number, "--simtime");
+    v = parse_real(number, what);
   } catch (const InputError&) {
-    throw InputError("--simtime: '" + text + "' is not a duration (e.g. 90s, 10m, 1h, 5000steps)");
+    throw InputError(what + ": '" + text + "' is not a duration (e.g. 90s, 10m, 1h, 5000steps)");
   }
-  if (v < 0) throw InputError("--simtime: '" + text + "' is negative");
+  if (v < 0) throw InputError(what + ": '" + text + "' is negative");
   double seconds = 0;
   if (unit.empty() || unit == "s")
     seconds = v;
@@ -137,8 +137,8 @@ double parse_duration(const std::string& text, double control_period) {
   else if (unit == "steps")
     seconds = v * control_period;
   else
-    throw InputError("--simtime: '" + text + "' has an unknown unit '" + unit + "' (use s, m, h or steps)");
-  if (!std::isfinite(seconds) || seconds > 1e8) throw InputError("--simtime: '" + text + "' is too long");
+    throw InputError(what + ": '" + text + "' has an unknown unit '" + unit + "' (use s, m, h or steps)");
+  if (!std::isfinite(seconds) || seconds > 1e8) throw InputError(what + ": '" + text + "' is too long");
   return seconds;
 }
 
@@ -193,6 +193,13 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
   app.add_flag("--quiet", opts.quiet, "no progress line and no closing line");
   bool no_plots = false;
   app.add_flag("--no-plots", no_plots, "do not write plot.gp nor run gnuplot");
+  app.add_option("--checkpoint-every", opts.checkpoint_every,
+                 "write checkpoint.json every so much simulated time (a duration as for --simtime)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  std::string resume_text;
+  app.add_option("--resume", resume_text,
+                 "continue the run saved in this checkpoint.json to --simtime (same program, --seed and --set)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   try {
     app.parse(argc, argv);
@@ -223,12 +230,26 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
       return exit_code::ok;
     }
     parse_duration(opts.simtime, 0.01);
+    if (app.count("--checkpoint-every") > 0 && !(parse_duration(opts.checkpoint_every, 0.01, "--checkpoint-every") > 0))
+      throw InputError("--checkpoint-every: '" + opts.checkpoint_every + "' is not a positive duration");
+    if (opts.video && (opts.width % 2 || opts.height % 2))
+      throw InputError("--size: " + std::to_string(opts.width) + "x" + std::to_string(opts.height) +
+                       " must be even in both directions for --video");
     check_output_folder(opts.out);
+    // a checkpoint to resume must be readable and from this program with these parameters
+    std::optional<Checkpoint> resume;
+    if (app.count("--resume") > 0) {
+      if (resume_text.empty()) throw InputError("--resume: empty path");
+      opts.resume = resume_text;
+      resume = read_checkpoint(opts.resume);
+      check_checkpoint_run(*resume, name_, opts.seed, params_, resume_text);
+    }
 
     render_.validate();
     camera_.validate();
     video_.validate();
     Run run(name_, opts, params_, render_, camera_, video_);
+    run.resume_ = std::move(resume);
     return body(run);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -239,13 +260,70 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
   }
 }
 
+double Run::simtime(double control_period) const { return parse_duration(opts_.simtime, control_period); }
+
+int Run::write_outputs(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
+                       double simulated_s, std::uint64_t steps, double wall_s,
+                       const std::function<void(MetricsSink&)>& metrics, const std::string& plot_script) {
+  namespace fs = std::filesystem;
+  fs::create_directories(opts_.out);
+  // the table
+  std::string csv;
+  for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + columns[i];
+  csv += '\n';
+  char buf[32];
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      auto [p, ec] = std::to_chars(buf, buf + sizeof buf, row[i], std::chars_format::general, 9);
+      (void)ec;
+      if (i) csv += ',';
+      csv.append(buf, p);
+    }
+    csv += '\n';
+  }
+  write_file_atomically(opts_.out / "series.csv", csv);
+  // the summary
+  nlohmann::json summary;
+  summary["program"] = program_;
+  summary["status"] = "ok";
+  summary["exit_code"] = 0;
+  summary["seed"] = opts_.seed;
+  summary["simulated_s"] = simulated_s;
+  summary["wall_s"] = wall_s;
+  summary["realtime_factor"] = wall_s > 0 ? simulated_s / wall_s : 0.0;
+  summary["control_steps"] = steps;
+  summary["options"] = {{"simtime", opts_.simtime}};
+  summary["parameters"] = params_json(params_);
+  nlohmann::json m = nlohmann::json::object();
+  JsonSink sink(m);
+  if (metrics) metrics(sink);
+  for (auto& f : metric_functions_) f(sink);
+  summary["metrics"] = m;
+  write_file_atomically(opts_.out / "summary.json", summary.dump(2) + "\n");
+  // the plots
+  if (opts_.plots) {
+    write_file_atomically(opts_.out / "plot.gp", plot_script);
+    const auto gnuplot = find_program("gnuplot");
+    if (!gnuplot.empty()) run_program(gnuplot, {"plot.gp"}, opts_.out);
+  }
+  if (!opts_.quiet)
+    std::printf("%s: %s simulated in %.2f s, status ok, outputs in %s\n", program_.c_str(),
+                format_seconds(simulated_s).c_str(), wall_s, opts_.out.string().c_str());
+  return exit_code::ok;
+}
+
 int Run::execute(Experiment& e) {
   namespace fs = std::filesystem;
   const double simtime = parse_duration(opts_.simtime, e.control_period());
+  const double checkpoint_every =
+      opts_.checkpoint_every.empty() ? 0.0 : parse_duration(opts_.checkpoint_every, e.control_period(), "--checkpoint-every");
+  // a resumed run restores everything before it writes anything
+  if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
   fs::create_directories(opts_.out);
 
   // observers: the series, the standard metrics, the program's metrics, the frames
   SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval);
+  if (resume_) series.set_next_time(resume_->next_record);
   StandardMetrics standard(e);
   e.add_observer(series);
   e.add_observer(standard);
@@ -263,16 +341,30 @@ int Run::execute(Experiment& e) {
   std::string status = "ok", message;
   int code = exit_code::ok;
   SignalGuard signals;
-  series.record(e);
+  // the first row; a resumed run writes it only where the saved run wrote one
+  if (!resume_ || resume_->row_at_checkpoint) series.record(e);
+  // checkpoints at whole multiples of the interval, counted so that no rounding accumulates
+  double checkpoint_index = checkpoint_every > 0 ? std::floor(e.time() / checkpoint_every + 1e-9) + 1 : 0;
+  auto write_checkpoint = [&] {
+    const auto c = capture_checkpoint(e, program_, opts_.seed, params_, series.next_time(),
+                                      series.last_row_time() == e.time());
+    write_file_atomically(opts_.out / "checkpoint.json", checkpoint_json(c));
+  };
   try {
     while (e.time() + 1e-9 < simtime) {
       if (g_stop_signal) {
         status = "interrupted";
         message = std::string("stopped by signal ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
         code = exit_code::interrupted;
+        // a run that checkpoints saves where it stopped, so that it can be resumed from there
+        if (checkpoint_every > 0) write_checkpoint();
         break;
       }
       e.step();
+      if (checkpoint_every > 0 && e.time() + 1e-9 >= checkpoint_index * checkpoint_every) {
+        write_checkpoint();
+        while (checkpoint_index * checkpoint_every <= e.time() + 1e-9) checkpoint_index += 1;
+      }
       if (progress && (e.control_steps() & 255) == 0) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last_print > std::chrono::milliseconds(500)) {
@@ -293,6 +385,10 @@ int Run::execute(Experiment& e) {
     status = "diverged";
     message = std::string("t = ") + format_real(e.time()) + " s: " + d.what();
     code = exit_code::diverged;
+  } catch (const std::exception& x) {
+    status = "failed";
+    message = std::string("t = ") + format_real(e.time()) + " s: " + x.what();
+    code = exit_code::failed;
   }
   if (progress) std::fprintf(stderr, "\r%80s\r", "");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -329,9 +425,13 @@ int Run::execute(Experiment& e) {
                       {"mass_kg", e.robot().mass()},
                       {"dof", e.robot().dof()}};
   summary["arena"] = e.arena() ? e.arena()->name() : "none";
+  if (resume_)
+    summary["resumed"] = {{"checkpoint", opts_.resume.string()}, {"from_s", resume_->world.time},
+                          {"note", "metrics cover the resumed part only"}};
   summary["options"] = {{"simtime", opts_.simtime}, {"record_interval", opts_.record_interval},
                         {"frames", opts_.frames},   {"video", opts_.video},
-                        {"fps", opts_.fps},         {"size", std::to_string(opts_.width) + "x" + std::to_string(opts_.height)}};
+                        {"fps", opts_.fps},         {"size", std::to_string(opts_.width) + "x" + std::to_string(opts_.height)},
+                        {"checkpoint_every", opts_.checkpoint_every}};
   summary["parameters"] = params_json(params_);
   nlohmann::json metrics = nlohmann::json::object();
   JsonSink sink(metrics);

@@ -74,6 +74,7 @@ void SeriesRecorder::record(const Experiment& e) {
   append(e.arena() ? e.arena()->ring(pose.position) : 0);
   buffer_[used_ - 1] = '\n';
   ++rows_;
+  last_row_time_ = e.time();
   if (used_ >= kBlock) flush_buffer();
 }
 

@@ -6,6 +6,14 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/command_line.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/command_line)
   set_tests_properties(e2e.command_line PROPERTIES TIMEOUT 600)
+  add_test(NAME e2e.checkpoint
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
+  set_tests_properties(e2e.checkpoint PROPERTIES TIMEOUT 600)
+  add_test(NAME e2e.programs
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/programs.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/programs)
+  set_tests_properties(e2e.programs PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME e2e.install
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}

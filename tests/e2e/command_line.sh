@@ -50,6 +50,34 @@ expect_bad "10x10" --size 10x10
 expect_bad "abc" --size abc
 expect_bad "--bogus" --bogus
 expect_bad "controller.epsC" --set controller.epsC=-1
+expect_bad "=5" --set =5
+expect_bad "1e400" --set world.gravity=1e400
+expect_bad "0x10" --set world.gravity=0x10
+expect_bad " 9" --set "world.gravity= 9"
+expect_bad "-inf" --set world.gravity=-inf
+expect_bad "99999999999999999999" --set world.quick_iterations=99999999999999999999
+expect_bad "zzz" --set camera.mode=zzz
+expect_bad "render.width" --set render.width=5
+expect_bad "nan" --simtime nan
+expect_bad "inf" --simtime inf
+expect_bad "1e300h" --simtime 1e300h
+expect_bad "''" --simtime ""
+expect_bad "steps_" --simtime 5steps_
+expect_bad "1.5" --seed 1.5
+expect_bad "''" --seed ""
+expect_bad "nan" --fps nan
+expect_bad "inf" --fps inf
+expect_bad "abc" --fps abc
+expect_bad "-1" --record-interval -1
+expect_bad "nan" --record-interval nan
+expect_bad "640x" --size 640x
+expect_bad "640x480x3" --size 640x480x3
+expect_bad "100000x100" --size 100000x100
+expect_bad "641x480" --video --size 641x480
+expect_bad "--checkpoint-every" --checkpoint-every 0
+expect_bad "-1s" --checkpoint-every -1s
+expect_bad "--resume" --resume ""
+expect_bad "nowhere.json" --resume nowhere.json
 
 # the output folder: a file in the way, a folder under a file
 touch "$scratch/a_file"
@@ -57,6 +85,18 @@ err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file" 2>&1 >/dev/null); cod
 [ $code -eq 2 ] && [[ $err == error:*a_file* ]] && passes=$((passes + 1)) || fail "--out file -> $code $err"
 err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file/sub" 2>&1 >/dev/null); code=$?
 [ $code -eq 2 ] && [[ $err == error:*a_file* ]] && passes=$((passes + 1)) || fail "--out under a file -> $code $err"
+
+# an empty --out, and a folder that is not writable (on a read-only file system, or as a user
+# without write permission; root may write anywhere, so that case is skipped for root)
+err=$("$prog" --quiet --simtime 1s --out "" 2>&1 >/dev/null); code=$?
+[ $code -eq 2 ] && [[ $err == error:*--out* ]] && passes=$((passes + 1)) || fail "--out '' -> $code $err"
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir -p "$scratch/locked" && chmod a-w "$scratch/locked"
+  err=$("$prog" --quiet --simtime 1s --out "$scratch/locked/run" 2>&1 >/dev/null); code=$?
+  [ $code -eq 2 ] && [[ $err == error:*locked*writable* ]] && passes=$((passes + 1)) || fail "--out unwritable -> $code $err"
+  [ ! -e "$scratch/locked/run" ] && passes=$((passes + 1)) || fail "--out unwritable left output"
+  chmod u+w "$scratch/locked"
+fi
 
 # --params lists the body's, the controller's, the world's and the experiment's parameters
 list=$("$prog" --params)
@@ -81,6 +121,13 @@ if [ $code -ne 0 ]; then fail "good run -> exit $code"; else
   [ $rows -ge 60 ] && [ $rows -le 62 ] && passes=$((passes + 1)) || fail "series has $rows rows"
 fi
 [ ! -e "$scratch/run with 'quotes' " ] && [ ! -e "$HOME; and more" ] && passes=$((passes + 1)) || fail "a path was split"
+
+# frames into such a folder: a short run at a tiny size, every frame written, no .part left
+fout="$scratch/frames 'q' \$x; y"
+"$prog" --quiet --simtime 0.3s --fps 10 --size 64x48 --frames --no-plots --out "$fout"; code=$?
+[ $code -eq 0 ] && passes=$((passes + 1)) || fail "frames run -> exit $code"
+[ "$(ls "$fout/frames" 2>/dev/null | grep -c '^frame_.*\.png$')" -ge 3 ] && passes=$((passes + 1)) || fail "frames not written"
+[ "$(find "$fout" -name '*.part*' | wc -l)" -eq 0 ] && passes=$((passes + 1)) || fail "frames run left a .part file"
 
 # the same seed twice gives the same series, another seed a different one
 "$prog" --quiet --simtime 3s --seed 7 --out "$scratch/again" --no-plots

@@ -32,6 +32,12 @@ class Controller {
   virtual const std::vector<std::string>& inspectable_names() const;
   /// writes the current inspectable values, in the order of inspectable_names()
   virtual void inspectables(std::span<double> out) const;
+  /// everything the controller has learned or counted, as JSON text (doubles round-trip
+  /// exactly), for checkpoints; "{}" for a controller without state
+  virtual std::string state_json() const;
+  /// continues from text written by state_json() of a controller of the same kind and sizes;
+  /// throws InputError on malformed text or wrong shapes
+  virtual void restore_state_json(const std::string& text);
 
  protected:
   /// throws std::invalid_argument unless x has n and y has m entries
@@ -60,6 +66,10 @@ class SineController : public Controller {
   SineController(std::size_t n, std::size_t m, const SineConfig& config = {});
   void step(std::span<const double> x, std::span<double> y) override;
   void step_no_learning(std::span<const double> x, std::span<double> y) override;
+  /// {"kind": "sine", "t": steps taken}
+  std::string state_json() const override;
+  /// restores the step count
+  void restore_state_json(const std::string& text) override;
 
  private:
   SineConfig cfg_;

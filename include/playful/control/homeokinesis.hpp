@@ -169,7 +169,10 @@ class Homeokinesis : public Controller {
   std::uint64_t skipped_updates() const { return skipped_; }
 
   /// the learned state, buffers, step count and parameters as JSON text (doubles round-trip exactly)
-  std::string state_json() const;
+  std::string state_json() const override;
+  /// continues from state_json() text of a brain with the same n and m (config included);
+  /// throws InputError on malformed text or other sizes
+  void restore_state_json(const std::string& text) override;
   /// writes state_json() to a file; throws InputError when it cannot be written
   void save_state(const std::filesystem::path& file) const;
   /// rebuilds a controller from state_json() text; throws InputError on malformed or wrong-shape input

@@ -32,6 +32,12 @@ class Noise {
   Noise(std::size_t channels, const NoiseConfig& config, std::uint64_t seed);
   /// adds one sample per channel to x (x.size() == channels)
   void add(std::span<double> x);
+  /// the generator's state in the standard text form of std::mt19937_64 (for checkpoints)
+  std::string rng_state() const;
+  /// the coloured noise's current means, one per channel
+  const std::vector<double>& means() const { return mean_; }
+  /// continues from a saved rng_state() and means(); throws InputError when malformed
+  void restore(const std::string& rng_state, const std::vector<double>& means);
 
  private:
   NoiseConfig cfg_;

@@ -2,7 +2,9 @@
 // user's main and the other layers need no ODE header; only src/physics includes ODE.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -245,6 +247,28 @@ class DivergenceError : public std::runtime_error {
   std::string body_;
 };
 
+/// One body's dynamic state, bit for bit: ODE integrates the quaternion and derives the rotation
+/// matrix from it, so both are kept exactly as ODE holds them.
+struct BodyState {
+  std::string name;                   ///< the body's name (checked on restore)
+  Vec3 position{};                    ///< centre of mass, m
+  std::array<double, 4> quaternion{};  ///< orientation (w, x, y, z), as dBodyGetQuaternion
+  std::array<double, 12> rotation{};   ///< ODE's 3 x 4 rotation matrix, as dBodyGetRotation
+  Vec3 linear_velocity{};             ///< m/s
+  Vec3 angular_velocity{};            ///< rad/s, world frame
+};
+
+/// Everything in a World that changes while it runs (for checkpoints). Joints carry no state of
+/// their own between steps; contact joints live for one step only.
+struct WorldState {
+  double time = 0;                  ///< simulated time, s
+  std::uint64_t steps = 0;          ///< physics steps taken
+  std::uint64_t rand_state = 0;     ///< ODE's random state for this world
+  std::vector<BodyState> bodies;    ///< every body, in creation order
+  std::vector<double> servo_targets;  ///< every servo's motor value, in creation order
+  std::vector<int> geom_order;      ///< the collision space's geom order, as indices in creation order
+};
+
 /// The world: RAII over ODE's init, world, collision space and contact group. Non-copyable.
 /// Owns every body, geom, joint and servo made through it.
 class World {
@@ -280,6 +304,9 @@ class World {
   Servo& add_servo(Joint& joint, int axis, const ServoConfig& config);
   /// the two bodies never collide with each other (e.g. neighbours on a joint)
   void ignore_collision(const Body& a, const Body& b);
+  /// calls `hook` at the start of every physics step, after the servos (e.g. a body's own
+  /// forces, which ODE clears after each step); it must not allocate. Hooks run in the order added.
+  void add_step_hook(std::function<void()> hook);
 
   // stepping
   /// one physics step: servos, collision, contacts, integration, divergence check.
@@ -301,6 +328,12 @@ class World {
   void export_scene(Scene& scene) const;
   /// a hash of every body's position, rotation and velocities, bit for bit (FNV-1a)
   std::uint64_t state_hash() const;
+  /// the state that changes while the world runs, exactly (see WorldState)
+  WorldState state() const;
+  /// sets the state saved by state() on a world built the same way; the next steps are then
+  /// bit-identical to the saved world's. Throws InputError when the bodies, servos or geoms do
+  /// not match or a value is not finite.
+  void restore(const WorldState& state);
 
   /// the ODE handles, for code inside src/physics
   dxWorld* world_id() const { return world_; }
@@ -327,6 +360,7 @@ class World {
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<std::unique_ptr<Joint>> joints_;
   std::vector<std::unique_ptr<Servo>> servos_;
+  std::vector<std::function<void()>> hooks_;
   std::vector<std::unique_ptr<GeomInfo>> geoms_;
   std::vector<std::pair<const dxBody*, const dxBody*>> ignored_;
   std::vector<char> contact_buffer_;

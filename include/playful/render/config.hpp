@@ -21,15 +21,19 @@ std::string to_string(Backend backend);
 struct RenderConfig {
   int width = 640;   ///< frame width, pixels, [16, 4096]
   int height = 480;  ///< frame height, pixels, [16, 4096]
-  /// supersampling factor, [1, 4]: draw at factor x size and box-filter down (keeps thin legs
-  /// visible); 1 = no anti-aliasing
-  int antialias = 2;
+  /// supersampling factor, [1, 4]: draw at factor x size and box-filter down; 1 = off. Costs
+  /// factor^2 in drawing time; msaa_samples is the cheaper anti-aliasing
+  int antialias = 1;
+  /// GL multisamples per pixel, [0, 16]: smooths edges so thin legs stay smooth and visible in
+  /// wide views; 0 or 1 = off (the default: on llvmpipe 4 samples about double the frame time);
+  /// more than the GL offers (llvmpipe: 4) is reduced to its maximum
+  int msaa_samples = 0;
   bool shadows = true;        ///< cast shadows from a shadow map of the sun light
   int shadow_map_size = 1024;  ///< side of the square shadow depth map, texels, [256, 8192]
   /// half side of the square ground region around the camera target that receives shadows, m,
   /// [1, 100]; smaller gives sharper shadows
-  double shadow_extent = 10.0;
-  double light_azimuth_deg = 35.0;    ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
+  double shadow_extent = 8.0;
+  double light_azimuth_deg = -30.0;    ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
   double light_elevation_deg = 60.0;  ///< height of the sun above the horizon, deg, [10, 90]
   double tile_size = 1.0;             ///< side of one ground checker tile, m, [0.01, 100]
   /// distance from the camera at which the ground fades fully into the sky colour, m, [1, 10000]

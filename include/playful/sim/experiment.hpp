@@ -31,6 +31,17 @@ struct ExperimentConfig {
 
 class Experiment;
 
+/// The loop's own state, for checkpoints (the world and the controller save theirs).
+struct ExperimentState {
+  std::uint64_t control_steps = 0;  ///< control steps taken
+  bool holding = false;             ///< the main body is still held
+  std::string noise_rng;            ///< the noise generator's state (std::mt19937_64 text form)
+  std::vector<double> noise_means;  ///< the coloured noise's means (n)
+  std::vector<double> x;            ///< the last sensor values (n)
+  std::vector<double> x_noisy;      ///< the last noisy sensor values (n)
+  std::vector<double> y;            ///< the last motor values (m)
+};
+
 /// Something that looks at the experiment after every control step (recorder, metric, renderer).
 class StepObserver {
  public:
@@ -77,6 +88,11 @@ class Experiment {
   const physics::Arena* arena() const { return arena_; }
   /// the configuration
   const ExperimentConfig& config() const { return cfg_; }
+  /// the loop's own state (see ExperimentState)
+  ExperimentState state() const;
+  /// continues from a saved state(): releases the hold if it was over; throws InputError on
+  /// wrong sizes, non-finite values or a hold that the saved run no longer had
+  void restore(const ExperimentState& state);
 
  private:
   physics::World& world_;

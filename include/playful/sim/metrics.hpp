@@ -98,7 +98,8 @@ class BarrierMetrics : public Metric {
 };
 
 /// For bodies that can fall over: falls (times the main body's up axis dropped below fall_up_z
-/// after being above stand_up_z), recoveries, and the fraction of time spent fallen.
+/// after being above stand_up_z), recoveries, the fraction of time spent fallen and the longest
+/// single fall in seconds (a brief rear onto the hind legs counts as a fall of a second or two).
 class FallMetrics : public Metric {
  public:
   /// thresholds on the z-component of the main body's up axis
@@ -111,6 +112,7 @@ class FallMetrics : public Metric {
   bool fallen_ = false;
   int falls_ = 0, recoveries_ = 0;
   double fallen_time_ = 0, total_time_ = 0, last_time_ = 0;
+  double fall_start_ = 0, longest_ = 0;
 };
 
 }  // namespace playful::sim

@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "playful/params.hpp"
 #include "playful/render/config.hpp"
 #include "playful/render/video.hpp"
+#include "playful/sim/checkpoint.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
 
@@ -33,8 +35,8 @@ inline constexpr int interrupted = 130;  ///< SIGINT or SIGTERM; outputs flushed
 
 /// Parses a duration: a number with unit s, m or h ("90s", "10m", "1.5h"; a bare number is
 /// seconds), or a number of control steps ("5000steps"), which needs `control_period` (s).
-/// Throws InputError naming the text.
-double parse_duration(const std::string& text, double control_period);
+/// Throws InputError naming the option `what` and the text.
+double parse_duration(const std::string& text, double control_period, const std::string& what = "--simtime");
 
 /// Parses "WxH" (each 16..8192); throws InputError naming the text.
 std::pair<int, int> parse_size(const std::string& text);
@@ -52,6 +54,8 @@ struct RunOptions {
   bool quiet = false;                ///< --quiet: no progress line, no closing line
   double record_interval = 0.05;     ///< --record-interval, s of simulated time between rows of series.csv
   bool plots = true;                 ///< write plot.gp and, with gnuplot, the PNG plots
+  std::string checkpoint_every;      ///< --checkpoint-every, a duration as given; empty: no checkpoints
+  std::filesystem::path resume;      ///< --resume FILE; empty: a fresh run
 };
 
 /// One run of a program: what the body function gets.
@@ -69,7 +73,18 @@ class Run {
   void add_metric_function(std::function<void(MetricsSink&)> f) { metric_functions_.push_back(std::move(f)); }
   /// runs the experiment for --simtime with recording, metrics, frames, video, progress and
   /// summary. Catches divergence (exit status 3) and interruption (130); returns the status.
+  /// With --checkpoint-every it writes checkpoint.json (atomically) every so much simulated time;
+  /// with --resume it first restores the checkpoint (throws InputError when it does not fit this
+  /// run) and runs on to --simtime, the total simulated time.
   int execute(Experiment& experiment);
+  /// for programs without a physics world (e.g. one_dim): writes `columns` and `rows` as
+  /// series.csv, summary.json (with the metrics of `metrics`), and plot.gp with `plot_script`
+  /// (gnuplot commands run in the output folder); returns the exit status (0)
+  int write_outputs(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
+                    double simulated_s, std::uint64_t steps, double wall_s,
+                    const std::function<void(MetricsSink&)>& metrics, const std::string& plot_script);
+  /// the requested duration in seconds, with "steps" counted at `control_period` s each
+  double simtime(double control_period) const;
 
  private:
   friend class Program;
@@ -85,6 +100,7 @@ class Run {
   const render::VideoConfig& video_;
   std::vector<Metric*> metrics_;
   std::vector<std::function<void(MetricsSink&)>> metric_functions_;
+  std::optional<Checkpoint> resume_;
 };
 
 /// An experiment program's command line and driver.

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ class SeriesRecorder : public StepObserver {
   const std::vector<std::string>& columns() const { return columns_; }
   /// rows written so far
   std::size_t rows() const { return rows_; }
+  /// the simulated time of the next row, s (saved in checkpoints)
+  double next_time() const { return next_time_; }
+  /// continues the row schedule of a checkpointed run
+  void set_next_time(double t) { next_time_ = t; }
+  /// the simulated time of the last row written, s (NaN before the first)
+  double last_row_time() const { return last_row_time_; }
 
  private:
   void append(double v);
@@ -44,6 +51,7 @@ class SeriesRecorder : public StepObserver {
   std::size_t used_ = 0;
   std::vector<double> inspect_;
   std::size_t rows_ = 0;
+  double last_row_time_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Writes `text` to `path` atomically: to a temporary name in the same folder, then renamed.

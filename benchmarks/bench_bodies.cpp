@@ -1,0 +1,99 @@
+// bench_bodies.cpp: the cost of one physics step of each library body standing on a floor,
+// motor targets constant after settling, with the exact (step) and iterative (quick) steppers;
+// and of planar snakes of 10, 20 and 40 segments.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "playful/physics/bodies/dog.hpp"
+#include "playful/physics/bodies/snake.hpp"
+#include "playful/physics/bodies/sphere.hpp"
+#include "playful/physics/bodies/wheeled.hpp"
+
+namespace {
+
+using namespace playful::physics;
+
+Stepper stepper_of(const benchmark::State& state) {
+  return state.range(0) == 0 ? Stepper::step : Stepper::quick;
+}
+
+WorldConfig world_config(const benchmark::State& state, double gravity) {
+  WorldConfig w;
+  w.gravity = gravity;
+  w.stepper = stepper_of(state);
+  return w;
+}
+
+// settles the robot for 2 s with motors at 0, then times single physics steps
+template <class R>
+void time_steps(benchmark::State& state, World& world, R& robot) {
+  const std::vector<double> zero(robot.motor_count(), 0.0);
+  robot.act(zero);
+  for (int i = 0; i < 200; ++i) world.step();
+  for (auto _ : state) world.step();
+  state.SetLabel(stepper_of(state) == Stepper::step ? "step" : "quick");
+  state.counters["contacts"] = world.last_contacts();
+}
+
+void BM_Dog(benchmark::State& state) {
+  World world(world_config(state, 3));
+  world.add_ground();
+  Dog dog(world, DogConfig{});
+  time_steps(state, world, dog);
+}
+
+void BM_Hippodog(benchmark::State& state) {
+  World world(world_config(state, 3));
+  world.add_ground();
+  Dog dog(world, hippodog_config());
+  time_steps(state, world, dog);
+}
+
+void snake_bench(benchmark::State& state, SnakeKind kind, int segments) {
+  World world(world_config(state, 9.81));
+  world.add_ground();
+  SnakeConfig c;
+  c.kind = kind;
+  c.segments = segments;
+  Snake snake(world, c);
+  time_steps(state, world, snake);
+}
+
+void BM_PlanarSnake(benchmark::State& state) {
+  snake_bench(state, SnakeKind::planar, static_cast<int>(state.range(1)));
+}
+void BM_Snake3d(benchmark::State& state) { snake_bench(state, SnakeKind::servo3d, 10); }
+void BM_FlatFootedSnake(benchmark::State& state) { snake_bench(state, SnakeKind::flatfoot, 10); }
+void BM_HurlingSnake(benchmark::State& state) { snake_bench(state, SnakeKind::hurling, 10); }
+
+void BM_Sphere(benchmark::State& state) {
+  World world(world_config(state, 9.81));
+  world.add_ground();
+  Sphere sphere(world, SphereConfig{});
+  time_steps(state, world, sphere);
+}
+
+void BM_Wheeled(benchmark::State& state) {
+  World world(world_config(state, 9.81));
+  world.add_ground();
+  Wheeled robot(world, WheeledConfig{});
+  time_steps(state, world, robot);
+}
+
+// range(0): 0 = Stepper::step, 1 = Stepper::quick
+BENCHMARK(BM_Dog)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Hippodog)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Snake3d)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FlatFootedSnake)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HurlingSnake)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Sphere)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Wheeled)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanarSnake)
+    ->ArgsProduct({{0, 1}, {10, 20, 40}})
+    ->ArgNames({"quick", "segments"})
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,124 @@
+// bench_loop.cpp: the dog_barriers loop, one control step (2 physics steps of 0.01 s) at a time,
+// in the published setup (gravity 3, control interval 2, noise 0.1, epsC = epsA = 0.1, delay 2,
+// averaging 2, root normalisation):
+// - BM_BareDogArena: the floor of the cost: the same dog and arena stepped with constant motor
+//   targets and nothing else (no controller, no noise, no recording, no metrics);
+// - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
+//   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
+// Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid).
+// Counter "x_realtime": simulated seconds per wall second.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "playful/physics/arena.hpp"
+#include "playful/physics/bodies/dog.hpp"
+#include "playful/sim/brains.hpp"
+#include "playful/sim/experiment.hpp"
+#include "playful/sim/metrics.hpp"
+#include "playful/sim/recorder.hpp"
+
+namespace {
+
+namespace ph = playful::physics;
+namespace sim = playful::sim;
+
+// the published world, with the stepper and servo mode of the benchmark's arguments
+struct Setup {
+  ph::WorldConfig world;
+  ph::DogConfig dog;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig experiment;
+};
+
+Setup published(const benchmark::State& state) {
+  Setup s;
+  s.world.gravity = 3.0;
+  s.world.stepper = state.range(0) == 0 ? ph::Stepper::step : ph::Stepper::quick;
+  s.world.quick_iterations = static_cast<int>(state.range(1));
+  s.dog.servo_mode = state.range(2) == 0 ? ph::ServoMode::velocity : ph::ServoMode::pid;
+  auto& hk = s.brain.homeokinesis;
+  hk.epsC = 0.1;
+  hk.epsA = 0.1;
+  hk.steps4Delay = 2;
+  hk.steps4Averaging = 2;
+  hk.ctrl_norm = playful::control::ErrorNorm::root;
+  hk.model_norm = playful::control::ErrorNorm::root;
+  s.experiment.control_interval = 2;
+  s.experiment.hold_time = 1.0;
+  s.experiment.noise.strength = 0.1;
+  s.experiment.noise.tau = 0.05;
+  return s;
+}
+
+std::string label(const Setup& s) {
+  std::string l = s.world.stepper == ph::Stepper::step ? "step" : "quick" + std::to_string(s.world.quick_iterations);
+  return l + (s.dog.servo_mode == ph::ServoMode::pid ? " pid" : " velocity");
+}
+
+void BM_BareDogArena(benchmark::State& state) {
+  const Setup s = published(state);
+  ph::World world(s.world, 1);
+  ph::BarrierArena arena(world);
+  ph::Dog dog(world, s.dog);
+  // constant targets: the initial pose; settle for 2 s
+  const std::vector<double> y(dog.motor_count(), 0.0);
+  dog.act(y);
+  for (int i = 0; i < 200; ++i) world.step();
+  for (auto _ : state) {
+    world.step();
+    world.step();
+  }
+  state.counters["x_realtime"] = benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["contacts"] = world.last_contacts();
+  state.SetLabel(label(s));
+}
+
+void BM_FullControlStep(benchmark::State& state) {
+  const Setup s = published(state);
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("playful_bench_series_" + std::to_string(getpid()) + ".csv");
+  {
+    ph::World world(s.world, 1);
+    ph::BarrierArena arena(world);
+    ph::Dog dog(world, s.dog);
+    auto brain = sim::make_brain(dog.sensor_count(), dog.motor_count(), s.brain);
+    sim::Experiment e(world, dog, *brain, &arena, s.experiment, 1);
+    // the observers of a run: series.csv every 0.05 s, the standard, barrier and fall metrics
+    sim::SeriesRecorder series(e, file, 0.05);
+    sim::StandardMetrics standard(e);
+    sim::BarrierMetrics crossing(arena);
+    sim::FallMetrics falls;
+    e.add_observer(series);
+    e.add_observer(standard);
+    e.add_observer(crossing);
+    e.add_observer(falls);
+    // past the hold
+    for (int i = 0; i < 100; ++i) e.step();
+    for (auto _ : state) e.step();
+    state.counters["x_realtime"] = benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["contacts"] = world.last_contacts();
+    state.SetLabel(label(s));
+    series.finish();
+  }
+  std::filesystem::remove(file);
+}
+
+// {stepper, quick iterations, servo mode}
+void loop_args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"quick", "iters", "pid"});
+  b->Args({0, 30, 0})->Args({0, 30, 1});
+  for (int iters : {10, 20, 30}) b->Args({1, iters, 0})->Args({1, iters, 1});
+  b->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK(BM_BareDogArena)->Apply(loop_args);
+BENCHMARK(BM_FullControlStep)->Apply(loop_args);
+
+}  // namespace
+
+BENCHMARK_MAIN();

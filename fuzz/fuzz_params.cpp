@@ -1,0 +1,72 @@
+// fuzz target: the command line's parsers. Each line of the input is given to the parameter
+// table (bound to the real configs of the programs), to parse_duration and to parse_size. Bad
+// input may only ever throw InputError; after any accepted assignment every config validates.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "playful/params.hpp"
+#include "playful/physics/arena.hpp"
+#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/world.hpp"
+#include "playful/render/config.hpp"
+#include "playful/sim/brains.hpp"
+#include "playful/sim/experiment.hpp"
+#include "playful/sim/program.hpp"
+
+using namespace playful;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // the configs of a program, bound as the crawler binds them
+  physics::WorldConfig world;
+  physics::ThreeSegmentConfig body;
+  physics::FloorConfig floor;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig experiment;
+  render::RenderConfig render;
+  render::CameraConfig camera;
+  render::VideoConfig video;
+  ParamTable table;
+  world.bind(table);
+  body.bind(table, "crawler");
+  floor.bind(table, "arena");
+  brain.bind(table);
+  experiment.bind(table);
+  render.bind(table, "render");
+  camera.bind(table, "camera");
+  video.bind(table, "video");
+
+  // every line through every parser
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    try {
+      table.set_assignment(line);
+    } catch (const InputError&) {
+    }
+    try {
+      const double s = sim::parse_duration(line, 0.01);
+      if (!(s >= 0 && s <= 1e8)) __builtin_trap();
+    } catch (const InputError&) {
+    }
+    try {
+      const auto [w, h] = sim::parse_size(line);
+      if (w < 16 || h < 16 || w > 8192 || h > 8192) __builtin_trap();
+    } catch (const InputError&) {
+    }
+  }
+
+  // whatever the table accepted is within the documented ranges
+  world.validate();
+  body.validate();
+  brain.validate();
+  experiment.validate();
+  render.validate();
+  camera.validate();
+  video.validate();
+  return 0;
+}

@@ -1,0 +1,110 @@
+// snake.hpp: chains of segments laid along x: the planar and 3D servo snakes, the flat-footed
+// snake and the hurling snake (balls on ball joints, pushed at the head).
+#pragma once
+
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "playful/params.hpp"
+#include "playful/physics/robot.hpp"
+
+namespace playful::physics {
+
+/// Which snake.
+enum class SnakeKind {
+  planar,   ///< capsules on hinges about the vertical: segments - 1 servos
+  servo3d,  ///< capsules on universal joints (vertical, then lateral axis): 2 (segments - 1) servos
+  flatfoot,  ///< the 3D snake whose two end segments are flat boxes
+  hurling    ///< balls on ball joints; two force motors push the head in the plane
+};
+
+/// Everything that describes a snake. SI units; angles in rad. Defaults are the reference snakes.
+struct SnakeConfig {
+  /// planar|servo3d|flatfoot|hurling
+  SnakeKind kind = SnakeKind::planar;
+  /// number of segments (or balls), -, [2, 200]
+  int segments = 10;
+  /// friction coefficient of every part, -, [0, 100]
+  double friction = 0.8;
+
+  // capsule segments (planar, servo3d, flatfoot)
+  /// capsule radius, m, [0.01, 5]
+  double segment_radius = 0.16;
+  /// capsule length = distance between joints, m, [0.02, 20]
+  double segment_length = 0.8;
+  /// capsule mass, kg, [0.001, 100]
+  double segment_mass = 0.1;
+  /// servo range +- about straight (pi/4), rad, [0.01, 1.5]
+  double joint_range = std::numbers::pi / 4;
+  /// servo torque, N m, (0, 1000]
+  double power = 1.0;
+  /// servo damping relative to its torque (x power), s/rad, [0, 100]
+  double joint_friction = 0.02;
+  /// joint motor (velocity) or torque PID (pid)
+  ServoMode servo_mode = ServoMode::velocity;
+
+  // flat feet: the end segments of the flatfoot snake
+  /// foot box length along the snake (x), m, [0.01, 20]
+  double foot_length = 1.44;
+  /// foot box width across the snake (y), m, [0.01, 20]
+  double foot_width = 2.4;
+  /// foot box height, m, [0.01, 5]
+  double foot_height = 0.24;
+  /// foot mass, kg, [0.001, 100]
+  double foot_mass = 0.3;
+
+  // hurling snake
+  /// ball radius, m, [0.01, 5]
+  double ball_radius = 0.173;
+  /// distance between neighbouring ball centres, m, [0.02, 20]
+  double ball_spacing = 0.38;
+  /// ball mass, kg, [0.001, 100]
+  double ball_mass = 1.0;
+  /// force on the head per unit motor value, N, [0, 1000]
+  double push_force = 3.0;
+  /// sensor = head displacement per control step x this, 1/m, (0, 1e4]
+  double displacement_gain = 20;
+
+  /// throws InputError naming the first bad member and its value
+  void validate() const;
+  /// binds every member to `table` under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix = "snake");
+};
+
+/// A snake lying straight along x, its head (segment 0) at the +x end, its middle at the given
+/// position. Servo snakes: motors and sensors are the joint servos from head to tail, named
+/// "yaw_<i>" (planar) or "yaw_<i>", "pitch_<i>" (3D, interleaved); motor 0 holds it straight.
+/// Hurling snake: motors "push_x", "push_y" (force push_force y on the head, in the plane);
+/// sensors "head_dx", "head_dy" (the head's planar displacement since the previous sense(), times
+/// displacement_gain: sense() must be called once per control step). Main body: the middle
+/// segment.
+class Snake : public ServoRobot {
+ public:
+  /// builds the snake resting on the ground, centred at (position.x, position.y) and
+  /// position.z above the ground; validates `config` first (throws InputError). The hurling
+  /// snake's push is applied on every physics step by a World step hook.
+  Snake(World& world, const SnakeConfig& config, Vec3 position = {0, 0, 0}, int group = 1);
+  /// sets the push to zero: the step hook lives on in the World, as do the bodies
+  ~Snake() override;
+  Snake(const Snake&) = delete;
+  Snake& operator=(const Snake&) = delete;
+  /// the configuration it was built from
+  const SnakeConfig& config() const { return cfg_; }
+  /// the head segment (ball)
+  Body& head() const { return *head_; }
+
+ private:
+  // the hurling push, shared with the world's step hook
+  struct Push {
+    Body* head = nullptr;
+    double force = 0;
+    double y[2] = {0, 0};
+  };
+  SnakeConfig cfg_;
+  Body* head_ = nullptr;
+  std::shared_ptr<Push> push_;
+  Vec3 last_head_{0, 0, 0};
+};
+
+}  // namespace playful::physics

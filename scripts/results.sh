@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# Runs the paper's experiments over several seeds, two at a time, and writes the tables and a
+# few plots into docs/results.md (between its "results:begin" and "results:end" markers; the
+# text around them is kept) and docs/images/results/.
+#   scripts/results.sh [--quick] [--jobs N]
+# BIN (default build/bin) holds the programs, OUT (default out/results) gets every run's
+# outputs. --quick runs each experiment for 1/30 of its time, to try the script.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${BIN:-$root/build/bin}
+out=${OUT:-$root/out/results}
+jobs=2 scale=1
+while [ $# -gt 0 ]; do
+  case $1 in
+    --quick) scale=30 ;;
+    --jobs) jobs=$2; shift ;;
+    *) echo "usage: $0 [--quick] [--jobs N]" >&2; exit 2 ;;
+  esac
+  shift
+done
+for p in dog_barriers hippodog snake sphere wheeled; do
+  [ -x "$bin/$p" ] || { echo "error: $bin/$p not built (set BIN)" >&2; exit 2; }
+done
+mkdir -p "$out"
+
+# the runs: name, program, simulated seconds, seed, extra arguments
+runs=()
+for s in 1 2 3 4 5; do runs+=("dog_s$s dog_barriers 7200 $s"); done
+for s in 1 2 3; do runs+=("hippodog_s$s hippodog 3600 $s"); done
+for k in planar servo3d flatfoot hurling; do
+  for s in 1 2; do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
+done
+for s in 1 2 3; do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
+
+# run them, $jobs at a time; a failed run is reported in the tables, not fatal
+run_one() {
+  local name=$1 prog=$2 secs=$3 seed=$4; shift 4
+  local t=$((secs / scale))
+  "$bin/$prog" --quiet --simtime "${t}s" --seed "$seed" --out "$out/$name" "$@" \
+    >"$out/$name.log" 2>&1 || echo "$name: exit $?" >>"$out/$name.log"
+  echo "done $name"
+}
+export -f run_one
+export bin out scale
+printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
+
+# the tables and the pictures
+mkdir -p "$root/docs/images/results"
+python3 - "$out" "$root/docs/results.md" <<'PY'
+import json, os, sys
+out, doc = sys.argv[1], sys.argv[2]
+
+def load(name):
+    try:
+        return json.load(open(os.path.join(out, name, "summary.json")))
+    except (OSError, ValueError):
+        return None
+
+def fmt(v, unit=""):
+    if v is None:
+        return "never"
+    if unit == "min":
+        return f"{v:.0f} s ({v / 60:.1f} min)"
+    if isinstance(v, float) and not v.is_integer():
+        return f"{v:.3g}"
+    return f"{v:.0f}" if isinstance(v, float) else str(v)
+
+lines = []
+def barrier_table(title, names):
+    lines.append(f"### {title}\n")
+    lines.append("| seed | status | left rest | barrier 1 crossed | barrier 2 crossed | barrier 3 crossed "
+                 "| final ring | max ring | falls | longest fall | fallen | TLE (last min) | model error (last min) |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for n in names:
+        s = load(n)
+        if s is None:
+            lines.append(f"| {n} | missing | | | | | | | | | | | |")
+            continue
+        m = s["metrics"]
+        c = m.get("barrier_crossed_s", [None] * 3)
+        lines.append(
+            f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} s "
+            f"| {fmt(c[0], 'min')} | {fmt(c[1], 'min')} | {fmt(c[2], 'min')} "
+            f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} | {fmt(m.get('falls'))} "
+            f"| {fmt(m.get('longest_fall_s'))} s | {100 * (m.get('fallen_fraction') or 0):.1f} % "
+            f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
+    lines.append("")
+
+def motion_table(title, names):
+    lines.append(f"### {title}\n")
+    lines.append("| run | seed | status | left rest | distance | mean speed | net displacement | mean activity "
+                 "| TLE (last min) | model error (last min) |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    for n in names:
+        s = load(n)
+        if s is None:
+            lines.append(f"| {n} | | missing | | | | | | | |")
+            continue
+        m = s["metrics"]
+        lines.append(
+            f"| {n.rsplit('_s', 1)[0]} | {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
+            f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('distance_m'))} m | {fmt(m.get('mean_speed_mps'))} m/s "
+            f"| {fmt(m.get('net_displacement_m'))} m | {fmt(m.get('mean_activity'))} "
+            f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
+    lines.append("")
+
+barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 6)])
+barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 4)])
+motion_table("Snakes on a flat floor (5 simulated minutes)",
+             [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in (1, 2)])
+motion_table("Sphere and wheeled robot in a walled square (5 simulated minutes)",
+             [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in (1, 2, 3)])
+
+# the pictures: copied (scaled down when ffmpeg is there) into docs/images/results
+pictures = [("dog_s1", "track.png", "dog, seed 1: track over the barrier rings"),
+            ("dog_s1", "learning.png", "dog, seed 1: feedback strength, TLE and model error"),
+            ("hippodog_s1", "track.png", "hippodog, seed 1: track"),
+            ("snake_servo3d_s1", "sensors.png", "3D servo snake, seed 1: joint angles"),
+            ("sphere_s1", "track.png", "sphere, seed 1: track in the walled square"),
+            ("wheeled_s1", "track.png", "wheeled robot, seed 1: track in the walled square")]
+images = os.path.join(os.path.dirname(doc), "images", "results")
+lines.append("### Plots\n")
+for run, png, caption in pictures:
+    src = os.path.join(out, run, png)
+    if not os.path.exists(src):
+        continue
+    dst_name = f"{run}_{png}"
+    dst = os.path.join(images, dst_name)
+    if os.system(f"ffmpeg -loglevel error -y -i '{src}' -vf scale=500:-1 '{dst}' 2>/dev/null") != 0:
+        os.system(f"cp '{src}' '{dst}'")
+    lines.append(f"![{caption}](images/results/{dst_name})\n")
+
+begin, end = "<!-- results:begin -->", "<!-- results:end -->"
+text = open(doc).read() if os.path.exists(doc) else f"# Results\n\n{begin}\n{end}\n"
+if begin not in text or end not in text:
+    text += f"\n{begin}\n{end}\n"
+head, rest = text.split(begin, 1)
+tail = rest.split(end, 1)[1]
+open(doc, "w").write(head + begin + "\n\n" + "\n".join(lines) + "\n" + end + tail)
+print("wrote", doc)
+PY

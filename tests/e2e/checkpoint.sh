@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Checkpoints, resuming, interruption and blow-ups, seen from outside:
+# - a run resumed from its checkpoint at 5 s writes, row for row and byte for byte, the series
+#   of the uninterrupted run after 5 s;
+# - a bad checkpoint (missing, truncated, garbage, another program, other parameters or seed,
+#   wrong shapes) gives exit 2, one line "error: ..." and no output;
+# - SIGTERM ends a long run cleanly: exit 130, status "interrupted", complete series.csv;
+# - absurd servo power blows the world up: exit 3, time and body named, outputs complete.
+#   checkpoint.sh BIN_DIR SCRATCH_DIR
+set -uo pipefail
+bin=$(cd "$1" && pwd) scratch=$2
+prog=$bin/crawler
+rm -rf "$scratch"
+mkdir -p "$scratch"
+cd "$scratch" || exit 1
+failures=0 passes=0
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { passes=$((passes + 1)); }
+
+# complete FOLDER: no .part file, and every row of series.csv has the header's number of fields
+complete() {
+  local dir=$1
+  [ -s "$dir/series.csv" ] || { fail "$dir: no series.csv"; return; }
+  [ "$(find "$dir" -name '*.part*' | wc -l)" -eq 0 ] || { fail "$dir: a .part file was left"; return; }
+  awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$dir/series.csv" ||
+    { fail "$dir: a row of series.csv lacks columns"; return; }
+  pass
+}
+
+run=(--quiet --seed 7 --no-plots)
+
+# the uninterrupted run, a run that checkpoints at 5 s, and the run resumed from it
+"$prog" "${run[@]}" --simtime 10s --out full || fail "full run"
+"$prog" "${run[@]}" --simtime 7s --checkpoint-every 5s --out first || fail "checkpointing run"
+[ -s first/checkpoint.json ] && pass || fail "no checkpoint.json"
+[ "$(find first -name '*.part' | wc -l)" -eq 0 ] && pass || fail "checkpoint left a .part file"
+grep -q '"time": 4.99999' first/checkpoint.json && pass || fail "checkpoint not at 5 s"
+# checkpointing does not change the run
+cmp -s <(head -n "$(wc -l < first/series.csv)" full/series.csv) first/series.csv && pass ||
+  fail "the checkpointing run differs from the full run"
+# a path with spaces, quotes, $ and ;
+cp first/checkpoint.json "cp 'q' \$HOME; x.json"
+"$prog" "${run[@]}" --simtime 10s --resume "cp 'q' \$HOME; x.json" --out resumed; code=$?
+[ $code -eq 0 ] && pass || fail "resumed run -> exit $code"
+first_row=$(sed -n 2p resumed/series.csv)
+[[ $first_row == 5,* ]] && pass || fail "resumed series starts at ${first_row%%,*}, not 5"
+line=$(grep -n -F -x -- "$first_row" full/series.csv | cut -d: -f1)
+if [ -n "$line" ] && cmp -s <(tail -n +"$line" full/series.csv) <(tail -n +2 resumed/series.csv); then pass
+else fail "the resumed series differs from the full run after 5 s"; fi
+[ "$(wc -l < resumed/series.csv)" -gt 50 ] && pass || fail "resumed series too short"
+grep -q '"resumed"' resumed/summary.json && pass || fail "summary does not say resumed"
+
+# bad checkpoints: exit 2, one line naming the problem, no output
+expect_bad() {
+  local needle=$1; shift
+  rm -rf bad
+  local err code
+  err=$("$prog" "${run[@]}" --simtime 10s --out bad "$@" 2>&1 >/dev/null); code=$?
+  if [ $code -ne 2 ]; then fail "$* -> exit $code, expected 2 ($err)"; return; fi
+  if [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then fail "$* -> not one line: $err"; return; fi
+  case "$err" in error:*"$needle"*) ;; *) fail "$* -> '$err' does not name '$needle'"; return ;; esac
+  [ -e bad ] && { fail "$* -> left output behind"; return; }
+  pass
+}
+cp=first/checkpoint.json
+head -c 2000 $cp > truncated.json
+echo 'not json at all' > garbage.json
+: > empty.json
+sed 's/"program": "crawler"/"program": "snake"/' $cp > other_program.json
+sed '0,/"servo_targets": \[/s//"servo_targets": [ 0.5,/' $cp > extra_servo.json
+sed 's/"three\.hinge0"/"three.hingeX"/g' $cp > other_sensors.json
+sed '0,/"position": \[/s//"position": [ "x",/' $cp > bad_position.json
+sed '0,/"quaternion": \[/s//"quaternion": [ 0.5,/' $cp > long_quaternion.json
+sed 's/"x_buffer"/"x_bufer"/' $cp > bad_controller.json
+expect_bad "no-such.json" --resume no-such.json
+expect_bad "is not a file" --resume first
+expect_bad "truncated" --resume truncated.json
+expect_bad "garbage" --resume garbage.json
+expect_bad "empty" --resume empty.json
+expect_bad "snake" --resume other_program.json
+expect_bad "servo" --resume extra_servo.json
+expect_bad "sensors" --resume other_sensors.json
+expect_bad "position" --resume bad_position.json
+expect_bad "quaternion' does not have 4 numbers" --resume long_quaternion.json
+expect_bad "x_buffer" --resume bad_controller.json
+expect_bad "world.gravity" --resume $cp --set world.gravity=9
+expect_bad "seed" --resume $cp --seed 8
+expect_bad "--checkpoint-every" --checkpoint-every 0s
+expect_bad "--checkpoint-every" --checkpoint-every soon
+
+# SIGTERM during a long run
+"$prog" --quiet --seed 1 --no-plots --simtime 1h --checkpoint-every 1h --out long & pid=$!
+for _ in $(seq 1 300); do [ -e long/series.csv.part ] && break; sleep 0.1; done
+sleep 1
+kill -TERM $pid
+wait $pid; code=$?
+[ $code -eq 130 ] && pass || fail "SIGTERM -> exit $code, expected 130"
+grep -q '"status": "interrupted"' long/summary.json 2>/dev/null && pass || fail "summary status not interrupted"
+complete long
+[ "$(wc -l < long/series.csv)" -gt 2 ] && pass || fail "interrupted series has no rows"
+# the interrupted run saved where it stopped, and that checkpoint can be resumed
+[ -s long/checkpoint.json ] && pass || fail "the interrupted run wrote no checkpoint"
+"$prog" --quiet --seed 1 --no-plots --simtime 0s --resume long/checkpoint.json --out long_resumed && pass ||
+  fail "the interrupted run's checkpoint does not resume"
+
+# absurd servo power on tiny segments: the world blows up within the first second
+err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set controller.kind=sine --set crawler.power=1e4 \
+      --set crawler.mass=0.001 --set crawler.radius=0.001 2>&1 >/dev/null); code=$?
+[ $code -eq 3 ] && pass || fail "absurd power -> exit $code ($err)"
+[[ $err == error:*three.segment*"t = "* ]] && pass || fail "absurd power message: $err"
+grep -q '"status": "diverged"' boom/summary.json 2>/dev/null && pass || fail "absurd power summary"
+complete boom
+
+echo "checkpoint: $passes passed, $failures failed"
+[ $failures -eq 0 ]

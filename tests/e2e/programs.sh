@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The experiment programs, each seen from outside: a short quiet run exits 0 and writes a
+# series.csv whose rows all have the header's column count and a summary.json with status ok
+# and the standard metrics; --params lists the body's, the controller's and the arena's
+# parameters; a bad --set exits 2.
+#   programs.sh BIN_DIR SCRATCH_DIR
+set -uo pipefail
+bin=$1 scratch=$2
+rm -rf "$scratch"
+mkdir -p "$scratch"
+failures=0 passes=0
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { passes=$((passes + 1)); }
+
+# check_csv FILE: a header and at least two rows, every row with the header's column count
+check_csv() {
+  awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit (bad || NR < 3 || n < 2) }' "$1"
+}
+
+# check_summary FILE KEYS...: status "ok" and every key present under "metrics"
+check_summary() {
+  local file=$1; shift
+  python3 - "$file" "$@" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+missing = [k for k in sys.argv[2:] if k not in s.get("metrics", {})]
+if s.get("status") != "ok" or missing:
+    print("status", s.get("status"), "missing", missing)
+    sys.exit(1)
+PY
+}
+
+# check_program NAME BODY_PREFIX METRICS... [-- EXTRA_ARGS...]: the checks above for one program
+check_program() {
+  local name=$1 body=$2; shift 2
+  local metrics=() extra=()
+  while [ $# -gt 0 ] && [ "$1" != "--" ]; do metrics+=("$1"); shift; done
+  [ $# -gt 0 ] && { shift; extra=("$@"); }
+  local prog=$bin/$name out=$scratch/$name
+  if [ ! -x "$prog" ]; then fail "$name: $prog not built"; return; fi
+
+  # a short run
+  local code
+  "$prog" --quiet --simtime 5s --seed 3 --out "$out" "${extra[@]}" >"$scratch/$name.log" 2>&1
+  code=$?
+  if [ $code -ne 0 ]; then fail "$name: exit $code ($(tail -n 3 "$scratch/$name.log"))"; else pass; fi
+  if [ -s "$scratch/$name.log" ]; then fail "$name: --quiet printed: $(head -n 2 "$scratch/$name.log")"; else pass; fi
+  if check_csv "$out/series.csv"; then pass; else fail "$name: series.csv malformed or missing"; fi
+  if check_summary "$out/summary.json" "${metrics[@]}"; then pass; else fail "$name: summary.json"; fi
+
+  # the parameter listing names the body's, the controller's and the arena's parameters
+  local listing
+  listing=$("$prog" --params "${extra[@]}" 2>&1)
+  for prefix in "$body." controller. arena. world.; do
+    if grep -q "^ *$prefix" <<<"$listing"; then pass; else fail "$name: --params lists no $prefix*"; fi
+  done
+
+  # a bad --set: exit 2, nothing written
+  rm -rf "$scratch/bad"
+  "$prog" --quiet --simtime 1s --out "$scratch/bad" --set "$body.nosuch=1" >/dev/null 2>&1
+  code=$?
+  if [ $code -eq 2 ] && [ ! -e "$scratch/bad" ]; then pass; else fail "$name: bad --set -> exit $code"; fi
+  "$prog" --quiet --simtime 1s --out "$scratch/bad" --set "controller.epsC=-1" >/dev/null 2>&1
+  code=$?
+  if [ $code -eq 2 ]; then pass; else fail "$name: controller.epsC=-1 -> exit $code"; fi
+}
+
+standard="left_rest_s mean_tle_last_min mean_model_error_last_min distance_m mean_speed_mps"
+barrier="barrier_crossed_s final_ring max_ring falls"
+
+# shellcheck disable=SC2086
+check_program dog_barriers dog $standard $barrier
+check_program hippodog dog $standard $barrier
+for kind in planar servo3d flatfoot hurling; do
+  check_program snake snake $standard -- --set snake.kind=$kind
+done
+check_program sphere sphere $standard
+check_program wheeled wheeled $standard
+
+# the snake kinds really differ: the hurling snake has 2 motors, the 3D snake 18 (y_* columns)
+motors() { head -n 1 "$1" | tr , '\n' | grep -c '^y_'; }
+m_hurl=$(motors "$scratch/snake/series.csv")
+"$bin/snake" --quiet --simtime 1s --out "$scratch/snake3d" --set snake.kind=servo3d >/dev/null 2>&1
+m_3d=$(motors "$scratch/snake3d/series.csv")
+if [ "$m_hurl" = 2 ] && [ "$m_3d" = 18 ]; then pass; else fail "snake motors: hurling $m_hurl, servo3d $m_3d"; fi
+# a bad snake kind names the word
+err=$("$bin/snake" --quiet --simtime 1s --out "$scratch/bad" --set snake.kind=worm 2>&1 >/dev/null)
+code=$?
+if [ $code -eq 2 ] && [[ $err == error:*worm* ]]; then pass; else fail "snake.kind=worm -> $code $err"; fi
+
+# one_dim has no body or arena: a run and its outputs
+"$bin/one_dim" --quiet --simtime 50s --out "$scratch/one_dim" >/dev/null 2>&1
+code=$?
+if [ $code -eq 0 ] && check_csv "$scratch/one_dim/series.csv" &&
+   check_summary "$scratch/one_dim/summary.json" mean_tle_last_min mean_model_error_last_min; then pass
+else fail "one_dim: exit $code or bad outputs"; fi
+
+echo "programs: $passes passed, $failures failed"
+[ $failures -eq 0 ]

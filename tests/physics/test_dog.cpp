@@ -1,0 +1,300 @@
+// test_dog.cpp: the dog and the hippodog: sensors and motors, rest, servo tracking, a drop, the
+// support box against a push, and the hippodog getting back onto its feet.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "playful/physics/bodies/dog.hpp"
+
+namespace playful::physics {
+namespace {
+
+// the reference settings of the dog experiments
+WorldConfig reference_world(Stepper stepper = Stepper::quick) {
+  WorldConfig w;
+  w.gravity = 3;
+  w.step = 0.01;
+  w.stepper = stepper;
+  return w;
+}
+
+// steps `seconds` of simulated time with constant motor values
+void run(World& world, Robot& robot, const std::vector<double>& y, double seconds) {
+  robot.act(y);
+  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  for (int i = 0; i < n; ++i) world.step();
+}
+
+// the fastest linear speed of any of the robot's bodies, m/s
+double max_speed(const ServoRobot& robot) {
+  double v = 0;
+  for (const Body* b : robot.bodies()) {
+    const Vec3 u = b->linear_velocity();
+    v = std::max(v, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+  }
+  return v;
+}
+
+// the z component of the main body's up axis: 1 upright, 0 on its side
+double uprightness(const Robot& robot) { return robot.main_body().pose().rotation[8]; }
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+TEST(Dog, HasTwelveNamedServosInOrder) {
+  World world(reference_world());
+  world.add_ground();
+  Dog dog(world, DogConfig{});
+  const std::vector<std::string> names = {"neck",
+                                          "tail",
+                                          "hip_front_left",
+                                          "hip_front_right",
+                                          "hip_hind_left",
+                                          "hip_hind_right",
+                                          "knee_front_left",
+                                          "knee_front_right",
+                                          "knee_hind_left",
+                                          "knee_hind_right",
+                                          "ankle_hind_left",
+                                          "ankle_hind_right"};
+  EXPECT_EQ(dog.motor_names(), names);
+  EXPECT_EQ(dog.sensor_names(), names);
+  EXPECT_EQ(dog.dof(), 12);
+  EXPECT_EQ(dog.name(), "dog");
+  EXPECT_EQ(&dog.main_body(), &dog.trunk());
+  EXPECT_NEAR(dog.mass(), 0.8 + 0.1 + 0.05 + 4 * 0.15 + 4 * 0.075 + 2 * 0.05, 1e-9);
+  // the hind leg with its foot reaches 0.675 m below the hip, the front leg 0.63 m
+  EXPECT_NEAR(dog.leg_length(), 0.6, 0.1);
+}
+
+TEST(Dog, ConfigValidatesAndBindsEveryMember) {
+  DogConfig c;
+  EXPECT_NO_THROW(c.validate());
+  ParamTable table;
+  c.bind(table);
+  EXPECT_EQ(table.params().size(), 56u);
+  EXPECT_TRUE(table.has("dog.support_box"));
+  EXPECT_TRUE(table.has("dog.spherical_trunk"));
+  EXPECT_TRUE(table.has("dog.damping_factor"));
+  table.set("dog.power_factor", "2");
+  EXPECT_EQ(c.power_factor, 2);
+  EXPECT_THROW(table.set("dog.hip_power", "-1"), InputError);
+  DogConfig bad;
+  bad.knee_power = -3;
+  try {
+    bad.validate();
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("knee_power"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-3"), std::string::npos) << e.what();
+  }
+  World world(reference_world());
+  EXPECT_THROW(Dog(world, bad), InputError);
+}
+
+TEST(Dog, StandsStillWithMotorsAtZero) {
+  for (Stepper stepper : {Stepper::step, Stepper::quick}) {
+    World world(reference_world(stepper));
+    world.add_ground();
+    Dog dog(world, DogConfig{});
+    const std::vector<double> zero(12, 0.0);
+    run(world, dog, zero, 2.0);
+    const Vec3 start = dog.trunk().position();
+    double fastest = 0;
+    for (int i = 0; i < 1000; ++i) {
+      world.step();
+      fastest = std::max(fastest, max_speed(dog));
+    }
+    const Vec3 end = dog.trunk().position();
+    EXPECT_LT(fastest, 0.02);
+    EXPECT_LT(distance(start, end), 0.01);
+    EXPECT_GT(uprightness(dog), 0.98);
+    EXPECT_GT(end[2], 0.6);
+    // the servos hold the pose. The hind ankles carry about their full 0.1 N m when standing:
+    // the exact stepper holds them, QuickStep (30 sweeps) lets them creep ~0.015 per second.
+    std::vector<double> x(12);
+    dog.sense(x);
+    for (double v : x) EXPECT_NEAR(v, 0.0, stepper == Stepper::step ? 0.01 : 0.2);
+  }
+}
+
+TEST(Dog, EachServoReachesItsTarget) {
+  World world(reference_world());
+  world.add_ground();
+  Dog dog(world, DogConfig{}, {0, 0, 0.3});
+  dog.hold(true);
+  std::vector<double> y(12, 0.0);
+  std::vector<double> x(12);
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (double target : {0.7, -0.7}) {
+      y.assign(12, 0.0);
+      y[i] = target;
+      run(world, dog, y, 2.0);
+      dog.sense(x);
+      EXPECT_NEAR(x[i], target, 0.1) << dog.motor_names()[i];
+    }
+  }
+}
+
+TEST(Dog, DroppedFromAHeightLandsCalmly) {
+  for (const DogConfig& config : {DogConfig{}, hippodog_config()})
+    for (Stepper stepper : {Stepper::quick, Stepper::step}) {
+      World world(reference_world(stepper));
+      world.add_ground();
+      Dog dog(world, config, {0, 0, 0.3});
+      const std::vector<double> zero(12, 0.0);
+      double fastest = 0;
+      dog.act(zero);
+      for (int i = 0; i < 400; ++i) {
+        ASSERT_NO_THROW(world.step());
+        fastest = std::max(fastest, max_speed(dog));
+      }
+      EXPECT_LT(fastest, 3.0) << dog.name();
+      EXPECT_LT(max_speed(dog), 0.05) << dog.name();
+      EXPECT_GT(uprightness(dog), 0.95) << dog.name();
+    }
+}
+
+// pushes the trunk sideways for `seconds` with `force`, then lets it settle; returns the lowest
+// uprightness seen and the final one
+std::pair<double, double> push_sideways(bool support_box, double force, double seconds) {
+  World world(reference_world());
+  world.add_ground();
+  DogConfig c;
+  c.support_box = support_box;
+  Dog dog(world, c);
+  const std::vector<double> zero(12, 0.0);
+  run(world, dog, zero, 1.0);
+  double lowest = 1;
+  const int push_steps = static_cast<int>(std::lround(seconds / world.config().step));
+  for (int i = 0; i < 500; ++i) {
+    if (i < push_steps) {
+      // the force acts at the top of the trunk, as a shove would
+      dog.trunk().add_force({0, force, 0});
+      dog.trunk().add_torque({-force * 0.3, 0, 0});
+    }
+    world.step();
+    lowest = std::min(lowest, uprightness(dog));
+  }
+  return {lowest, uprightness(dog)};
+}
+
+// a shove of 6 N for 0.3 s at the top of the trunk
+constexpr double kShove = 6.0;
+constexpr double kShoveTime = 0.3;
+
+TEST(Dog, SupportBoxKeepsItUprightWhenPushed) {
+  const auto [lowest, final_up] = push_sideways(true, kShove, kShoveTime);
+  EXPECT_GT(lowest, 0.7);
+  EXPECT_GT(final_up, 0.95);
+}
+
+TEST(Dog, WithoutSupportBoxTheSamePushTipsItOver) {
+  const auto [lowest, final_up] = push_sideways(false, kShove, kShoveTime);
+  EXPECT_LT(lowest, 0.5);
+  EXPECT_LT(final_up, 0.5);
+}
+
+TEST(Dog, SupportBoxTouchesTheGroundOnly) {
+  // a wall beside the dog inside the support box's reach (the box spans |y| < 0.835 and
+  // z > 0.35): were the box to collide with obstacles, the wall would shove the dog away
+  World world(reference_world());
+  world.add_ground();
+  GeomSpec wall;
+  wall.shape = Shape::box(3, 0.2, 0.6);
+  wall.offset.position = {0, 0.75, 0.3};
+  wall.category = category::obstacle;
+  world.add_static(wall);
+  Dog dog(world, DogConfig{});
+  run(world, dog, std::vector<double>(12, 0.0), 3.0);
+  EXPECT_LT(max_speed(dog), 0.02);
+  EXPECT_GT(uprightness(dog), 0.98);
+  EXPECT_NEAR(dog.trunk().position()[1], 0.0, 0.005);
+}
+
+TEST(Hippodog, IsTheDogWithASphereTrunk) {
+  World world(reference_world());
+  world.add_ground();
+  Dog dog(world, hippodog_config());
+  EXPECT_EQ(dog.name(), "hippodog");
+  EXPECT_EQ(dog.motor_count(), 12u);
+  EXPECT_FALSE(dog.config().support_box);
+  run(world, dog, std::vector<double>(12, 0.0), 3.0);
+  EXPECT_GT(uprightness(dog), 0.95);
+  EXPECT_LT(max_speed(dog), 0.02);
+}
+
+// turns the whole robot by 90 degrees about the x axis through its main body, onto its left
+// side, and lifts it so that nothing is below the ground; velocities zero
+void lay_on_side(ServoRobot& robot, double lift) {
+  const Vec3 pivot = robot.main_body().position();
+  const Mat3 turn = {1, 0, 0, 0, 0, -1, 0, 1, 0};
+  for (Body* b : robot.bodies()) {
+    Pose p = b->pose();
+    const Vec3 d = {p.position[0] - pivot[0], p.position[1] - pivot[1], p.position[2] - pivot[2]};
+    p.position = {pivot[0] + d[0], pivot[1] - d[2], lift + d[1]};
+    Mat3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) r[3 * i + j] += turn[3 * i + k] * p.rotation[3 * k + j];
+    p.rotation = r;
+    b->set_pose(p);
+    b->set_velocity({0, 0, 0}, {0, 0, 0});
+  }
+}
+
+// the motor pattern number `pattern` at time t: legs agitated with sines of frequency f
+void agitate(int pattern, double f, double t, std::vector<double>& y) {
+  const double w = 2 * std::numbers::pi * f * t;
+  y.assign(12, 0.0);
+  for (std::size_t k = 2; k < 12; ++k) {
+    const double phase = pattern == 0 ? 0.0 : (pattern == 1 ? 0.5 * std::numbers::pi * k : 0.9 * k);
+    y[k] = std::sin(w + phase);
+  }
+}
+
+// the hippodog on its side, legs agitated by one pattern: seconds until it stands (upright > 0.9
+// and still upright 3 s after the legs stop), or a negative value when it does not within 30 s
+double time_to_get_up(int pattern, double f) {
+  World world(reference_world());
+  world.add_ground();
+  Dog dog(world, hippodog_config());
+  lay_on_side(dog, dog.config().trunk_radius + 0.01);
+  run(world, dog, std::vector<double>(12, 0.0), 2.0);
+  if (uprightness(dog) > 0.3) return -2;
+  std::vector<double> y(12);
+  for (int i = 0; i < 3000; ++i) {
+    agitate(pattern, f, i * world.config().step, y);
+    dog.act(y);
+    world.step();
+    if (uprightness(dog) > 0.9) {
+      const double t = i * world.config().step;
+      run(world, dog, std::vector<double>(12, 0.0), 3.0);
+      if (uprightness(dog) > 0.9) return t;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
+  // laid on its side with the motors at 0 it stays there; agitating the legs with sines (three
+  // phase patterns, five frequencies) gets it back onto its feet in about half the sequences
+  int stood_up = 0;
+  for (int pattern = 0; pattern < 3; ++pattern)
+    for (double f : {0.5, 1.0, 1.5, 2.0, 3.0}) {
+      const double t = time_to_get_up(pattern, f);
+      ASSERT_NE(t, -2) << "the hippodog did not stay on its side";
+      if (t >= 0) ++stood_up;
+    }
+  EXPECT_GE(stood_up, 1);
+  RecordProperty("sequences_that_stood_up", stood_up);
+}
+
+}  // namespace playful::physics

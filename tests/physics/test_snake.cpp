@@ -1,0 +1,278 @@
+// test_snake.cpp: the four snakes: sensors and motors, rest, servo tracking, a drop, and the
+// hurling snake's push and displacement sensors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "playful/physics/bodies/snake.hpp"
+
+namespace playful::physics {
+namespace {
+
+WorldConfig world_config(Stepper stepper = Stepper::quick) {
+  WorldConfig w;
+  w.stepper = stepper;
+  return w;
+}
+
+SnakeConfig snake_config(SnakeKind kind, int segments = 10) {
+  SnakeConfig c;
+  c.kind = kind;
+  c.segments = segments;
+  return c;
+}
+
+double speed_of(const Body& b) {
+  const Vec3 v = b.linear_velocity();
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+double max_speed(const ServoRobot& robot) {
+  double v = 0;
+  for (const Body* b : robot.bodies()) v = std::max(v, speed_of(*b));
+  return v;
+}
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// steps `seconds` with constant motor values
+void run(World& world, Snake& snake, const std::vector<double>& y, double seconds) {
+  snake.act(y);
+  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  for (int i = 0; i < n; ++i) world.step();
+}
+
+constexpr SnakeKind kServoKinds[] = {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot};
+
+TEST(Snake, MotorAndSensorCounts) {
+  struct Case {
+    SnakeKind kind;
+    std::size_t motors;
+    std::size_t sensors;
+    int dof;
+  };
+  for (const Case& k :
+       {Case{SnakeKind::planar, 9, 9, 9}, Case{SnakeKind::servo3d, 18, 18, 18},
+        Case{SnakeKind::flatfoot, 18, 18, 18}, Case{SnakeKind::hurling, 2, 2, 27}}) {
+    World world(world_config());
+    world.add_ground();
+    Snake snake(world, snake_config(k.kind));
+    EXPECT_EQ(snake.motor_count(), k.motors);
+    EXPECT_EQ(snake.sensor_count(), k.sensors);
+    EXPECT_EQ(snake.dof(), k.dof);
+    EXPECT_EQ(snake.bodies().size(), 10u);
+  }
+  World world(world_config());
+  Snake planar(world, snake_config(SnakeKind::planar, 4));
+  EXPECT_EQ(planar.motor_names(), (std::vector<std::string>{"yaw_0", "yaw_1", "yaw_2"}));
+  Snake s3(world, snake_config(SnakeKind::servo3d, 3));
+  EXPECT_EQ(s3.motor_names(), (std::vector<std::string>{"yaw_0", "pitch_0", "yaw_1", "pitch_1"}));
+  Snake hurl(world, snake_config(SnakeKind::hurling, 3));
+  EXPECT_EQ(hurl.motor_names(), (std::vector<std::string>{"push_x", "push_y"}));
+  EXPECT_EQ(hurl.sensor_names(), (std::vector<std::string>{"head_dx", "head_dy"}));
+  EXPECT_NEAR(Snake(world, snake_config(SnakeKind::planar)).mass(), 1.0, 1e-9);
+  EXPECT_NEAR(Snake(world, snake_config(SnakeKind::flatfoot)).mass(), 8 * 0.1 + 2 * 0.3, 1e-9);
+  EXPECT_NEAR(Snake(world, snake_config(SnakeKind::hurling)).mass(), 10.0, 1e-9);
+}
+
+TEST(Snake, ConfigValidatesAndBinds) {
+  SnakeConfig c;
+  ParamTable table;
+  c.bind(table);
+  EXPECT_EQ(table.params().size(), 19u);
+  table.set("snake.kind", "hurling");
+  EXPECT_EQ(c.kind, SnakeKind::hurling);
+  table.set("snake.segments", "40");
+  EXPECT_EQ(c.segments, 40);
+  EXPECT_THROW(table.set("snake.segments", "1"), InputError);
+  SnakeConfig bad;
+  bad.segment_radius = -0.5;
+  try {
+    bad.validate();
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("segment_radius"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-0.5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Snake, RestsStillWithMotorsAtZero) {
+  for (SnakeKind kind :
+       {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot, SnakeKind::hurling}) {
+    World world(world_config());
+    world.add_ground();
+    Snake snake(world, snake_config(kind));
+    const std::vector<double> zero(snake.motor_count(), 0.0);
+    run(world, snake, zero, 2.0);
+    const Vec3 start = snake.main_body().position();
+    const Vec3 head = snake.head().position();
+    double fastest = 0;
+    snake.act(zero);
+    for (int i = 0; i < 1000; ++i) {
+      world.step();
+      fastest = std::max(fastest, max_speed(snake));
+    }
+    EXPECT_LT(fastest, 0.01) << snake.name();
+    EXPECT_LT(distance(start, snake.main_body().position()), 0.01) << snake.name();
+    EXPECT_LT(distance(head, snake.head().position()), 0.01) << snake.name();
+    std::vector<double> x(snake.sensor_count());
+    snake.sense(x);
+    for (double v : x) EXPECT_NEAR(v, 0.0, 0.05) << snake.name();
+  }
+}
+
+TEST(Snake, EachServoReachesItsTarget) {
+  // servo tracking alone: no gravity, no ground, the middle of three segments held, so that each
+  // joint swings one end segment (a longer free chain overshoots: 1 N m brakes it slowly)
+  for (SnakeKind kind : kServoKinds) {
+    WorldConfig w;
+    w.gravity = 0;
+    World world(w);
+    Snake snake(world, snake_config(kind, 3));
+    snake.hold(true);
+    const std::size_t m = snake.motor_count();
+    std::vector<double> y(m);
+    std::vector<double> x(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      for (double target : {0.8, -0.8}) {
+        y.assign(m, 0.0);
+        y[i] = target;
+        run(world, snake, y, 2.0);
+        snake.sense(x);
+        EXPECT_NEAR(x[i], target, 0.1) << snake.name() << " " << snake.motor_names()[i];
+      }
+    }
+  }
+}
+
+TEST(Snake, CurlsOnTheGround) {
+  // every yaw servo at 0.8 curls the snake sideways. At gravity 3 the 1 N m servos nearly reach
+  // their targets; at 9.81 the ground friction (0.8) holds them at about half way.
+  for (double gravity : {3.0, 9.81}) {
+    for (SnakeKind kind : {SnakeKind::planar, SnakeKind::servo3d}) {
+      WorldConfig w;
+      w.gravity = gravity;
+      World world(w);
+      world.add_ground();
+      Snake snake(world, snake_config(kind));
+      const double straight = distance(snake.head().position(), snake.bodies().back()->position());
+      std::vector<double> y(snake.motor_count(), 0.0);
+      for (std::size_t i = 0; i < y.size(); ++i)
+        if (snake.motor_names()[i].rfind("yaw", 0) == 0) y[i] = 0.8;
+      ASSERT_NO_THROW(run(world, snake, y, 3.0));
+      const double curled = distance(snake.head().position(), snake.bodies().back()->position());
+      EXPECT_LT(curled, (gravity < 5 ? 0.6 : 0.9) * straight) << snake.name() << " g " << gravity;
+      EXPECT_LT(max_speed(snake), 0.1) << snake.name();
+    }
+  }
+}
+
+TEST(FlatFootedSnake, LiftsItsFootAtGravityThree) {
+  // the broad feet pin the ends: in the plane it cannot curl, but its end joints lift a foot
+  // and the segments next to it. (At 9.81 the 1 N m servos cannot lift anything.)
+  WorldConfig w;
+  w.gravity = 3;
+  World world(w);
+  world.add_ground();
+  Snake snake(world, snake_config(SnakeKind::flatfoot));
+  std::vector<double> y(18, 0.0);
+  for (std::size_t i = 1; i < 18; i += 2) y[i] = 0.8;
+  ASSERT_NO_THROW(run(world, snake, y, 3.0));
+  double highest = 0;
+  for (const Body* b : snake.bodies()) highest = std::max(highest, b->position()[2]);
+  EXPECT_GT(highest, 0.5);
+  EXPECT_LT(max_speed(snake), 0.5);
+}
+
+TEST(Snake, DroppedFromAHeightLandsCalmly) {
+  for (SnakeKind kind :
+       {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot, SnakeKind::hurling}) {
+    for (Stepper stepper : {Stepper::quick, Stepper::step}) {
+      World world(world_config(stepper));
+      world.add_ground();
+      Snake snake(world, snake_config(kind), {0, 0, 0.3});
+      const std::vector<double> zero(snake.motor_count(), 0.0);
+      double fastest = 0;
+      snake.act(zero);
+      for (int i = 0; i < 300; ++i) {
+        ASSERT_NO_THROW(world.step()) << snake.name();
+        fastest = std::max(fastest, max_speed(snake));
+      }
+      EXPECT_LT(fastest, 4.0) << snake.name();
+      EXPECT_LT(max_speed(snake), 0.05) << snake.name();
+    }
+  }
+}
+
+TEST(HurlingSnake, PushMovesTheHeadAndTheSensorsSeeIt) {
+  World world(world_config());
+  world.add_ground();
+  Snake snake(world, snake_config(SnakeKind::hurling));
+  std::vector<double> x(2);
+  run(world, snake, {0.0, 0.0}, 0.5);
+  snake.sense(x);
+  const Vec3 before = snake.head().position();
+  // push sideways (+y) for 1 s with two physics steps per control step
+  double sum_dy = 0;
+  for (int k = 0; k < 50; ++k) {
+    snake.act(std::vector<double>{0.0, 1.0});
+    for (int s = 0; s < 2; ++s) {
+      world.step();
+    }
+    snake.sense(x);
+    sum_dy += x[1];
+  }
+  const Vec3 after = snake.head().position();
+  EXPECT_GT(after[1] - before[1], 0.05);
+  // the displacements per control step add up to the whole displacement
+  EXPECT_NEAR(sum_dy / 20, after[1] - before[1], 1e-9);
+  // the sensor is the displacement since the previous sense() times the gain
+  const Vec3 p1 = snake.head().position();
+  snake.act(std::vector<double>{0.0, 1.0});
+  world.step();
+  snake.sense(x);
+  const Vec3 p2 = snake.head().position();
+  EXPECT_NEAR(x[0], (p2[0] - p1[0]) * 20, 1e-12);
+  EXPECT_NEAR(x[1], (p2[1] - p1[1]) * 20, 1e-12);
+}
+
+TEST(HurlingSnake, PushActsOnEveryPhysicsStep) {
+  // the push is a step hook: two physics steps after one act() give twice the momentum of one
+  auto momentum_after = [](int steps) {
+    WorldConfig w;
+    w.gravity = 0;
+    World world(w);
+    Snake snake(world, snake_config(SnakeKind::hurling, 2));
+    snake.act(std::vector<double>{1.0, 0.0});
+    for (int s = 0; s < steps; ++s) world.step();
+    double p = 0;
+    for (const Body* b : snake.bodies()) p += b->mass() * b->linear_velocity()[0];
+    return p;
+  };
+  const double one = momentum_after(1);
+  EXPECT_NEAR(one, 3.0 * 0.01, 1e-9);
+  EXPECT_NEAR(momentum_after(2), 2 * one, 1e-9);
+  EXPECT_NEAR(momentum_after(5), 5 * one, 1e-9);
+}
+
+TEST(HurlingSnake, PushStopsWhenTheSnakeIsGone) {
+  WorldConfig w;
+  w.gravity = 0;
+  World world(w);
+  const Body* head = nullptr;
+  {
+    Snake snake(world, snake_config(SnakeKind::hurling, 2));
+    snake.act(std::vector<double>{1.0, 0.0});
+    head = &snake.head();
+  }
+  world.step();
+  EXPECT_EQ(head->linear_velocity()[0], 0.0);
+}
+
+}  // namespace
+}  // namespace playful::physics

@@ -1,0 +1,119 @@
+// test_camera.cpp: the camera rules and the view/projection maths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "playful/render/camera.hpp"
+
+namespace {
+
+using namespace playful;
+using namespace playful::render;
+
+// clip-space transform of a point, divided by w
+std::array<double, 3> to_ndc(const Mat4& m, const Vec3& p) {
+  double v[4];
+  for (int r = 0; r < 4; ++r)
+    v[r] = m[static_cast<std::size_t>(r)] * p[0] + m[static_cast<std::size_t>(4 + r)] * p[1] +
+           m[static_cast<std::size_t>(8 + r)] * p[2] + m[static_cast<std::size_t>(12 + r)];
+  return {v[0] / v[3], v[1] / v[3], v[2] / v[3]};
+}
+
+TEST(Camera, TargetProjectsToTheImageCentre) {
+  CameraConfig c;
+  c.mode = CameraMode::fixed;
+  c.eye = {3, -4, 2};
+  c.target = {0.5, 0.2, 0.1};
+  Camera camera(c);
+  camera.update(Scene{}, 0);
+  auto ndc = to_ndc(multiply(camera.projection(4.0 / 3.0), camera.view()), c.target);
+  EXPECT_NEAR(ndc[0], 0, 1e-12);
+  EXPECT_NEAR(ndc[1], 0, 1e-12);
+  EXPECT_GT(ndc[2], -1);
+  EXPECT_LT(ndc[2], 1);
+}
+
+TEST(Camera, FieldOfViewEdgeMapsToTheTopOfTheImage) {
+  CameraConfig c;
+  c.mode = CameraMode::fixed;
+  c.eye = {0, -10, 0};
+  c.target = {0, 0, 0};
+  c.fov_deg = 60;
+  Camera camera(c);
+  camera.update(Scene{}, 0);
+  // a point 10 m ahead at height 10 tan(30 deg) is on the top edge; world x is image right
+  auto top = to_ndc(multiply(camera.projection(2.0), camera.view()), {0, 0, 10 * std::tan(std::numbers::pi / 6)});
+  EXPECT_NEAR(top[1], 1, 1e-9);
+  auto right = to_ndc(multiply(camera.projection(2.0), camera.view()), {1, 0, 0});
+  EXPECT_GT(right[0], 0);
+}
+
+TEST(Camera, FollowSmoothingIsFirstOrderWithItsTimeConstant) {
+  CameraConfig c;
+  c.mode = CameraMode::follow;
+  c.smoothing_s = 0.5;
+  c.distance = 3;
+  c.height = 1;
+  c.azimuth_deg = 90;
+  Camera camera(c);
+  Scene scene;
+  scene.focus = {0, 0, 0.5};
+  // the first update jumps to the focus; eye is distance away at the azimuth, height above it
+  const CameraPose& p0 = camera.update(scene, 10.0);
+  EXPECT_NEAR(p0.target[0], 0, 1e-12);
+  EXPECT_NEAR(p0.eye[0], 0, 1e-9);
+  EXPECT_NEAR(p0.eye[1], 3, 1e-9);
+  EXPECT_NEAR(p0.eye[2], 1.5, 1e-9);
+  // a unit step of the focus: after one time constant the target has covered 1 - 1/e
+  scene.focus = {1, 0, 0.5};
+  const CameraPose& p1 = camera.update(scene, 10.5);
+  EXPECT_NEAR(p1.target[0], 1 - std::exp(-1.0), 1e-9);
+  // in several small steps the result is the same (exact exponential, not Euler)
+  Camera stepped(c);
+  scene.focus = {0, 0, 0.5};
+  stepped.update(scene, 0);
+  scene.focus = {1, 0, 0.5};
+  for (int i = 1; i <= 10; ++i) stepped.update(scene, 0.05 * i);
+  EXPECT_NEAR(stepped.pose().target[0], 1 - std::exp(-1.0), 1e-9);
+  // a time going backwards (new run) jumps
+  EXPECT_NEAR(stepped.update(scene, 0).target[0], 1, 1e-12);
+}
+
+TEST(Camera, NoSmoothingFollowsExactly) {
+  CameraConfig c;
+  c.smoothing_s = 0;
+  Camera camera(c);
+  Scene scene;
+  scene.focus = {5, 6, 0.7};
+  camera.update(scene, 0);
+  scene.focus = {7, -6, 0.7};
+  EXPECT_EQ(camera.update(scene, 0.01).target, scene.focus);
+}
+
+TEST(Camera, TopDownLooksStraightDown) {
+  CameraConfig c;
+  c.mode = CameraMode::top;
+  c.target = {1, 2, 0};
+  c.top_height = 20;
+  Camera camera(c);
+  const CameraPose& p = camera.update(Scene{}, 0);
+  EXPECT_EQ(p.eye, (Vec3{1, 2, 20}));
+  // world +x is image right and +y image up
+  Mat4 m = multiply(camera.projection(1.0), camera.view());
+  auto east = to_ndc(m, {2, 2, 0});
+  auto north = to_ndc(m, {1, 3, 0});
+  EXPECT_GT(east[0], 0);
+  EXPECT_NEAR(east[1], 0, 1e-9);
+  EXPECT_GT(north[1], 0);
+  EXPECT_NEAR(north[0], 0, 1e-9);
+}
+
+TEST(Camera, InvalidConfigThrows) {
+  CameraConfig c;
+  c.mode = CameraMode::fixed;
+  c.eye = c.target;
+  EXPECT_THROW(Camera{c}, InputError);
+}
+
+}  // namespace

@@ -1,0 +1,162 @@
+// checkpoints: a restored run continues bit for bit with both steppers; bad checkpoint text is
+// rejected with InputError naming what is wrong
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "playful/physics/arena.hpp"
+#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/sim/brains.hpp"
+#include "playful/sim/checkpoint.hpp"
+#include "playful/sim/experiment.hpp"
+
+using namespace playful;
+
+namespace {
+
+// a crawler in a walled square (walls give contacts with static geoms), all parameters bound
+struct Rig {
+  Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0) {
+    world_cfg.stepper = stepper;
+    brain.kind = kind;
+    exp_cfg.hold_time = hold;
+    exp_cfg.control_interval = 2;
+    world_cfg.bind(params);
+    brain.bind(params);
+    exp_cfg.bind(params);
+    world = std::make_unique<physics::World>(world_cfg, 5);
+    arena = std::make_unique<physics::WalledSquare>(*world, physics::WalledSquareConfig{});
+    robot = std::make_unique<physics::ThreeSegmentRobot>(*world, physics::ThreeSegmentConfig{});
+    controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), brain);
+    experiment = std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
+  }
+  void run(int steps) {
+    for (int i = 0; i < steps; ++i) experiment->step();
+  }
+  std::string checkpoint() const {
+    return sim::checkpoint_json(sim::capture_checkpoint(*experiment, "test", 5, params, 0.0, false));
+  }
+  physics::WorldConfig world_cfg;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig exp_cfg;
+  ParamTable params;
+  std::unique_ptr<physics::World> world;
+  std::unique_ptr<physics::WalledSquare> arena;
+  std::unique_ptr<physics::ThreeSegmentRobot> robot;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+// runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
+// runs `after` steps; both hashes and the controllers' states must agree exactly
+void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before, int after) {
+  Rig a(stepper, kind, hold);
+  a.run(before);
+  const std::string text = a.checkpoint();
+  const double saved_time = a.world->time();
+  a.run(after);
+
+  Rig b(stepper, kind, hold);
+  sim::restore_checkpoint(sim::parse_checkpoint(text, "test"), *b.experiment, "test");
+  EXPECT_EQ(b.world->time(), saved_time);
+  b.run(after);
+  EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
+  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+  EXPECT_EQ(a.world->time(), b.world->time());
+  EXPECT_EQ(a.experiment->control_steps(), b.experiment->control_steps());
+
+  // a rig that was not restored differs: the comparison can fail
+  Rig c(stepper, kind, hold);
+  c.run(after);
+  EXPECT_NE(a.world->state_hash(), c.world->state_hash());
+}
+
+}  // namespace
+
+TEST(Checkpoint, QuickStepContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 300, 300);
+}
+
+TEST(Checkpoint, DenseStepContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::step, sim::BrainKind::homeokinesis, 0, 300, 300);
+}
+
+TEST(Checkpoint, SineControllerContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::sine, 0, 250, 250);
+}
+
+TEST(Checkpoint, HoldIsReleasedOrKeptAsSaved) {
+  // saved while held (hold 4 s, saved at 2 s) and after the release (hold 1 s)
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 4.0, 100, 250);
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 1.0, 100, 250);
+}
+
+TEST(Checkpoint, TextRoundTrips) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  a.run(50);
+  const std::string text = a.checkpoint();
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+}
+
+TEST(Checkpoint, RejectsGarbageTruncationAndWrongShapes) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  a.run(20);
+  const std::string text = a.checkpoint();
+  auto rejects = [](const std::string& t, const std::string& needle) {
+    try {
+      sim::parse_checkpoint(t, "f");
+      ADD_FAILURE() << "accepted, expected an error naming " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  rejects("", "not valid JSON");
+  rejects("garbage", "not valid JSON");
+  rejects(text.substr(0, text.size() / 2), "truncated");
+  rejects("[1, 2]", "not an object");
+  rejects("{}", "'format' is missing");
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.rfind(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  rejects(replaced("\"quaternion\": [", "\"quaternion\": [1, "), "quaternion");
+  rejects(replaced("\"seed\": 5", "\"seed\": -5"), "seed");
+  rejects(replaced("\"version\": 1", "\"version\": 9"), "version");
+  rejects(replaced("\"position\": [", "\"position\": [\"x\", "), "position");
+
+  // restoring checks the sizes against the rig
+  Rig b(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  auto c = sim::parse_checkpoint(text, "f");
+  c.world.bodies.pop_back();
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.sensors[0] = "other";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.world.geom_order[0] = c.world.geom_order[1];
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.experiment.noise_rng = "1 2 3";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.controller = "{\"format\": \"playful.homeokinesis.state\"}";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+}
+
+TEST(Checkpoint, ChecksProgramSeedAndParameters) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  const auto c = sim::parse_checkpoint(a.checkpoint(), "f");
+  EXPECT_NO_THROW(sim::check_checkpoint_run(c, "test", 5, a.params, "f"));
+  EXPECT_THROW(sim::check_checkpoint_run(c, "other", 5, a.params, "f"), InputError);
+  EXPECT_THROW(sim::check_checkpoint_run(c, "test", 6, a.params, "f"), InputError);
+  a.params.set("world.gravity", "9");
+  try {
+    sim::check_checkpoint_run(c, "test", 5, a.params, "f");
+    ADD_FAILURE() << "a changed parameter was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.gravity"), std::string::npos) << e.what();
+  }
+}
