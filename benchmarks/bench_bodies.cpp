@@ -1,8 +1,10 @@
 // bench_bodies.cpp: the cost of one physics step of each library body standing on a floor,
 // motor targets constant after settling, with the exact (step) and iterative (quick) steppers;
-// and of planar snakes of 10, 20 and 40 segments.
+// and of planar snakes of 10, 20 and 40 segments. range(0): 0 = dWorldStep, else dWorldQuickStep
+// with that many iterations.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "playful/physics/bodies/dog.hpp"
@@ -22,6 +24,7 @@ WorldConfig world_config(const benchmark::State& state, double gravity) {
   WorldConfig w;
   w.gravity = gravity;
   w.stepper = stepper_of(state);
+  if (state.range(0) > 0) w.quick_iterations = static_cast<int>(state.range(0));
   return w;
 }
 
@@ -32,7 +35,8 @@ void time_steps(benchmark::State& state, World& world, R& robot) {
   robot.act(zero);
   for (int i = 0; i < 200; ++i) world.step();
   for (auto _ : state) world.step();
-  state.SetLabel(stepper_of(state) == Stepper::step ? "step" : "quick");
+  state.SetLabel(stepper_of(state) == Stepper::step ? "step"
+                                                     : "quick" + std::to_string(state.range(0)));
   state.counters["contacts"] = world.last_contacts();
 }
 
@@ -81,17 +85,20 @@ void BM_Wheeled(benchmark::State& state) {
   time_steps(state, world, robot);
 }
 
-// range(0): 0 = Stepper::step, 1 = Stepper::quick
-BENCHMARK(BM_Dog)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Hippodog)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Snake3d)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FlatFootedSnake)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HurlingSnake)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Sphere)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Wheeled)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+// range(0): 0 = Stepper::step, n > 0 = Stepper::quick with n iterations
+void steppers(benchmark::internal::Benchmark* b) {
+  b->ArgName("quick_iterations")->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
+}
+BENCHMARK(BM_Dog)->Apply(steppers);
+BENCHMARK(BM_Hippodog)->Apply(steppers);
+BENCHMARK(BM_Snake3d)->Apply(steppers);
+BENCHMARK(BM_FlatFootedSnake)->Apply(steppers);
+BENCHMARK(BM_HurlingSnake)->Apply(steppers);
+BENCHMARK(BM_Sphere)->Apply(steppers);
+BENCHMARK(BM_Wheeled)->Apply(steppers);
 BENCHMARK(BM_PlanarSnake)
-    ->ArgsProduct({{0, 1}, {10, 20, 40}})
-    ->ArgNames({"quick", "segments"})
+    ->ArgsProduct({{0, 10, 30}, {10, 20, 40}})
+    ->ArgNames({"quick_iterations", "segments"})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -5,11 +5,14 @@
 //   targets and nothing else (no controller, no noise, no recording, no metrics);
 // - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
 //   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
+// - BM_DogTracking: how well the servos follow sine targets, and the standing height, per stepper.
 // Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid).
 // Counter "x_realtime": simulated seconds per wall second.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -108,16 +111,65 @@ void BM_FullControlStep(benchmark::State& state) {
   std::filesystem::remove(file);
 }
 
+// the fidelity of a stepper: the dog stands with motors at 0 (counters stand_z: the trunk's height
+// after 2 s, m; sag_30s: how much lower it stands after 30 s, m; creep_30s: the largest sensor
+// value after 30 s, motor units, 0 when the servos hold the pose), and a second dog, held 0.5 m
+// above the floor by its trunk, follows sine targets on every motor for 20 s (tracking_rms: RMS
+// of sensor minus target, motor units); then physics steps of both are timed
+void BM_DogTracking(benchmark::State& state) {
+  const Setup s = published(state);
+  ph::World world(s.world, 1);
+  ph::BarrierArena arena(world);
+  ph::Dog dog(world, s.dog);
+  ph::Dog held(world, s.dog, {0, 5, 0.5}, 2);
+  held.hold(true);
+  std::vector<double> x(held.sensor_count(), 0.0), y(held.motor_count(), 0.0);
+  dog.act(y);
+  held.act(y);
+  for (int i = 0; i < 200; ++i) world.step();
+  const double stand_z = dog.trunk().position()[2];
+  // sine targets, 0.5 Hz, amplitude 0.6, a phase apart per motor
+  double err2 = 0;
+  const int steps = 1000;
+  std::vector<double> standing(dog.sensor_count(), 0.0);
+  for (int k = 0; k < steps; ++k) {
+    const double t = world.time();
+    for (std::size_t i = 0; i < y.size(); ++i)
+      y[i] = 0.6 * std::sin(2 * 3.141592653589793 * 0.5 * t + static_cast<double>(i));
+    held.act(y);
+    world.step();
+    world.step();
+    held.sense(x);
+    for (std::size_t i = 0; i < x.size(); ++i) err2 += (x[i] - y[i]) * (x[i] - y[i]);
+  }
+  // 10 s more of standing, 30 s in all
+  for (int k = 0; k < 1000; ++k) world.step();
+  dog.sense(standing);
+  double creep = 0;
+  for (double v : standing) creep = std::max(creep, std::abs(v));
+  const double sag = stand_z - dog.trunk().position()[2];
+  for (auto _ : state) {
+    world.step();
+    world.step();
+  }
+  state.counters["stand_z"] = stand_z;
+  state.counters["sag_30s"] = sag;
+  state.counters["creep_30s"] = creep;
+  state.counters["tracking_rms"] = std::sqrt(err2 / (steps * static_cast<double>(x.size())));
+  state.SetLabel(label(s));
+}
+
 // {stepper, quick iterations, servo mode}
 void loop_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"quick", "iters", "pid"});
   b->Args({0, 30, 0})->Args({0, 30, 1});
-  for (int iters : {10, 20, 30}) b->Args({1, iters, 0})->Args({1, iters, 1});
+  for (int iters : {5, 10, 20, 30}) b->Args({1, iters, 0})->Args({1, iters, 1});
   b->Unit(benchmark::kMicrosecond);
 }
 
 BENCHMARK(BM_BareDogArena)->Apply(loop_args);
 BENCHMARK(BM_FullControlStep)->Apply(loop_args);
+BENCHMARK(BM_DogTracking)->Apply(loop_args);
 
 }  // namespace
 

@@ -25,8 +25,12 @@ mkdir -p "$out"
 
 # the runs: name, program, simulated seconds, seed, extra arguments
 runs=()
-for s in 1 2 3 4 5; do runs+=("dog_s$s dog_barriers 7200 $s"); done
-for s in 1 2 3; do runs+=("hippodog_s$s hippodog 3600 $s"); done
+# the long runs record a row every simulated second or half second, which keeps series.csv
+# small enough for the plots
+for s in 1 2 3 4 5; do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
+for s in 1 2 3; do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
+# the dog with its support box's lower face raised to the trunk centre, for comparison
+for s in 1 2; do runs+=("dog_box0_s$s dog_barriers 7200 $s --record-interval 1 --set dog.support_bottom=0"); done
 for k in planar servo3d flatfoot hurling; do
   for s in 1 2; do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
 done
@@ -105,6 +109,8 @@ def motion_table(title, names):
     lines.append("")
 
 barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 6)])
+barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), for comparison",
+              ["dog_box0_s1", "dog_box0_s2"])
 barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 4)])
 motion_table("Snakes on a flat floor (5 simulated minutes)",
              [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in (1, 2)])

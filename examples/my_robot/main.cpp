@@ -1,33 +1,41 @@
-// my_robot: a body the library does not have, built from its parts. An "inchworm": a box body
-// with two legs on hinge servos, on a flat floor, wired to the homeokinetic brain.
+// my_robot: a new experiment outside the library. An "inchworm" that the library does not have,
+// built from boxes, capsules, hinges and servos, lies on a flat floor, wired to the homeokinetic
+// brain. The program gets playful's whole command line (--simtime, --frames, --set, ...), writes
+// series.csv, summary.json and the plots, a picture of the start pose, and a metric of its own.
+#include <filesystem>
+
 #include <playful/playful.hpp>
 
 using namespace playful;
 
-/// The inchworm's figures, every one settable with --set inchworm.NAME=VALUE.
+/// The inchworm's figures, each settable with --set inchworm.NAME=VALUE (see --params).
 struct InchwormConfig {
-  double body_length = 0.6;  ///< m
-  double leg_length = 0.3;   ///< m
-  double power = 1.0;        ///< servo torque, N m
-  /// registers the members with the program's parameter table
+  double body_length = 0.6;  ///< length of the body box, m
+  double leg_length = 0.3;   ///< length of each leg, m
+  double power = 1.0;        ///< servo torque limit, N m
+  double range = 1.0;        ///< each leg swings within [-range, range], rad
+  /// registers every member with the program's parameter table
   void bind(ParamTable& t) {
     t.real("inchworm.body_length", body_length, 0.1, 5, "m", "length of the body box");
     t.real("inchworm.leg_length", leg_length, 0.05, 2, "m", "length of each leg");
     t.real("inchworm.power", power, 0.01, 100, "N m", "servo torque limit");
+    t.real("inchworm.range", range, 0.1, 2.5, "rad", "each leg swings within [-range, range]");
   }
 };
 
-/// A box with a front and a hind leg, each on a hinge servo about the lateral axis.
+/// A box with a hind and a front leg, each on a hinge servo about the lateral (y) axis.
+/// 2 motors (the servo targets), 2 sensors (the measured leg angles); the main body is the box.
 class Inchworm : public physics::ServoRobot {
  public:
   Inchworm(physics::World& world, const InchwormConfig& c) : ServoRobot(world, "inchworm") {
-    const double z = c.leg_length + 0.05;
+    const double z = c.leg_length + 0.05;  // height of the box's centre above the floor
+    // the first body added is the main body: its pose stands for the robot's
     auto& body = add_body({.name = "inchworm.body",
                            .shape = physics::Shape::box(c.body_length, 0.3, 0.1),
                            .mass = 1.0,
                            .pose = {{0, 0, z}},
                            .colour = {0.2f, 0.5f, 0.8f, 1}});
-    // one leg at each end of the body, hanging down
+    // one leg at each end of the body, hanging down (capsules lie along their local z axis)
     for (double side : {-1.0, 1.0}) {
       const double x = side * c.body_length / 2;
       auto& leg = add_body({.name = side < 0 ? "inchworm.hind_leg" : "inchworm.front_leg",
@@ -35,30 +43,70 @@ class Inchworm : public physics::ServoRobot {
                             .mass = 0.2,
                             .pose = {{x, 0, z - c.leg_length / 2}},
                             .colour = {0.9f, 0.5f, 0.2f, 1}});
+      // the hinge at the top of the leg; the servo adds a motor and a sensor named "hind"/"front"
       auto& hinge = add_hinge(leg, &body, {x, 0, z}, {0, 1, 0});
       add_servo(side < 0 ? "hind" : "front", hinge, 0,
-                {.min = -1.0, .max = 1.0, .power = c.power, .damping = 0.05});
+                {.min = -c.range, .max = c.range, .power = c.power, .damping = 0.05});
     }
   }
 };
 
+/// A metric of our own, reported in summary.json: how far the body went forward (along +x).
+class ForwardMetric : public sim::Metric {
+ public:
+  void observe(const sim::Experiment& e) override {
+    x_ = e.robot().main_body().position()[0];
+    if (!started_) {
+      x0_ = x_;
+      started_ = true;
+    }
+  }
+  void report(sim::MetricsSink& sink) const override { sink.number("forward_m", x_ - x0_); }
+
+ private:
+  double x0_ = 0, x_ = 0;
+  bool started_ = false;
+};
+
 int main(int argc, char** argv) {
-  sim::Program program("my_robot", "an inchworm from playful's parts, driven by the homeokinetic brain", "30s");
+  sim::Program program("my_robot", "an inchworm from playful's parts, driven by the homeokinetic brain", "60s");
+
+  // every part is described by a plain config struct; change the defaults here ...
   physics::WorldConfig world;
   InchwormConfig body;
+  physics::FloorConfig floor;
   sim::BrainConfig brain;
+  brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
+  brain.homeokinesis.model_norm = control::ErrorNorm::root;
   sim::ExperimentConfig experiment;
+  experiment.noise.strength = 0.05;
+  program.camera().distance = 2.0;  // the follow camera, closer than for the dog
+  program.camera().height = 1.0;
+
+  // ... and bind them, so that --params lists them and --set changes them
   world.bind(program.params());
   body.bind(program.params());
+  floor.bind(program.params(), "arena");
   brain.bind(program.params());
   experiment.bind(program.params());
 
+  // the body of the run: called once the command line is parsed
   return program.main(argc, argv, [&](sim::Run& run) {
     physics::World w(world, run.seed());
-    physics::FlatFloor floor(w);
+    physics::FlatFloor arena(w, floor);
     Inchworm robot(w, body);
     auto controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
-    sim::Experiment e(w, robot, *controller, &floor, experiment, run.seed());
-    return run.execute(e);
+    sim::Experiment e(w, robot, *controller, &arena, experiment, run.seed());
+
+    // a picture of the start pose, to check the body before a long run
+    Scene scene;
+    w.export_scene(scene);
+    scene.focus = robot.main_body().position();
+    std::filesystem::create_directories(run.out());
+    render::write_png(run.out() / "start.png", render::snapshot(scene, program.camera(), program.render()));
+
+    ForwardMetric forward;
+    run.add_metric(forward);
+    return run.execute(e);  // runs --simtime; writes series.csv, summary.json, plots, frames, video
   });
 }

@@ -13,12 +13,8 @@ int main(int argc, char** argv) {
   // coloured sensor noise 0.1, epsC = epsA = 0.1, delay 2, averaging 2, root normalisation
   physics::WorldConfig world;
   world.gravity = 3.0;
+  // the reference dog with its support box (docs/results.md compares other box settings)
   physics::DogConfig dog;
-  // the support box's lower face at the trunk's centre rather than 0.3 below it: with the face
-  // below the dog's centre of mass the box's end and side faces are stable resting faces, and
-  // the dog tipped past 69 degrees lay on them for minutes (docs/results.md); from here on every
-  // tilt that the box catches is restoring
-  dog.support_bottom = 0.0;
   physics::BarrierArenaConfig arena;
   sim::BrainConfig brain;
   auto& hk = brain.homeokinesis;

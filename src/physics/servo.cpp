@@ -74,11 +74,11 @@ void Servo::update() {
     joint_->set_motor(axis_, vel, cfg_.power);
     joint_->add_effort(axis_, -cfg_.damping * rate);
   } else {
-    // spring towards the target with damping, capped at the power
+    // spring towards the target with damping, capped at the power (the joint motor was switched
+    // off once in the constructor: no solver row)
     const double stiffness = cfg_.gain * cfg_.power / (cfg_.max - cfg_.min);
     const double effort =
         std::clamp(stiffness * error - cfg_.damping * rate, -cfg_.power, cfg_.power);
-    joint_->set_motor(axis_, 0, 0);
     joint_->add_effort(axis_, effort);
   }
 }

@@ -277,9 +277,13 @@ World::World(const WorldConfig& config, std::uint64_t seed) : cfg_(config) {
   cfg_.validate();
   acquire_ode();
   world_ = dWorldCreate();
-  // a simple space: its collide allocates nothing (the hash space grows a vector every call), and
-  // its quadratic bounding-box test is cheap for the few tens of geoms of a robot in an arena
+  // simple spaces: their collide allocates nothing (the hash space grows a vector every call), and
+  // the quadratic bounding-box test is cheap for the few tens of geoms of a robot. The ground and
+  // the static obstacles have a space of their own, collided only against the bounding box of the
+  // dynamic space: the sublevel makes dSpaceCollide2 treat the dynamic space as one geom
   space_ = dSimpleSpaceCreate(nullptr);
+  static_space_ = dSimpleSpaceCreate(nullptr);
+  dSpaceSetSublevel(static_space_, 1);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, 0, 0, -cfg_.gravity);
   dWorldSetERP(world_, cfg_.erp);
@@ -296,17 +300,18 @@ World::~World() {
   bodies_.clear();
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);
+  dSpaceDestroy(static_space_);
   dWorldDestroy(world_);
   geoms_.clear();
   release_ode();
 }
 
-dxGeom* World::make_geom(const Shape& shape) {
+dxGeom* World::make_geom(const Shape& shape, dxSpace* space) {
   switch (shape.kind) {
-    case ShapeKind::box: return dCreateBox(space_, shape.size[0], shape.size[1], shape.size[2]);
-    case ShapeKind::sphere: return dCreateSphere(space_, shape.size[0]);
-    case ShapeKind::capsule: return dCreateCapsule(space_, shape.size[0], shape.size[1]);
-    case ShapeKind::cylinder: return dCreateCylinder(space_, shape.size[0], shape.size[1]);
+    case ShapeKind::box: return dCreateBox(space, shape.size[0], shape.size[1], shape.size[2]);
+    case ShapeKind::sphere: return dCreateSphere(space, shape.size[0]);
+    case ShapeKind::capsule: return dCreateCapsule(space, shape.size[0], shape.size[1]);
+    case ShapeKind::cylinder: return dCreateCylinder(space, shape.size[0], shape.size[1]);
     case ShapeKind::plane: break;
   }
   throw InputError("shape: a plane cannot be a body or obstacle shape");
@@ -325,7 +330,7 @@ void set_filter(dGeomID g, bool collides, std::uint32_t cat, std::uint32_t mask)
 void World::add_ground(const Material& material) {
   material.validate();
   auto info = std::make_unique<GeomInfo>();
-  info->geom = dCreatePlane(space_, 0, 0, 1, 0);
+  info->geom = dCreatePlane(static_space_, 0, 0, 1, 0);
   info->shape = {ShapeKind::plane, {0, 0, 0}};
   info->material = material;
   info->visible = false;
@@ -358,7 +363,7 @@ Body& World::add_body(const BodySpec& spec) {
 
   // main geom centred on the body
   auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape);
+  info->geom = make_geom(spec.shape, space_);
   info->shape = spec.shape;
   info->material = spec.material;
   info->colour = spec.colour;
@@ -380,7 +385,7 @@ void World::add_geom(Body& body, const GeomSpec& spec) {
   check_shape(spec.shape, "geom on '" + body.name() + "'.shape");
   spec.material.validate();
   auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape);
+  info->geom = make_geom(spec.shape, space_);
   info->shape = spec.shape;
   info->material = spec.material;
   info->colour = spec.colour;
@@ -404,7 +409,7 @@ void World::add_static(const GeomSpec& spec) {
   check_shape(spec.shape, "static geom.shape");
   spec.material.validate();
   auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape);
+  info->geom = make_geom(spec.shape, static_space_);
   info->shape = spec.shape;
   info->material = spec.material;
   info->colour = spec.colour;
@@ -495,6 +500,11 @@ void World::ignore_collision(const Body& a, const Body& b) {
 }
 
 void World::near_callback(void* data, dxGeom* a, dxGeom* b) {
+  // a static geom near the dynamic space: collide it with each dynamic geom
+  if (dGeomIsSpace(a) || dGeomIsSpace(b)) {
+    dSpaceCollide2(a, b, data, &World::near_callback);
+    return;
+  }
   static_cast<World*>(data)->collide(a, b);
 }
 
@@ -553,6 +563,8 @@ void World::step() {
   // collision and contacts
   last_contacts_ = 0;
   dSpaceCollide(space_, this, &World::near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(static_space_), reinterpret_cast<dGeomID>(space_), this,
+                 &World::near_callback);
 
   // integration
   if (cfg_.stepper == Stepper::step)
@@ -644,13 +656,16 @@ WorldState World::state() const {
     s.bodies.push_back(std::move(bs));
   }
   for (const auto& servo : servos_) s.servo_targets.push_back(servo->target());
-  // the space's geom order decides the order of collisions and so of the contact rows
-  const int count = dSpaceGetNumGeoms(space_);
-  for (int i = 0; i < count; ++i) {
-    dGeomID g = dSpaceGetGeom(space_, i);
-    const auto it = std::find_if(geoms_.begin(), geoms_.end(),
-                                 [g](const std::unique_ptr<GeomInfo>& info) { return info->geom == g; });
-    s.geom_order.push_back(static_cast<int>(it - geoms_.begin()));
+  // the spaces' geom order decides the order of collisions and so of the contact rows: the
+  // dynamic space's, then the static space's
+  for (dxSpace* space : {space_, static_space_}) {
+    const int count = dSpaceGetNumGeoms(space);
+    for (int i = 0; i < count; ++i) {
+      dGeomID g = dSpaceGetGeom(space, i);
+      const auto it = std::find_if(geoms_.begin(), geoms_.end(),
+                                   [g](const std::unique_ptr<GeomInfo>& info) { return info->geom == g; });
+      s.geom_order.push_back(static_cast<int>(it - geoms_.begin()));
+    }
   }
   return s;
 }
@@ -702,11 +717,12 @@ void World::restore(const WorldState& s) {
     dBodySetTorque(id, 0, 0, 0);
   }
   for (std::size_t i = 0; i < servos_.size(); ++i) servos_[i]->set_target(s.servo_targets[i]);
-  // the space's order: re-adding puts a geom first, so re-add from the last to the first
+  // the spaces' order: re-adding puts a geom first, so re-add from the last to the first
   for (auto it = s.geom_order.rbegin(); it != s.geom_order.rend(); ++it) {
     dGeomID g = geoms_[static_cast<std::size_t>(*it)]->geom;
-    dSpaceRemove(space_, g);
-    dSpaceAdd(space_, g);
+    dSpaceID space = dGeomGetSpace(g);
+    dSpaceRemove(space, g);
+    dSpaceAdd(space, g);
   }
   time_ = s.time;
   steps_ = s.steps;

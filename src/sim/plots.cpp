@@ -114,6 +114,13 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
       extent = std::max(extent, r + 0.5);
     }
     gp << "set xrange [" << -extent << ":" << extent << "]\nset yrange [" << -extent << ":" << extent << "]\n";
+  } else {
+    // a square window around the track, at least 1 m wide
+    gp << "stats 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " nooutput\n"
+       << "half = 0.5 + 0.5 * ((STATS_max_x - STATS_min_x) > (STATS_max_y - STATS_min_y) ? "
+          "(STATS_max_x - STATS_min_x) : (STATS_max_y - STATS_min_y))\n"
+       << "cx = 0.5 * (STATS_max_x + STATS_min_x)\ncy = 0.5 * (STATS_max_y + STATS_min_y)\n"
+       << "set xrange [cx - half : cx + half]\nset yrange [cy - half : cy + half]\n";
   }
   gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " with lines lc rgb '#2060c0' title 'track'\n";
 

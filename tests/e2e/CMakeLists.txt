@@ -6,6 +6,9 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/command_line.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/command_line)
   set_tests_properties(e2e.command_line PROPERTIES TIMEOUT 600)
+  add_test(NAME e2e.frames
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/frames.sh ${PROJECT_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/frames)
+  set_tests_properties(e2e.frames PROPERTIES TIMEOUT 300)
   add_test(NAME e2e.checkpoint
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
@@ -19,3 +22,8 @@ add_test(NAME e2e.install
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install)
 set_tests_properties(e2e.install PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# the tutorial's programs (docs/writing-a-simulation.md), built against the installed package
+add_test(NAME e2e.docs_samples
+         COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_samples.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/docs_samples)
+set_tests_properties(e2e.docs_samples PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

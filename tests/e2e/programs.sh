@@ -18,17 +18,16 @@ check_csv() {
   awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit (bad || NR < 3 || n < 2) }' "$1"
 }
 
-# check_summary FILE KEYS...: status "ok" and every key present under "metrics"
+# check_summary FILE KEYS...: status "ok" and every key present under "metrics" (plain grep:
+# a minimal Debian has no JSON tool; summary.json is written two-space indented, one key a line)
 check_summary() {
   local file=$1; shift
-  python3 - "$file" "$@" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-missing = [k for k in sys.argv[2:] if k not in s.get("metrics", {})]
-if s.get("status") != "ok" or missing:
-    print("status", s.get("status"), "missing", missing)
-    sys.exit(1)
-PY
+  grep -q '^  "status": "ok",$' "$file" || { echo "status not ok in $file"; return 1; }
+  local block
+  block=$(sed -n '/^  "metrics": {$/,/^  },\{0,1\}$/p' "$file")
+  for key in "$@"; do
+    grep -q "^    \"$key\": " <<<"$block" || { echo "metric $key missing in $file"; return 1; }
+  done
 }
 
 # check_program NAME BODY_PREFIX METRICS... [-- EXTRA_ARGS...]: the checks above for one program

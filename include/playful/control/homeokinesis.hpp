@@ -1,7 +1,7 @@
 // homeokinesis.hpp: the homeokinetic brain. A controller y = tanh(C x + h) and a self-model
 // x' = A y + S x + b, both learned at every control step: the model by the delta rule on its
 // prediction error xi, the controller by descending the time loop error E = v^T v, where v is the
-// virtual sensor shift that would explain xi through the modelled loop (docs/homeokinesis.md).
+// virtual sensor shift that would explain xi through the modelled loop (docs/controller.md).
 // Also: the analytic TLE gradient as a public building block, saved state, and the
 // one-dimensional test loop x' = y + noise shared by the one_dim program and the tests.
 #pragma once
@@ -23,7 +23,7 @@
 
 namespace playful::control {
 
-/// How a learning step is scaled by the size of its error (docs/homeokinesis.md, "Error normalisation").
+/// How a learning step is scaled by the size of its error (docs/controller.md, "Controller learning": ctrl_norm).
 enum class ErrorNorm {
   plain,  ///< descend E itself: the step grows with the error
   root,   ///< descend sqrt(E): step times root_scale / sqrt(e^2 + norm_eps)
@@ -245,7 +245,7 @@ struct OneDimSample {
   double xi = 0;              ///< |xi| at the record
 };
 
-/// The controller settings of docs/homeokinesis.md's one-dimensional check: c0 = 0.1,
+/// The controller settings of the one_dim program's check (docs/controller.md): c0 = 0.1,
 /// epsC = epsA = 0.1, clips 0.05, plain model (factorS = factorb = 0).
 HomeokinesisConfig one_dim_controller_config();
 

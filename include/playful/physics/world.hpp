@@ -266,7 +266,7 @@ struct WorldState {
   std::uint64_t rand_state = 0;     ///< ODE's random state for this world
   std::vector<BodyState> bodies;    ///< every body, in creation order
   std::vector<double> servo_targets;  ///< every servo's motor value, in creation order
-  std::vector<int> geom_order;      ///< the collision space's geom order, as indices in creation order
+  std::vector<int> geom_order;      ///< the collision spaces' geom order (dynamic, then static), as indices in creation order
 };
 
 /// The world: RAII over ODE's init, world, collision space and contact group. Non-copyable.
@@ -275,6 +275,7 @@ class World {
  public:
   /// creates the world; `seed` seeds ODE's own random generator for this world
   explicit World(const WorldConfig& config = {}, std::uint64_t seed = 1);
+  /// destroys the bodies, joints, servos and geoms it owns, then the ODE world and space
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -337,7 +338,7 @@ class World {
 
   /// the ODE handles, for code inside src/physics
   dxWorld* world_id() const { return world_; }
-  /// the collision space
+  /// the collision space of the bodies' geoms (the ground and static obstacles have their own)
   dxSpace* space_id() const { return space_; }
 
  private:
@@ -345,12 +346,13 @@ class World {
   static void near_callback(void* data, dxGeom* a, dxGeom* b);
   void collide(dxGeom* a, dxGeom* b);
   void check_divergence() const;
-  dxGeom* make_geom(const Shape& shape);
+  dxGeom* make_geom(const Shape& shape, dxSpace* space);
   GeomInfo& info_of(dxGeom* g);
 
   WorldConfig cfg_;
   dxWorld* world_ = nullptr;
-  dxSpace* space_ = nullptr;
+  dxSpace* space_ = nullptr;         // the bodies' geoms
+  dxSpace* static_space_ = nullptr;  // the ground and static obstacles
   dxJointGroup* contacts_ = nullptr;
   unsigned long rand_state_ = 0;
   double time_ = 0;
