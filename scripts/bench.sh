@@ -69,10 +69,10 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
   BEGIN { FS = "\t" }
   { cpu[$1] = $2; real[$1] = $3; unit[$1] = $4; order[n++] = $1 }
   function us(name) { return unit[name] == "ns" ? cpu[name] / 1000 : unit[name] == "ms" ? cpu[name] * 1000 : cpu[name] }
-  function row(item, time, rt) { printf "| %-52s | %14s | %10s |\n", item, time, rt }
+  function row(item, time, rt) { printf "| %-62s | %12s | %11s |\n", item, time, rt }
   END {
-    printf "| %-52s | %14s | %10s |\n", "item", "median", "x real time"
-    printf "|%s|%s|%s|\n", "------------------------------------------------------", "----------------", "------------"
+    printf "| %-62s | %12s | %11s |\n", "item", "median", "x real time"
+    printf "|%s|%s|%s|\n", "----------------------------------------------------------------", "--------------", "-------------"
     for (i = 0; i < n; ++i) {
       name = order[i]; t = us(name)
       if (name ~ /^BM_HomeokinesisStep/) {

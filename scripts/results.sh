@@ -18,6 +18,11 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+# the tables are made by a short python3 script: install it if it is missing
+command -v python3 >/dev/null || {
+  as_root=(); [ "$(id -u)" -ne 0 ] && as_root=(sudo)
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends python3
+}
 for p in dog_barriers hippodog snake sphere wheeled; do
   [ -x "$bin/$p" ] || { echo "error: $bin/$p not built (set BIN)" >&2; exit 2; }
 done
@@ -29,6 +34,8 @@ runs=()
 # small enough for the plots
 for s in 1 2 3 4 5; do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
 for s in 1 2 3; do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
+# the hippodog under full gravity, for comparison
+for s in 1 2 3; do runs+=("hippodog_g981_s$s hippodog 3600 $s --record-interval 0.5 --set world.gravity=9.81"); done
 # the dog with its support box's lower face raised to the trunk centre, for comparison
 for s in 1 2; do runs+=("dog_box0_s$s dog_barriers 7200 $s --record-interval 1 --set dog.support_bottom=0"); done
 for k in planar servo3d flatfoot hurling; do
@@ -112,6 +119,8 @@ barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{
 barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), for comparison",
               ["dog_box0_s1", "dog_box0_s2"])
 barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 4)])
+barrier_table("Hippodog under full gravity (world.gravity=9.81), for comparison",
+              [f"hippodog_g981_s{s}" for s in range(1, 4)])
 motion_table("Snakes on a flat floor (5 simulated minutes)",
              [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in (1, 2)])
 motion_table("Sphere and wheeled robot in a walled square (5 simulated minutes)",

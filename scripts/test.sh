@@ -11,6 +11,9 @@ extra=()
 if [ "${1:-}" = "--sanitize" ]; then
   build=$root/build-sanitize
   extra=(-DPLAYFUL_SANITIZE=ON -DPLAYFUL_BUILD_BENCHMARKS=OFF)
+  # leaks inside the system's Mesa only (see the file); every other report fails the test
+  export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 fi
 "$root/scripts/build.sh" "$build" "${extra[@]}"
 cd "$build"

@@ -91,7 +91,9 @@ TleWorkspace::TleWorkspace(std::size_t n_sensors, std::size_t m_motors) {
   AG.setZero(n, m);
   L.setZero(n, n);
   M.setZero(n, n);
-  llt = Eigen::LLT<Eigen::MatrixXd>(n);
+  // computed once on the identity: sizes the factor and sets its status, which Eigen leaves
+  // uninitialised (copying an uncomputed factor reads it)
+  llt.compute(Eigen::MatrixXd::Identity(n, n));
   chi.setZero(n);
   v.setZero(n);
   mu.setZero(m);
