@@ -9,26 +9,14 @@ int main(int argc, char** argv) {
   using namespace playful;
   sim::Program program("dog_barriers", "the dog in the concentric barrier arena, driven by the homeokinetic brain",
                        "10m");
-  // the published setup (docs/bodies.md): gravity 3, control every 2 physics steps of 0.01 s,
-  // coloured sensor noise 0.1, epsC = epsA = 0.1, delay 2, averaging 2, root normalisation
+  // the published setup (docs/bodies.md, sim::dog_reference_setup)
   physics::WorldConfig world;
-  world.gravity = 3.0;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig experiment;
+  sim::dog_reference_setup(world, brain, experiment);
   // the reference dog with its support box (docs/results.md compares other box settings)
   physics::DogConfig dog;
   physics::BarrierArenaConfig arena;
-  sim::BrainConfig brain;
-  auto& hk = brain.homeokinesis;
-  hk.epsC = 0.1;
-  hk.epsA = 0.1;
-  hk.steps4Delay = 2;
-  hk.steps4Averaging = 2;
-  hk.ctrl_norm = control::ErrorNorm::root;
-  hk.model_norm = control::ErrorNorm::root;
-  sim::ExperimentConfig experiment;
-  experiment.control_interval = 2;
-  experiment.hold_time = 1.0;
-  experiment.noise.strength = 0.1;
-  experiment.noise.tau = 0.05;
 
   world.bind(program.params());
   dog.bind(program.params(), "dog");

@@ -7,24 +7,14 @@
 int main(int argc, char** argv) {
   using namespace playful;
   sim::Program program("hippodog", "the spherical-trunk dog without support in the barrier arena", "10m");
-  // the dog's published setup, with the hippodog body
+  // the published setup (docs/bodies.md, sim::dog_reference_setup)
   physics::WorldConfig world;
-  world.gravity = 3.0;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig experiment;
+  sim::dog_reference_setup(world, brain, experiment);
+  // the hippodog body: a spherical trunk and no support box
   physics::DogConfig dog = physics::hippodog_config();
   physics::BarrierArenaConfig arena;
-  sim::BrainConfig brain;
-  auto& hk = brain.homeokinesis;
-  hk.epsC = 0.1;
-  hk.epsA = 0.1;
-  hk.steps4Delay = 2;
-  hk.steps4Averaging = 2;
-  hk.ctrl_norm = control::ErrorNorm::root;
-  hk.model_norm = control::ErrorNorm::root;
-  sim::ExperimentConfig experiment;
-  experiment.control_interval = 2;
-  experiment.hold_time = 1.0;
-  experiment.noise.strength = 0.1;
-  experiment.noise.tau = 0.05;
 
   world.bind(program.params());
   dog.bind(program.params(), "dog");
