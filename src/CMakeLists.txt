@@ -8,6 +8,10 @@ function(playful_layer name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(playful_${name} PUBLIC cxx_std_20)
   playful_warnings(playful_${name})
+  # a sanitized library needs the sanitizer runtime in whatever links it, outside projects too
+  if(PLAYFUL_SANITIZE)
+    target_link_options(playful_${name} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 add_subdirectory(control)
