@@ -8,8 +8,10 @@ function(playful_layer name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(playful_${name} PUBLIC cxx_std_20)
   playful_warnings(playful_${name})
-  # a sanitized library needs the sanitizer runtime in whatever links it, outside projects too
+  # a sanitized library needs its users built the same way, outside projects too: the runtime at
+  # link time, and the same flags when compiling the library's inline (Eigen) code
   if(PLAYFUL_SANITIZE)
+    target_compile_options(playful_${name} INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(playful_${name} INTERFACE -fsanitize=address,undefined)
   endif()
 endfunction()
