@@ -30,13 +30,15 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot, control::Co
       noise_(robot.sensor_count(), config.noise, seed ^ 0x9e3779b97f4a7c15ull),
       x_(robot.sensor_count(), 0.0),
       x_noisy_(robot.sensor_count(), 0.0),
-      y_(robot.motor_count(), 0.0) {
+      y_(robot.motor_count(), 0.0),
+      inspect_(controller.inspectable_names().size(), 0.0) {
   cfg_.validate();
   if (controller.sensor_count() != robot.sensor_count() || controller.motor_count() != robot.motor_count())
     throw std::invalid_argument("experiment: the controller has " + std::to_string(controller.sensor_count()) +
                                 " sensors and " + std::to_string(controller.motor_count()) +
                                 " motors, the robot " + std::to_string(robot.sensor_count()) + " and " +
                                 std::to_string(robot.motor_count()));
+  controller_.inspectables(inspect_);
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);
@@ -59,6 +61,7 @@ void Experiment::step() {
     controller_.step(x_noisy_, y_);
   else
     controller_.step_no_learning(x_noisy_, y_);
+  controller_.inspectables(inspect_);
   // act and step the physics
   robot_.act(y_);
   for (int i = 0; i < cfg_.control_interval; ++i) world_.step();
@@ -93,6 +96,8 @@ void Experiment::restore(const ExperimentState& s) {
   x_ = s.x;
   x_noisy_ = s.x_noisy;
   y_ = s.y;
+  // the controller was restored before: read its inspectables again
+  controller_.inspectables(inspect_);
 }
 
 }  // namespace playful::sim

@@ -34,7 +34,6 @@ StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& confi
     if (names[i] == "E") index_e_ = static_cast<int>(i);
     if (names[i] == "xi_norm") index_xi_ = static_cast<int>(i);
   }
-  inspect_.assign(names.size(), 0.0);
   last_n_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(cfg_.last_window / dt)));
   last_e_.assign(last_n_, 0.0);
   last_xi_.assign(last_n_, 0.0);
@@ -68,10 +67,10 @@ void StandardMetrics::observe(const Experiment& e) {
   if (!left_rest_ && filled_ == window_ && activity_ > cfg_.rest_threshold) left_rest_ = e.time();
 
   // learning measures over the last window
-  if (!inspect_.empty()) {
-    e.controller().inspectables(inspect_);
-    last_e_[last_head_] = index_e_ >= 0 ? inspect_[static_cast<std::size_t>(index_e_)] : 0.0;
-    last_xi_[last_head_] = index_xi_ >= 0 ? inspect_[static_cast<std::size_t>(index_xi_)] : 0.0;
+  const auto inspect = e.inspectables();
+  if (!inspect.empty()) {
+    last_e_[last_head_] = index_e_ >= 0 ? inspect[static_cast<std::size_t>(index_e_)] : 0.0;
+    last_xi_[last_head_] = index_xi_ >= 0 ? inspect[static_cast<std::size_t>(index_xi_)] : 0.0;
     last_head_ = (last_head_ + 1) % last_n_;
     last_filled_ = std::min(last_filled_ + 1, last_n_);
   }

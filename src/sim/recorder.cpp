@@ -22,7 +22,6 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
   for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns_.push_back(n);
   for (const auto& c : columns_)
     if (c.find(',') != std::string::npos) throw std::logic_error("column name with a comma: " + c);
-  inspect_.assign(e.controller().inspectable_names().size(), 0.0);
   // one row can take up to 32 bytes per column
   buffer_.assign(kBlock + 32 * columns_.size() + 64, '\0');
 
@@ -64,8 +63,7 @@ void SeriesRecorder::record(const Experiment& e) {
   append(e.time());
   for (double v : e.sensors()) append(v);
   for (double v : e.motors()) append(v);
-  e.controller().inspectables(inspect_);
-  for (double v : inspect_) append(v);
+  for (double v : e.inspectables()) append(v);
   const auto pose = e.robot().main_body().pose();
   append(pose.position[0]);
   append(pose.position[1]);

@@ -78,6 +78,9 @@ class Experiment {
   std::span<const double> noisy_sensors() const { return x_noisy_; }
   /// the motor values of the last step
   std::span<const double> motors() const { return y_; }
+  /// the controller's inspectables after the last step, in the order of its inspectable_names();
+  /// read from the controller once per step, for every observer
+  std::span<const double> inspectables() const { return inspect_; }
   /// the parts
   physics::World& world() const { return world_; }
   /// the robot
@@ -102,6 +105,7 @@ class Experiment {
   ExperimentConfig cfg_;
   control::Noise noise_;
   std::vector<double> x_, x_noisy_, y_;
+  std::vector<double> inspect_;
   std::vector<StepObserver*> observers_;
   std::uint64_t steps_ = 0;
   bool holding_ = false;

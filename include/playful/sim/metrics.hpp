@@ -67,7 +67,6 @@ class StandardMetrics : public Metric {
   double activity_ = 0, activity_sum_ = 0;
   std::optional<double> left_rest_;
   int index_e_ = -1, index_xi_ = -1;
-  std::vector<double> inspect_;
   std::size_t last_n_;
   std::vector<double> last_e_, last_xi_;  // ring buffers over the last window
   std::size_t last_filled_ = 0, last_head_ = 0;

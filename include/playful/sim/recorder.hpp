@@ -49,7 +49,6 @@ class SeriesRecorder : public StepObserver {
   std::vector<std::string> columns_;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
-  std::vector<double> inspect_;
   std::size_t rows_ = 0;
   double last_row_time_ = std::numeric_limits<double>::quiet_NaN();
 };
