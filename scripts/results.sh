@@ -32,8 +32,14 @@ mkdir -p "$out"
 runs=()
 # the long runs record a row every simulated second or half second, which keeps series.csv
 # small enough for the plots
-for s in 1 2 3 4 5; do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
-for s in 1 2 3; do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
+for s in $(seq 1 10); do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
+# the same dog with the exact stepper: the behaviour does not hang on QuickStep
+for s in 1 2 3 4 5; do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
+# the dog with velocity servos (joint motors) at QuickStep 30, the earlier setting, for comparison
+for s in 1 2 3; do
+  runs+=("dog_velocity_s$s dog_barriers 7200 $s --record-interval 1 --set dog.servo_mode=velocity --set dog.damping_factor=1 --set world.quick_iterations=30")
+done
+for s in 1 2 3 4 5; do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
 # the hippodog under full gravity, for comparison
 for s in 1 2 3; do runs+=("hippodog_g981_s$s hippodog 3600 $s --record-interval 0.5 --set world.gravity=9.81"); done
 # the dog with its support box's lower face raised to the trunk centre, for comparison
@@ -77,10 +83,26 @@ def fmt(v, unit=""):
     return f"{v:.0f}" if isinstance(v, float) else str(v)
 
 lines = []
+# the original's windows (docs/bodies.md): first barrier after 3-14 min, second after 10-80 min
+windows = [(180, 840), (600, 4800)]
+
+def in_windows(c):
+    return all(c[i] is not None and lo <= c[i] <= hi for i, (lo, hi) in enumerate(windows))
+
+def window_line(names):
+    done = [load(n) for n in names]
+    done = [s for s in done if s is not None]
+    both = sum(in_windows(s["metrics"].get("barrier_crossed_s", [None] * 3)) for s in done)
+    third = sum(s["metrics"].get("barrier_crossed_s", [None] * 3)[2] is not None for s in done)
+    third_hour = sum((s["metrics"].get("barrier_crossed_s", [None] * 3)[2] or 1e9) <= 3600 for s in done)
+    lines.append(f"First two barriers within the original's windows (3-14 min, 10-80 min): {both} of "
+                 f"{len(done)} seeds. Third barrier crossed: {third} of {len(done)} ({third_hour} within "
+                 f"the first hour).\n")
+
 def barrier_table(title, names):
     lines.append(f"### {title}\n")
     lines.append("| seed | status | left rest | barrier 1 crossed | barrier 2 crossed | barrier 3 crossed "
-                 "| final ring | max ring | falls | longest fall | fallen | TLE (last min) | model error (last min) |")
+                 "| final ring | max ring | falls / recoveries | longest fall | fallen | TLE (last min) | model error (last min) |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n in names:
         s = load(n)
@@ -92,7 +114,7 @@ def barrier_table(title, names):
         lines.append(
             f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} s "
             f"| {fmt(c[0], 'min')} | {fmt(c[1], 'min')} | {fmt(c[2], 'min')} "
-            f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} | {fmt(m.get('falls'))} "
+            f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} | {fmt(m.get('falls'))} / {fmt(m.get('recoveries'))} "
             f"| {fmt(m.get('longest_fall_s'))} s | {100 * (m.get('fallen_fraction') or 0):.1f} % "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
@@ -115,10 +137,16 @@ def motion_table(title, names):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
-barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 6)])
+barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 11)])
+window_line([f"dog_s{s}" for s in range(1, 11)])
+barrier_table("Dog with the exact stepper (world.stepper=step), for comparison", [f"dog_exact_s{s}" for s in range(1, 6)])
+window_line([f"dog_exact_s{s}" for s in range(1, 6)])
+barrier_table("Dog with velocity servos at QuickStep 30 (the earlier setting), for comparison",
+              [f"dog_velocity_s{s}" for s in range(1, 4)])
+window_line([f"dog_velocity_s{s}" for s in range(1, 4)])
 barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), for comparison",
               ["dog_box0_s1", "dog_box0_s2"])
-barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 4)])
+barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 6)])
 barrier_table("Hippodog under full gravity (world.gravity=9.81), for comparison",
               [f"hippodog_g981_s{s}" for s in range(1, 4)])
 motion_table("Snakes on a flat floor (5 simulated minutes)",

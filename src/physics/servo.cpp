@@ -37,7 +37,8 @@ void ServoConfig::validate() const {
     fail("servo.stop_margin: " + format_real(stop_margin) + " is out of range [0, 1]");
 }
 
-Servo::Servo(Joint& j, int axis, const ServoConfig& cfg) : joint_(&j), axis_(axis), cfg_(cfg) {
+Servo::Servo(Joint& j, int axis, const ServoConfig& cfg, double step)
+    : joint_(&j), axis_(axis), cfg_(cfg), step_(step), inertia_(j.axis_inertia(axis)) {
   // joint stops a margin beyond the range (hinge stops must stay within [-pi, pi])
   const double margin = cfg_.stop_margin * (cfg_.max - cfg_.min);
   double lo = cfg_.min - margin;
@@ -75,10 +76,14 @@ void Servo::update() {
     joint_->add_effort(axis_, -cfg_.damping * rate);
   } else {
     // spring towards the target with damping, capped at the power (the joint motor was switched
-    // off once in the constructor: no solver row)
+    // off once in the constructor: no solver row). The damper acts on the rate the axis will have
+    // at the end of the step (implicit Euler on the axis' own inertia I, other loads unknown), so
+    // a strong damper on a light link slows it to rest instead of reversing it:
+    // effort = (k e - c w) / (1 + c h / I)
     const double stiffness = cfg_.gain * cfg_.power / (cfg_.max - cfg_.min);
-    const double effort =
-        std::clamp(stiffness * error - cfg_.damping * rate, -cfg_.power, cfg_.power);
+    const double implicit = 1.0 + cfg_.damping * step_ / inertia_;
+    const double effort = std::clamp((stiffness * error - cfg_.damping * rate) / implicit,
+                                     -cfg_.power, cfg_.power);
     joint_->add_effort(axis_, effort);
   }
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -248,6 +249,61 @@ void Joint::add_effort(int axis, double effort) {
     case JointKind::slider: dJointAddSliderForce(id_, effort); break;
     default: throw std::invalid_argument("joint effort: ball and fixed joints have no axis");
   }
+}
+
+namespace {
+// a body's moment of inertia about the line through `point` along the unit vector `axis`
+double inertia_about(dBodyID b, const dVector3 point, const dVector3 axis) {
+  dMass m;
+  dBodyGetMass(b, &m);
+  // the body-frame tensor turned into the world frame along the axis: a' R I R^T a
+  const dReal* r = dBodyGetRotation(b);
+  dVector3 local;
+  dMultiply1_331(local, r, axis);
+  double about_centre = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) about_centre += local[i] * m.I[i * 4 + j] * local[j];
+  // parallel axes: the centre's squared distance from the line
+  const dReal* c = dBodyGetPosition(b);
+  const double d[3] = {c[0] - point[0], c[1] - point[1], c[2] - point[2]};
+  const double along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+  const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - along * along;
+  return about_centre + m.mass * std::max(0.0, dist2);
+}
+}  // namespace
+
+double Joint::axis_inertia(int axis) const {
+  // the two bodies' resistance to relative motion on the axis, in series (the world is rigid)
+  dVector3 a{0, 0, 0, 0};
+  dVector3 p{0, 0, 0, 0};
+  switch (kind_) {
+    case JointKind::hinge:
+      dJointGetHingeAxis(id_, a);
+      dJointGetHingeAnchor(id_, p);
+      break;
+    case JointKind::universal:
+      if (axis == 0)
+        dJointGetUniversalAxis1(id_, a);
+      else
+        dJointGetUniversalAxis2(id_, a);
+      dJointGetUniversalAnchor(id_, p);
+      break;
+    case JointKind::slider: dJointGetSliderAxis(id_, a); break;
+    default: throw std::invalid_argument("joint inertia: ball and fixed joints have no axis");
+  }
+  double inverse = 0;
+  for (int i = 0; i < 2; ++i) {
+    dBodyID b = dJointGetBody(id_, i);
+    if (!b) continue;
+    if (kind_ == JointKind::slider) {
+      dMass m;
+      dBodyGetMass(b, &m);
+      inverse += 1.0 / m.mass;
+    } else {
+      inverse += 1.0 / inertia_about(b, p, a);
+    }
+  }
+  return inverse > 0 ? 1.0 / inverse : std::numeric_limits<double>::infinity();
 }
 
 void Joint::set_limits(int axis, double lo, double hi) {
@@ -491,7 +547,7 @@ Servo& World::add_servo(Joint& joint, int axis, const ServoConfig& config) {
   if (axis < 0 || axis >= axes)
     throw std::invalid_argument("add_servo: axis " + std::to_string(axis) +
                                 " does not exist on this joint");
-  servos_.push_back(std::unique_ptr<Servo>(new Servo(joint, axis, config)));
+  servos_.push_back(std::unique_ptr<Servo>(new Servo(joint, axis, config, cfg_.step)));
   return *servos_.back();
 }
 

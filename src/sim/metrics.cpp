@@ -10,6 +10,8 @@ void MetricsConfig::validate() const {
     throw InputError("metrics.rest_window: " + format_real(rest_window) + " is out of range [0.1, 600]");
   if (!(rest_threshold > 0 && rest_threshold <= 10))
     throw InputError("metrics.rest_threshold: " + format_real(rest_threshold) + " is out of range (0, 10]");
+  if (!(rest_settle >= 0 && rest_settle <= 600))
+    throw InputError("metrics.rest_settle: " + format_real(rest_settle) + " is out of range [0, 600]");
   if (!(last_window >= 1 && last_window <= 1e6))
     throw InputError("metrics.last_window: " + format_real(last_window) + " is out of range [1, 1e6]");
 }
@@ -17,6 +19,7 @@ void MetricsConfig::validate() const {
 void MetricsConfig::bind(ParamTable& t, const std::string& p) {
   t.real(p + ".rest_window", rest_window, 0.1, 600, "s", "window of the activity measure (sensor RMS about the window mean)");
   t.real(p + ".rest_threshold", rest_threshold, 1e-6, 10, "-", "left_rest_s is the first time the activity exceeds this");
+  t.real(p + ".rest_settle", rest_settle, 0, 600, "s", "the activity is measured from this long after the hold ends");
   t.real(p + ".last_window", last_window, 1, 1e6, "s", "the 'last minute' averages cover this much simulated time");
 }
 
@@ -40,8 +43,15 @@ StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& confi
 }
 
 void StandardMetrics::observe(const Experiment& e) {
+  // activity once the body has settled after the hold (a held body sags onto its legs when let go)
+  if (e.time() + 1e-9 >= e.config().hold_time + cfg_.rest_settle) observe_activity(e);
+  observe_learning(e);
+  observe_path(e);
+}
+
+void StandardMetrics::observe_activity(const Experiment& e) {
   const auto x = e.sensors();
-  // activity: sliding-window variance of each sensor, kept as running sums over a ring buffer
+  // sliding-window variance of each sensor, kept as running sums over a ring buffer
   double* slot = history_.data() + head_ * n_;
   if (filled_ == window_) {
     for (std::size_t i = 0; i < n_; ++i) {
@@ -64,8 +74,11 @@ void StandardMetrics::observe(const Experiment& e) {
   }
   activity_ = std::sqrt(var / static_cast<double>(n_));
   activity_sum_ += activity_;
+  ++activity_steps_;
   if (!left_rest_ && filled_ == window_ && activity_ > cfg_.rest_threshold) left_rest_ = e.time();
+}
 
+void StandardMetrics::observe_learning(const Experiment& e) {
   // learning measures over the last window
   const auto inspect = e.inspectables();
   if (!inspect.empty()) {
@@ -74,7 +87,9 @@ void StandardMetrics::observe(const Experiment& e) {
     last_head_ = (last_head_ + 1) % last_n_;
     last_filled_ = std::min(last_filled_ + 1, last_n_);
   }
+}
 
+void StandardMetrics::observe_path(const Experiment& e) {
   // path of the main body in the ground plane
   const auto p = e.robot().main_body().position();
   if (!started_) {
@@ -87,7 +102,6 @@ void StandardMetrics::observe(const Experiment& e) {
   prev_x_ = p[0];
   prev_y_ = p[1];
   time_ = e.time();
-  ++steps_;
 }
 
 void StandardMetrics::report(MetricsSink& sink) const {
@@ -98,7 +112,8 @@ void StandardMetrics::report(MetricsSink& sink) const {
     return s / static_cast<double>(last_filled_);
   };
   sink.number("left_rest_s", left_rest_);
-  sink.number("mean_activity", steps_ ? std::optional<double>(activity_sum_ / static_cast<double>(steps_)) : std::nullopt);
+  sink.number("mean_activity", activity_steps_ ? std::optional<double>(activity_sum_ / static_cast<double>(activity_steps_))
+                                               : std::nullopt);
   sink.number("mean_tle_last_min", mean_of(last_e_, index_e_));
   sink.number("mean_model_error_last_min", mean_of(last_xi_, index_xi_));
   sink.number("distance_m", distance_);

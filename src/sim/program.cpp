@@ -161,11 +161,13 @@ Program::Program(std::string name, std::string description, std::string default_
     : name_(std::move(name)), description_(std::move(description)), default_simtime_(std::move(default_simtime)) {}
 
 int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
-  // the renderer's parameters are bound last so that a program can change their defaults first
+  // the renderer's and the metrics' parameters are bound last so that a program can change their
+  // defaults first
   if (!render_bound_) {
     render_.bind(params_, "render");
     camera_.bind(params_, "camera");
     video_.bind(params_, "video");
+    metrics_.bind(params_, "metrics");
     render_bound_ = true;
   }
   RunOptions opts;
@@ -248,7 +250,8 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
     render_.validate();
     camera_.validate();
     video_.validate();
-    Run run(name_, opts, params_, render_, camera_, video_);
+    metrics_.validate();
+    Run run(name_, opts, params_, render_, camera_, video_, metrics_);
     run.resume_ = std::move(resume);
     return body(run);
   } catch (const InputError& e) {
@@ -324,7 +327,7 @@ int Run::execute(Experiment& e) {
   // observers: the series, the standard metrics, the program's metrics, the frames
   SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval);
   if (resume_) series.set_next_time(resume_->next_record);
-  StandardMetrics standard(e);
+  StandardMetrics standard(e, metrics_config_);
   e.add_observer(series);
   e.add_observer(standard);
   for (auto* m : metrics_) e.add_observer(*m);

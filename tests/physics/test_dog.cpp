@@ -98,12 +98,17 @@ TEST(Dog, ConfigValidatesAndBindsEveryMember) {
 }
 
 TEST(Dog, StandsStillWithMotorsAtZero) {
+  // the torque servos hold the pose with a small sag under the load, the same with either stepper
+  // (the compliant legs let the let-go body rock for some seconds before it is still)
+  std::vector<std::vector<double>> pose;
   for (Stepper stepper : {Stepper::step, Stepper::quick}) {
-    World world(reference_world(stepper));
+    WorldConfig wc = reference_world(stepper);
+    wc.quick_iterations = 10;
+    World world(wc);
     world.add_ground();
     Dog dog(world, DogConfig{});
     const std::vector<double> zero(12, 0.0);
-    run(world, dog, zero, 2.0);
+    run(world, dog, zero, 8.0);
     const Vec3 start = dog.trunk().position();
     double fastest = 0;
     for (int i = 0; i < 1000; ++i) {
@@ -111,16 +116,39 @@ TEST(Dog, StandsStillWithMotorsAtZero) {
       fastest = std::max(fastest, max_speed(dog));
     }
     const Vec3 end = dog.trunk().position();
-    EXPECT_LT(fastest, 0.02);
+    EXPECT_LT(fastest, 0.05);
     EXPECT_LT(distance(start, end), 0.01);
     EXPECT_GT(uprightness(dog), 0.98);
     EXPECT_GT(end[2], 0.6);
-    // the servos hold the pose. The hind ankles carry about their full 0.1 N m when standing:
-    // the exact stepper holds them, QuickStep (30 sweeps) lets them creep ~0.015 per second.
     std::vector<double> x(12);
     dog.sense(x);
-    for (double v : x) EXPECT_NEAR(v, 0.0, stepper == Stepper::step ? 0.01 : 0.2);
+    for (double v : x) EXPECT_NEAR(v, 0.0, 0.25);
+    pose.push_back(x);
   }
+  // QuickStep with 10 sweeps leaves every joint where the exact stepper does
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_NEAR(pose[0][i], pose[1][i], 0.05) << i;
+}
+
+TEST(Dog, LoadedVelocityServosCreepUnderQuickStep) {
+  // why the dog's servos are torque servos: a joint motor at its torque limit (the hind ankles
+  // carry about their full 0.1 N m standing) gives way under QuickStep, not under dWorldStep
+  std::vector<double> ankle;
+  for (Stepper stepper : {Stepper::step, Stepper::quick}) {
+    WorldConfig wc = reference_world(stepper);
+    wc.quick_iterations = 10;
+    World world(wc);
+    world.add_ground();
+    DogConfig c;
+    c.servo_mode = ServoMode::velocity;
+    c.damping_factor = 1;
+    Dog dog(world, c);
+    run(world, dog, std::vector<double>(12, 0.0), 20.0);
+    std::vector<double> x(12);
+    dog.sense(x);
+    ankle.push_back(std::abs(x[10]));
+  }
+  EXPECT_LT(ankle[0], 0.02);
+  EXPECT_GT(ankle[1], 5 * ankle[0] + 0.05);
 }
 
 TEST(Dog, EachServoReachesItsTarget) {
@@ -150,7 +178,7 @@ TEST(Dog, DroppedFromAHeightLandsCalmly) {
       const std::vector<double> zero(12, 0.0);
       double fastest = 0;
       dog.act(zero);
-      for (int i = 0; i < 400; ++i) {
+      for (int i = 0; i < 800; ++i) {
         ASSERT_NO_THROW(world.step());
         fastest = std::max(fastest, max_speed(dog));
       }
@@ -211,7 +239,7 @@ TEST(Dog, SupportBoxTouchesTheGroundOnly) {
   wall.category = category::obstacle;
   world.add_static(wall);
   Dog dog(world, DogConfig{});
-  run(world, dog, std::vector<double>(12, 0.0), 3.0);
+  run(world, dog, std::vector<double>(12, 0.0), 8.0);
   EXPECT_LT(max_speed(dog), 0.02);
   EXPECT_GT(uprightness(dog), 0.98);
   EXPECT_NEAR(dog.trunk().position()[1], 0.0, 0.005);
@@ -224,9 +252,9 @@ TEST(Hippodog, IsTheDogWithASphereTrunk) {
   EXPECT_EQ(dog.name(), "hippodog");
   EXPECT_EQ(dog.motor_count(), 12u);
   EXPECT_FALSE(dog.config().support_box);
-  run(world, dog, std::vector<double>(12, 0.0), 3.0);
+  run(world, dog, std::vector<double>(12, 0.0), 8.0);
   EXPECT_GT(uprightness(dog), 0.95);
-  EXPECT_LT(max_speed(dog), 0.02);
+  EXPECT_LT(max_speed(dog), 0.05);
 }
 
 // turns the whole robot by 90 degrees about the x axis through its main body, onto its left

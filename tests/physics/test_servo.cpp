@@ -62,7 +62,7 @@ TEST(MotorMapping, OneSidedRangeIsLinear) {
 class ServoModeTest : public ::testing::TestWithParam<ServoMode> {};
 
 TEST_P(ServoModeTest, TracksTargetsWithinOneSecondAndStaysInRange) {
-  // a pid servo's explicit torque needs enough inertia for the step size (gain 20 at 0.01 s), and
+  // a pid servo's explicit spring needs enough inertia for the step size (gain 20 at 0.01 s), and
   // near-critical damping; the velocity servo is a solver row and handles a light arm
   const bool pid = GetParam() == ServoMode::pid;
   Arm arm(0, pid ? 1.0 : 0.1);
@@ -206,4 +206,38 @@ TEST(Divergence, SpeedBeyondBound) {
     EXPECT_NE(std::string(e.what()).find("exceeds world.max_speed 5"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(PidServo, AxisInertiaIsTheArmAboutItsHinge) {
+  // a 0.1 kg box 0.2 x 0.05 x 0.05 hinged at one end about y: m (l^2 + h^2) / 12 + m (l / 2)^2
+  Arm arm(0);
+  const double expected = 0.1 * (0.2 * 0.2 + 0.05 * 0.05) / 12 + 0.1 * 0.1 * 0.1;
+  EXPECT_NEAR(arm.joint->axis_inertia(0), expected, 1e-9);
+}
+
+TEST(PidServo, StrongDamperBringsALightArmToRestWithoutReversing) {
+  // damping x step / inertia = 0.5 x 0.01 / 0.0014 = 3.6: applied explicitly, the damper would
+  // reverse the swing within one step and grow it; taken implicitly the rate decays monotonically
+  Arm arm(0);
+  ServoConfig c;
+  c.min = -3.0;
+  c.max = 3.0;
+  c.mode = ServoMode::pid;
+  c.gain = 1e-9;
+  c.damping = 0.5;
+  c.power = 100;
+  Servo& s = arm.world.add_servo(*arm.joint, 0, c);
+  ASSERT_GT(c.damping * arm.world.config().step / arm.joint->axis_inertia(0), 2.0);
+  s.set_target(s.sensor());
+  arm.body->set_velocity({0, 0, -0.2}, {0, 2.0, 0});
+  double last = arm.joint->velocity(0);
+  ASSERT_GT(last, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    arm.world.step();
+    const double w = arm.joint->velocity(0);
+    EXPECT_GE(w, -1e-4) << "step " << i;
+    EXPECT_LE(w, last + 1e-4) << "step " << i;
+    last = w;
+  }
+  EXPECT_LT(last, 0.01);
 }

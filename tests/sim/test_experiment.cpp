@@ -127,8 +127,12 @@ TEST(Metrics, LeftRestOnlyWhenMoving) {
     rig.experiment->add_observer(m);
     for (int i = 0; i < 500; ++i) rig.experiment->step();
     if (kind == sim::BrainKind::sine) {
+      // the first full window after the settling time already shows the motion
+      const sim::MetricsConfig c;
+      const double first = rig.experiment->config().hold_time + c.rest_settle + c.rest_window;
       ASSERT_TRUE(m.left_rest().has_value());
-      EXPECT_LT(*m.left_rest(), 3.0);
+      EXPECT_GE(*m.left_rest(), first - 0.05);
+      EXPECT_LT(*m.left_rest(), first + 0.5);
     } else {
       EXPECT_FALSE(m.left_rest().has_value());
       EXPECT_LT(m.activity(), 0.01);

@@ -167,6 +167,9 @@ class Joint {
   void add_effort(int axis, double effort);
   /// sets joint stops on an axis (rad or m)
   void set_limits(int axis, double lo, double hi);
+  /// the inertia (kg m^2, or mass in kg for a slider) the axis moves in the current pose: the two
+  /// attached bodies about the axis, in series; bodies further along the chain are not counted
+  double axis_inertia(int axis = 0) const;
   /// the ODE handle
   dxJoint* id() const { return id_; }
 
@@ -180,7 +183,8 @@ class Joint {
 /// How a servo produces its effort.
 enum class ServoMode {
   velocity,  ///< ODE joint motor: velocity target gain*(target-pos), effort capped at power (one solver row)
-  pid        ///< a torque stiffness*(target-pos) - damping*rate, capped at power (no solver row)
+  pid        ///< a torque stiffness*(target-pos) - damping*rate, capped at power (no solver row);
+             ///< the damping is taken implicitly, so that it cannot overshoot on a light link
 };
 
 /// A position servo on one axis of a hinge, universal or slider joint.
@@ -223,12 +227,14 @@ class Servo {
 
  private:
   friend class World;
-  Servo(Joint& j, int axis, const ServoConfig& cfg);
+  Servo(Joint& j, int axis, const ServoConfig& cfg, double step);
   double to_position(double y) const;
   Joint* joint_;
   int axis_;
   ServoConfig cfg_;
   double target_ = 0;
+  double step_;     // physics step, s
+  double inertia_;  // the axis' inertia in the pose the servo was made in
 };
 
 /// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.

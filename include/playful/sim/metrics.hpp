@@ -34,6 +34,7 @@ class Metric : public StepObserver {
 struct MetricsConfig {
   double rest_window = 2.0;      ///< window of the activity measure, s, [0.1, 600]
   double rest_threshold = 0.1;   ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
+  double rest_settle = 2.0;      ///< the activity is measured from this long after the hold ends, s, [0, 600]
   double last_window = 60.0;     ///< "last minute" averages over this much simulated time, s, [1, 1e6]
   /// throws InputError naming the bad member
   void validate() const;
@@ -43,7 +44,8 @@ struct MetricsConfig {
 
 /// Activity and learning: left_rest_s (the first time the activity, the RMS over the sensors of
 /// each sensor's deviation from its mean over the last rest_window seconds, exceeded
-/// rest_threshold), mean_activity, mean_tle_last_min and mean_model_error_last_min (averages of
+/// rest_threshold; measured from rest_settle seconds after the hold ends, when a body let go has
+/// settled on its legs), mean_activity (over the same span), mean_tle_last_min and mean_model_error_last_min (averages of
 /// the controller's inspectables "E" and "xi_norm" over the last last_window seconds; null when the
 /// controller has none), distance_m (path length of the main body in the ground plane, sampled
 /// every control step), net_displacement_m and mean_speed_mps.
@@ -59,6 +61,10 @@ class StandardMetrics : public Metric {
   std::optional<double> left_rest() const { return left_rest_; }
 
  private:
+  void observe_activity(const Experiment& e);
+  void observe_learning(const Experiment& e);
+  void observe_path(const Experiment& e);
+
   MetricsConfig cfg_;
   std::size_t n_, window_;
   std::vector<double> history_;  // window_ x n ring buffer of sensor vectors
@@ -74,7 +80,7 @@ class StandardMetrics : public Metric {
   double start_x_ = 0, start_y_ = 0, prev_x_ = 0, prev_y_ = 0;
   double start_time_ = 0, time_ = 0;
   bool started_ = false;
-  std::size_t steps_ = 0;
+  std::size_t activity_steps_ = 0;
 };
 
 /// For the barrier arena: barrier_crossed_s (the first simulated second each barrier was crossed,

@@ -89,15 +89,16 @@ class Run {
  private:
   friend class Program;
   Run(std::string program, RunOptions opts, const ParamTable& params, const render::RenderConfig& render,
-      const render::CameraConfig& camera, const render::VideoConfig& video)
+      const render::CameraConfig& camera, const render::VideoConfig& video, const MetricsConfig& metrics)
       : program_(std::move(program)), opts_(std::move(opts)), params_(params), render_(render), camera_(camera),
-        video_(video) {}
+        video_(video), metrics_config_(metrics) {}
   std::string program_;
   RunOptions opts_;
   const ParamTable& params_;
   const render::RenderConfig& render_;
   const render::CameraConfig& camera_;
   const render::VideoConfig& video_;
+  const MetricsConfig& metrics_config_;
   std::vector<Metric*> metrics_;
   std::vector<std::function<void(MetricsSink&)>> metric_functions_;
   std::optional<Checkpoint> resume_;
@@ -116,6 +117,8 @@ class Program {
   render::CameraConfig& camera() { return camera_; }
   /// the video encoder, bound as "video.*"
   render::VideoConfig& video() { return video_; }
+  /// the standard metrics' settings, bound as "metrics.*"
+  MetricsConfig& metrics() { return metrics_; }
   /// parses the command line, applies --set, handles --params and --help, then calls `body`.
   /// Returns the exit code: 0, 2 for bad input (one line "error: ..." on stderr), 3 diverged,
   /// 4 other failures, 130 interrupted.
@@ -127,6 +130,7 @@ class Program {
   render::RenderConfig render_;
   render::CameraConfig camera_;
   render::VideoConfig video_;
+  MetricsConfig metrics_;
   bool render_bound_ = false;
 };
 

@@ -120,10 +120,12 @@ struct DogConfig {
   double ankle_damping = 0.02;
   /// multiplies every servo's torque (and so its viscous damping), -, (0, 100]
   double power_factor = 1.0;
-  /// multiplies every servo's damping, -, [0, 100]
-  double damping_factor = 1.0;
-  /// joint motor (velocity) or torque PID (pid)
-  ServoMode servo_mode = ServoMode::velocity;
+  /// multiplies every servo's damping, -, [0, 100]. With the torque servos (implicit damping) 3.5
+  /// brings the dog's crossing times into the original's windows (docs/results.md)
+  double damping_factor = 3.5;
+  /// torque PID (pid: no solver rows, QuickStep 10 holds a standing dog like dWorldStep) or joint
+  /// motor (velocity: one solver row each; QuickStep lets loaded joints creep)
+  ServoMode servo_mode = ServoMode::pid;
 
   // support box: collision-only, massless, invisible, touches the ground only
   /// carry the support box on the back, true|false
