@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(my_robot LANGUAGES CXX)
 
-# finds playful and its dependencies (ODE, OSMesa, Eigen, libpng, ...)
+# finds playful and its dependencies (ODE, Eigen, libpng, ...)
 find_package(playful REQUIRED)
 
 add_executable(my_robot main.cpp)

@@ -9,10 +9,52 @@
 #include <vector>
 
 #include "gl_api.hpp"
+#include "library.hpp"
 
 namespace playful::render::detail {
 
 namespace {
+
+// the EGL functions used (named as the functions without their prefix), loaded from the library
+// the first time a context is made
+struct EglApi {
+  decltype(&eglBindAPI) BindAPI;
+  decltype(&eglChooseConfig) ChooseConfig;
+  decltype(&eglCreateContext) CreateContext;
+  decltype(&eglCreatePbufferSurface) CreatePbufferSurface;
+  decltype(&eglDestroyContext) DestroyContext;
+  decltype(&eglDestroySurface) DestroySurface;
+  decltype(&eglGetCurrentContext) GetCurrentContext;
+  decltype(&eglGetError) GetError;
+  decltype(&eglGetProcAddress) GetProcAddress;
+  decltype(&eglInitialize) Initialize;
+  decltype(&eglMakeCurrent) MakeCurrent;
+  decltype(&eglQueryString) QueryString;
+  decltype(&eglTerminate) Terminate;
+};
+
+const EglApi& egl() {
+  static const EglApi api = [] {
+    const std::string what = "EGL";
+    void* lib = open_library({"libEGL.so.1", "libEGL.so"}, what);
+    EglApi a{};
+    a.BindAPI = library_function<decltype(a.BindAPI)>(lib, "eglBindAPI", what);
+    a.ChooseConfig = library_function<decltype(a.ChooseConfig)>(lib, "eglChooseConfig", what);
+    a.CreateContext = library_function<decltype(a.CreateContext)>(lib, "eglCreateContext", what);
+    a.CreatePbufferSurface = library_function<decltype(a.CreatePbufferSurface)>(lib, "eglCreatePbufferSurface", what);
+    a.DestroyContext = library_function<decltype(a.DestroyContext)>(lib, "eglDestroyContext", what);
+    a.DestroySurface = library_function<decltype(a.DestroySurface)>(lib, "eglDestroySurface", what);
+    a.GetCurrentContext = library_function<decltype(a.GetCurrentContext)>(lib, "eglGetCurrentContext", what);
+    a.GetError = library_function<decltype(a.GetError)>(lib, "eglGetError", what);
+    a.GetProcAddress = library_function<decltype(a.GetProcAddress)>(lib, "eglGetProcAddress", what);
+    a.Initialize = library_function<decltype(a.Initialize)>(lib, "eglInitialize", what);
+    a.MakeCurrent = library_function<decltype(a.MakeCurrent)>(lib, "eglMakeCurrent", what);
+    a.QueryString = library_function<decltype(a.QueryString)>(lib, "eglQueryString", what);
+    a.Terminate = library_function<decltype(a.Terminate)>(lib, "eglTerminate", what);
+    return a;
+  }();
+  return api;
+}
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
@@ -37,7 +79,7 @@ std::string egl_error_name(EGLint e) {
 
 [[noreturn]] void fail(const std::string& what) {
   throw std::runtime_error("EGL surfaceless backend unavailable: " + what + " (" +
-                           egl_error_name(eglGetError()) +
+                           egl_error_name(egl().GetError()) +
                            "); use render.backend=osmesa");
 }
 
@@ -56,7 +98,7 @@ class SurfacelessDisplay {
     }
     return d;
   }
-  ~SurfacelessDisplay() { eglTerminate(display_); }
+  ~SurfacelessDisplay() { egl().Terminate(display_); }
   SurfacelessDisplay(const SurfacelessDisplay&) = delete;
   SurfacelessDisplay& operator=(const SurfacelessDisplay&) = delete;
   EGLDisplay handle() const { return display_; }
@@ -64,17 +106,17 @@ class SurfacelessDisplay {
  private:
   SurfacelessDisplay() {
     // the platform extension must be offered by the client library
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!client || std::string(client).find("EGL_MESA_platform_surfaceless") == std::string::npos)
       fail("the EGL library offers no EGL_MESA_platform_surfaceless");
     auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        egl().GetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_display) fail("no eglGetPlatformDisplayEXT");
     display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) fail("no surfaceless display");
     EGLint major = 0;
     EGLint minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) fail("eglInitialize failed");
+    if (!egl().Initialize(display_, &major, &minor)) fail("eglInitialize failed");
   }
   EGLDisplay display_ = EGL_NO_DISPLAY;
 };
@@ -85,21 +127,21 @@ class EglContext final : public Context {
     display_ = SurfacelessDisplay::get();
     EGLDisplay d = display_->handle();
     // desktop OpenGL, an RGBA8 + depth24 pbuffer config
-    if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
+    if (!egl().BindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
     const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,  8,
                                         EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE, 8,
                                         EGL_ALPHA_SIZE,   8,               EGL_DEPTH_SIZE, 24,
                                         EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
-    if (!eglChooseConfig(d, config_attributes, &config, 1, &count) || count < 1)
+    if (!egl().ChooseConfig(d, config_attributes, &config, 1, &count) || count < 1)
       fail("no RGBA8/depth24 pbuffer config for desktop OpenGL");
     const EGLint surface_attributes[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
-    surface_ = eglCreatePbufferSurface(d, config, surface_attributes);
+    surface_ = egl().CreatePbufferSurface(d, config, surface_attributes);
     if (surface_ == EGL_NO_SURFACE) fail("eglCreatePbufferSurface failed");
-    context_ = eglCreateContext(d, config, EGL_NO_CONTEXT, nullptr);
+    context_ = egl().CreateContext(d, config, EGL_NO_CONTEXT, nullptr);
     if (context_ == EGL_NO_CONTEXT) {
-      eglDestroySurface(d, surface_);
+      egl().DestroySurface(d, surface_);
       fail("eglCreateContext failed");
     }
     try {
@@ -118,13 +160,13 @@ class EglContext final : public Context {
 
   void make_current() override {
     if (current_context == this) return;
-    if (!eglMakeCurrent(display_->handle(), surface_, surface_, context_))
+    if (!egl().MakeCurrent(display_->handle(), surface_, surface_, context_))
       fail("eglMakeCurrent failed");
     current_context = this;
   }
 
   void* proc_address(const char* name) override {
-    return reinterpret_cast<void*>(eglGetProcAddress(name));
+    return reinterpret_cast<void*>(egl().GetProcAddress(name));
   }
 
   std::span<const std::uint8_t> read_pixels() override {
@@ -141,10 +183,10 @@ class EglContext final : public Context {
   void release() {
     if (current_context == this) current_context = nullptr;
     EGLDisplay d = display_->handle();
-    if (eglGetCurrentContext() == context_)
-      eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(d, context_);
-    eglDestroySurface(d, surface_);
+    if (egl().GetCurrentContext() == context_)
+      egl().MakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    egl().DestroyContext(d, context_);
+    egl().DestroySurface(d, surface_);
   }
 
   int width_;

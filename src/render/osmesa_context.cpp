@@ -2,17 +2,44 @@
 #include <GL/osmesa.h>
 
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gl_api.hpp"
+#include "library.hpp"
 
 namespace playful::render::detail {
 
 namespace {
 
+// the OSMesa functions used, loaded from the library the first time a context is made
+struct OsmesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs;
+  decltype(&OSMesaCreateContextExt) create_context_ext;
+  decltype(&OSMesaMakeCurrent) make_current;
+  decltype(&OSMesaDestroyContext) destroy_context;
+  decltype(&OSMesaGetProcAddress) get_proc_address;
+};
+
+const OsmesaApi& osmesa() {
+  static const OsmesaApi api = [] {
+    const std::string what = "OSMesa";
+    void* lib = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what);
+    OsmesaApi a{};
+    a.create_context_attribs =
+        library_function<decltype(a.create_context_attribs)>(lib, "OSMesaCreateContextAttribs", what);
+    a.create_context_ext = library_function<decltype(a.create_context_ext)>(lib, "OSMesaCreateContextExt", what);
+    a.make_current = library_function<decltype(a.make_current)>(lib, "OSMesaMakeCurrent", what);
+    a.destroy_context = library_function<decltype(a.destroy_context)>(lib, "OSMesaDestroyContext", what);
+    a.get_proc_address = library_function<decltype(a.get_proc_address)>(lib, "OSMesaGetProcAddress", what);
+    return a;
+  }();
+  return api;
+}
+
 struct OsmesaDeleter {
   void operator()(osmesa_context* c) const {
-    OSMesaDestroyContext(c);
+    osmesa().destroy_context(c);
   }
 };
 
@@ -24,8 +51,8 @@ class OsmesaContext final : public Context {
     // a compatibility-profile context with a 24-bit depth buffer, RGBA bytes
     const int attributes[] = {OSMESA_FORMAT,  OSMESA_RGBA,           OSMESA_DEPTH_BITS, 24,
                               OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-    context_.reset(OSMesaCreateContextAttribs(attributes, nullptr));
-    if (!context_) context_.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
+    context_.reset(osmesa().create_context_attribs(attributes, nullptr));
+    if (!context_) context_.reset(osmesa().create_context_ext(OSMESA_RGBA, 24, 0, 0, nullptr));
     if (!context_) throw std::runtime_error("OSMesa: cannot create a context");
     bind();
   }
@@ -33,7 +60,7 @@ class OsmesaContext final : public Context {
   ~OsmesaContext() override {
     // unbind first: a later context must not be mistaken for this one by make_current
     if (current_context == this) {
-      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      osmesa().make_current(nullptr, nullptr, 0, 0, 0);
       current_context = nullptr;
     }
   }
@@ -43,7 +70,7 @@ class OsmesaContext final : public Context {
   }
 
   void* proc_address(const char* name) override {
-    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<void*>(osmesa().get_proc_address(name));
   }
 
   std::span<const std::uint8_t> read_pixels() override {
@@ -59,7 +86,7 @@ class OsmesaContext final : public Context {
 
  private:
   void bind() {
-    if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    if (!osmesa().make_current(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       throw std::runtime_error("OSMesa: cannot make the context current (" +
                                std::to_string(width_) + "x" + std::to_string(height_) + ")");
     current_context = this;
