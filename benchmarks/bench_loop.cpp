@@ -1,6 +1,6 @@
 // bench_loop.cpp: the dog_barriers loop, one control step (2 physics steps of 0.01 s) at a time,
-// in the published setup (gravity 3, control interval 2, noise 0.1, epsC = epsA = 0.1, delay 2,
-// averaging 2, root normalisation):
+// in the published setup (sim::dog_reference_setup: gravity 3, control interval 2, noise 0.1,
+// epsC = epsA = 0.1, delay 2, averaging 2, root normalisation):
 // - BM_BareDogArena: the floor of the cost: the same dog and arena stepped with constant motor
 //   targets and nothing else (no controller, no noise, no recording, no metrics);
 // - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
@@ -23,6 +23,7 @@
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
+#include "playful/sim/presets.hpp"
 #include "playful/sim/recorder.hpp"
 
 namespace {
@@ -40,21 +41,14 @@ struct Setup {
 
 Setup published(const benchmark::State& state) {
   Setup s;
-  s.world.gravity = 3.0;
+  sim::dog_reference_setup(s.world, s.brain, s.experiment);
   s.world.stepper = state.range(0) == 0 ? ph::Stepper::step : ph::Stepper::quick;
   s.world.quick_iterations = static_cast<int>(state.range(1));
-  s.dog.servo_mode = state.range(2) == 0 ? ph::ServoMode::velocity : ph::ServoMode::pid;
-  auto& hk = s.brain.homeokinesis;
-  hk.epsC = 0.1;
-  hk.epsA = 0.1;
-  hk.steps4Delay = 2;
-  hk.steps4Averaging = 2;
-  hk.ctrl_norm = playful::control::ErrorNorm::root;
-  hk.model_norm = playful::control::ErrorNorm::root;
-  s.experiment.control_interval = 2;
-  s.experiment.hold_time = 1.0;
-  s.experiment.noise.strength = 0.1;
-  s.experiment.noise.tau = 0.05;
+  // velocity servos in their earlier setting (the reference damping), pid servos as the dog has them
+  if (state.range(2) == 0) {
+    s.dog.servo_mode = ph::ServoMode::velocity;
+    s.dog.damping_factor = 1.0;
+  }
   return s;
 }
 

@@ -34,7 +34,7 @@ class Metric : public StepObserver {
 struct MetricsConfig {
   double rest_window = 2.0;      ///< window of the activity measure, s, [0.1, 600]
   double rest_threshold = 0.1;   ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
-  double rest_settle = 2.0;      ///< the activity is measured from this long after the hold ends, s, [0, 600]
+  double rest_settle = 3.0;      ///< the activity is measured from this long after the hold ends, s, [0, 600]
   double last_window = 60.0;     ///< "last minute" averages over this much simulated time, s, [1, 1e6]
   /// throws InputError naming the bad member
   void validate() const;
