@@ -1,6 +1,9 @@
 #include "playful/sim/recorder.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -9,6 +12,96 @@ namespace playful::sim {
 
 namespace {
 constexpr std::size_t kBlock = 1 << 16;  // bytes written to the file at once
+
+// the powers of ten that are exact doubles, and the digit pairs "00" to "99"
+constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                               1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// a * 10^k with one correctly rounded operation, |k| <= 22
+double scaled(double a, int k) { return k >= 0 ? a * kPow10[k] : a / kPow10[-k]; }
+
+char* general9(char* out, double v) {
+  return std::to_chars(out, out + 32, v, std::chars_format::general, 9).ptr;
+}
+
+// the nine decimal digits of q in [1e8, 1e9)
+void nine_digits(char* d, std::uint32_t q) {
+  d[0] = static_cast<char>('0' + q / 100000000u);
+  const std::uint32_t r = q % 100000000u;
+  std::memcpy(d + 1, kPairs + 2 * (r / 1000000u), 2);
+  std::memcpy(d + 3, kPairs + 2 * (r / 10000u % 100u), 2);
+  std::memcpy(d + 5, kPairs + 2 * (r / 100u % 100u), 2);
+  std::memcpy(d + 7, kPairs + 2 * (r % 100u), 2);
+}
+}  // namespace
+
+char* format_number(char* out, double v) {
+  if (v == 0) {
+    if (std::signbit(v)) *out++ = '-';
+    *out++ = '0';
+    return out;
+  }
+  // the fast path covers 1e-13 <= |v| < 1e30, where the scaling below is one rounding;
+  // the rest (and nan, inf) goes to the standard library
+  const double a = std::fabs(v);
+  if (!(a >= 1e-13 && a < 1e30)) return general9(out, v);
+
+  // the decimal exponent e from the binary one (floor of be log10 2, or one less than the true
+  // one), then m = a 10^(8 - e) in [1e8, 1e9), within half an ulp (< 6e-8) of the exact value
+  const int be = static_cast<int>((std::bit_cast<std::uint64_t>(a) >> 52) & 0x7ff) - 1023;
+  int e = (be * 78913) >> 18;
+  double m = scaled(a, 8 - e);
+  if (m >= 1e9) {
+    ++e;
+    m = scaled(a, 8 - e);
+  }
+  if (!(m >= 99999999.0 && m < 1e9)) return general9(out, v);
+
+  // round to nine digits; a fraction too close to one half to decide goes to the standard library
+  auto q = static_cast<std::uint32_t>(m);
+  const double frac = m - static_cast<double>(q);
+  if (std::fabs(frac - 0.5) < 4e-7) return general9(out, v);
+  q += frac > 0.5 ? 1u : 0u;
+  if (q >= 1000000000u) {
+    q = 100000000u;
+    ++e;
+  }
+  if (q < 100000000u) return general9(out, v);
+  char d[17] = {};
+  nine_digits(d, q);
+  int nd = 9;
+  while (d[nd - 1] == '0') --nd;
+
+  // %.9g: fixed for -4 <= e < 9, else d.ddde+XX; no trailing zeros. Copies of fixed length
+  // (they may write past the end, within the 32 bytes) compile to a few stores.
+  if (v < 0) *out++ = '-';
+  if (e >= 0 && e < 9) {
+    const int whole = e + 1;
+    std::memcpy(out, d, 9);
+    if (nd <= whole) return out + whole;
+    std::memcpy(out + whole + 1, d + whole, 8);
+    out[whole] = '.';
+    return out + nd + 1;
+  }
+  if (e < 0 && e >= -4) {
+    std::memcpy(out, "0.000", 5);
+    out += 1 - e;
+    std::memcpy(out, d, 9);
+    return out + nd;
+  }
+  out[0] = d[0];
+  out[1] = '.';
+  std::memcpy(out + 2, d + 1, 8);
+  out += nd > 1 ? nd + 1 : 1;
+  const int x = e < 0 ? -e : e;
+  out[0] = 'e';
+  out[1] = e < 0 ? '-' : '+';
+  std::memcpy(out + 2, kPairs + 2 * x, 2);
+  return out + 4;
 }
 
 SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path, double interval)
@@ -50,9 +143,7 @@ void SeriesRecorder::observe(const Experiment& e) {
 }
 
 void SeriesRecorder::append(double v) {
-  char* b = buffer_.data() + used_;
-  auto [p, ec] = std::to_chars(b, b + 30, v, std::chars_format::general, 9);
-  if (ec != std::errc()) p = b;
+  char* p = format_number(buffer_.data() + used_, v);
   *p++ = ',';
   used_ = static_cast<std::size_t>(p - buffer_.data());
 }

@@ -53,6 +53,11 @@ class SeriesRecorder : public StepObserver {
   double last_row_time_ = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Writes `v` exactly as std::to_chars(first, first + 32, v, std::chars_format::general, 9)
+/// does (nine significant digits, fixed or exponent form as printf's %.9g), a few times faster
+/// for the magnitudes a series holds. Needs 32 bytes at `first`; returns the end of the text.
+char* format_number(char* first, double v);
+
 /// Writes `text` to `path` atomically: to a temporary name in the same folder, then renamed.
 /// Throws std::runtime_error on failure.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
