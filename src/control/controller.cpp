@@ -19,6 +19,15 @@ const std::vector<std::string>& Controller::inspectable_names() const {
 
 void Controller::inspectables(std::span<double>) const {}
 
+double Controller::inspectable(std::size_t index) const {
+  const std::size_t count = inspectable_names().size();
+  if (index >= count)
+    throw std::out_of_range("controller: inspectable " + std::to_string(index) + " of " + std::to_string(count));
+  inspect_buffer_.resize(count);
+  inspectables(inspect_buffer_);
+  return inspect_buffer_[index];
+}
+
 std::string Controller::state_json() const { return "{}"; }
 
 void Controller::restore_state_json(const std::string& text) {

@@ -203,8 +203,9 @@ Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfi
   db_.setZero(n_);
 
   // the loop as it stands at rest
+  feedback_L_.setZero(n_, n_);
   ws_.evaluate(C_, h_, A_, S_, x_learn_, xi_, cfg_.lambda);
-  update_feedback();
+  sample_feedback();
   build_inspectables();
 }
 
@@ -241,17 +242,30 @@ void Homeokinesis::inspectables(std::span<double> out) const {
                                 std::to_string(names_.size()));
   out[0] = E_;
   out[1] = xi_norm_;
-  out[2] = feedback_;
-  std::size_t k = 3;
-  for (const auto& e : entries_) {
-    switch (e.what) {
-      case 'C': out[k] = C_(e.i, e.j); break;
-      case 'h': out[k] = h_(e.i); break;
-      case 'A': out[k] = A_(e.i, e.j); break;
-      case 'S': out[k] = S_(e.i, e.j); break;
-      default: out[k] = b_(e.i); break;
-    }
-    ++k;
+  out[2] = feedback();
+  for (std::size_t k = 0; k < entries_.size(); ++k) out[k + 3] = entry_value(k);
+}
+
+double Homeokinesis::inspectable(std::size_t index) const {
+  if (index >= names_.size())
+    throw std::out_of_range("homeokinesis: inspectable " + std::to_string(index) + " of " +
+                            std::to_string(names_.size()));
+  switch (index) {
+    case 0: return E_;
+    case 1: return xi_norm_;
+    case 2: return feedback();
+    default: return entry_value(index - 3);
+  }
+}
+
+double Homeokinesis::entry_value(std::size_t k) const {
+  const Entry& e = entries_[k];
+  switch (e.what) {
+    case 'C': return C_(e.i, e.j);
+    case 'h': return h_(e.i);
+    case 'A': return A_(e.i, e.j);
+    case 'S': return S_(e.i, e.j);
+    default: return b_(e.i);
   }
 }
 
@@ -318,7 +332,7 @@ void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool lear
       learn_controller(norm_factor(cfg_.ctrl_norm, ws_.E, cfg_));
       learn_model(past, norm_factor(cfg_.model_norm, xi_norm_ * xi_norm_, cfg_));
     }
-    if (t_ % static_cast<std::uint64_t>(cfg_.feedback_every) == 0) update_feedback();
+    if (t_ % static_cast<std::uint64_t>(cfg_.feedback_every) == 0) sample_feedback();
   }
 
   // act on the mean of the last steps4Averaging sensor vectors
@@ -380,11 +394,20 @@ void Homeokinesis::learn_model(Eigen::Index past, double factor) {
   b_ += clipped(db_, cfg_.amax);
 }
 
-void Homeokinesis::update_feedback() {
-  // spectral radius of L (the eigen solver was sized at construction)
-  eig_.compute(ws_.L, false);
-  if (eig_.info() != Eigen::Success) return;
-  feedback_ = eig_.eigenvalues().cwiseAbs().maxCoeff();
+void Homeokinesis::sample_feedback() {
+  // keep L for the solve when the value is read
+  feedback_L_ = ws_.L;
+  feedback_stale_ = true;
+}
+
+double Homeokinesis::feedback() const {
+  // spectral radius of the sampled L (the eigen solver was sized at construction)
+  if (feedback_stale_) {
+    eig_.compute(feedback_L_, false);
+    if (eig_.info() == Eigen::Success) feedback_ = eig_.eigenvalues().cwiseAbs().maxCoeff();
+    feedback_stale_ = false;
+  }
+  return feedback_;
 }
 
 void OneDimConfig::validate() const {

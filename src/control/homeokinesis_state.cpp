@@ -123,7 +123,7 @@ std::string Homeokinesis::state_json() const {
   j["y_buffer"] = to_json_matrix(y_buf_);
   j["E"] = E_;
   j["xi_norm"] = xi_norm_;
-  j["feedback"] = feedback_;
+  j["feedback"] = feedback();
   j["skipped"] = skipped_;
   return j.dump(1);
 }
@@ -206,6 +206,7 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
   brain.E_ = r.real("E");
   brain.xi_norm_ = r.real("xi_norm");
   brain.feedback_ = r.real("feedback");
+  brain.feedback_stale_ = false;
   brain.skipped_ = r.count("skipped");
   return brain;
 }

@@ -38,7 +38,6 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot, control::Co
                                 " sensors and " + std::to_string(controller.motor_count()) +
                                 " motors, the robot " + std::to_string(robot.sensor_count()) + " and " +
                                 std::to_string(robot.motor_count()));
-  controller_.inspectables(inspect_);
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);
@@ -61,7 +60,7 @@ void Experiment::step() {
     controller_.step(x_noisy_, y_);
   else
     controller_.step_no_learning(x_noisy_, y_);
-  controller_.inspectables(inspect_);
+  inspect_fresh_ = false;
   // act and step the physics
   robot_.act(y_);
   for (int i = 0; i < cfg_.control_interval; ++i) world_.step();
@@ -96,8 +95,20 @@ void Experiment::restore(const ExperimentState& s) {
   x_ = s.x;
   x_noisy_ = s.x_noisy;
   y_ = s.y;
-  // the controller was restored before: read its inspectables again
-  controller_.inspectables(inspect_);
+  // the controller was restored before: read its inspectables again when asked
+  inspect_fresh_ = false;
+}
+
+std::span<const double> Experiment::inspectables() const {
+  if (!inspect_fresh_) {
+    controller_.inspectables(inspect_);
+    inspect_fresh_ = true;
+  }
+  return inspect_;
+}
+
+double Experiment::inspectable(std::size_t index) const {
+  return inspect_fresh_ && index < inspect_.size() ? inspect_[index] : controller_.inspectable(index);
 }
 
 }  // namespace playful::sim

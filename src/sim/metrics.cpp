@@ -33,6 +33,7 @@ StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& confi
   sum_sq_.assign(n_, 0.0);
   // find the learning inspectables by name
   const auto& names = e.controller().inspectable_names();
+  has_inspectables_ = !names.empty();
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == "E") index_e_ = static_cast<int>(i);
     if (names[i] == "xi_norm") index_xi_ = static_cast<int>(i);
@@ -79,11 +80,10 @@ void StandardMetrics::observe_activity(const Experiment& e) {
 }
 
 void StandardMetrics::observe_learning(const Experiment& e) {
-  // learning measures over the last window
-  const auto inspect = e.inspectables();
-  if (!inspect.empty()) {
-    last_e_[last_head_] = index_e_ >= 0 ? inspect[static_cast<std::size_t>(index_e_)] : 0.0;
-    last_xi_[last_head_] = index_xi_ >= 0 ? inspect[static_cast<std::size_t>(index_xi_)] : 0.0;
+  // learning measures over the last window, read one by one (the others may be costly)
+  if (has_inspectables_) {
+    last_e_[last_head_] = index_e_ >= 0 ? e.inspectable(static_cast<std::size_t>(index_e_)) : 0.0;
+    last_xi_[last_head_] = index_xi_ >= 0 ? e.inspectable(static_cast<std::size_t>(index_xi_)) : 0.0;
     last_head_ = (last_head_ + 1) % last_n_;
     last_filled_ = std::min(last_filled_ + 1, last_n_);
   }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "playful/control/homeokinesis.hpp"
@@ -187,6 +188,8 @@ TEST(Homeokinesis, InspectablesByName) {
   EXPECT_EQ(values[2], small.feedback());
   EXPECT_EQ(values[static_cast<std::size_t>(index("C[0][1]"))], small.C()(0, 1));
   EXPECT_EQ(values[static_cast<std::size_t>(index("b[1]"))], small.b()(1));
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(small.inspectable(i), values[i]) << names[i];
+  EXPECT_THROW((void)small.inspectable(names.size()), std::out_of_range);
 
   // a big brain shows diagonals and leading blocks, or everything on request
   pc::Homeokinesis big(12, 12);
@@ -465,6 +468,26 @@ TEST(Homeokinesis, HarmonyDescendsTheLoopPredictionError) {
       const double g = (half_sq(Cp) - half_sq(Cm)) / 2e-6;
       EXPECT_NEAR(dC(i, j), -g, 1e-6) << i << " " << j;
     }
+}
+
+TEST(Homeokinesis, FeedbackIsTheSampleWhenReadLater) {
+  // one brain reads the feedback every step, the other only now and then: the same values
+  pc::HomeokinesisConfig cfg;
+  cfg.feedback_every = 3;
+  pc::Homeokinesis often(3, 3, cfg), seldom(3, 3, cfg);
+  std::vector<double> y(3);
+  std::vector<double> x = {0.3, -0.2, 0.1};
+  for (int t = 0; t < 40; ++t) {
+    x[static_cast<std::size_t>(t % 3)] = 0.4 * std::sin(0.3 * t);
+    often.step(x, y);
+    seldom.step(x, y);
+    const double f = often.feedback();
+    if (t % 7 == 0 || t == 39) {
+      EXPECT_EQ(seldom.feedback(), f) << t;
+      EXPECT_EQ(seldom.inspectable(2), f) << t;
+    }
+  }
+  EXPECT_GT(often.feedback(), 0.0);
 }
 
 TEST(Homeokinesis, StepAllocatesNothing) {

@@ -89,6 +89,26 @@ TEST(Experiment, MismatchedControllerThrows) {
   EXPECT_THROW(sim::Experiment(world, robot, wrong, &floor, {}, 1), std::invalid_argument);
 }
 
+TEST(Experiment, InspectablesOneByOneOrAll) {
+  Rig rig(4);
+  const auto& names = rig.controller->inspectable_names();
+  ASSERT_GT(names.size(), 3u);
+  for (int t = 0; t < 30; ++t) {
+    rig.experiment->step();
+    // one value before the whole set, then the set, then one value from it
+    const double e = rig.experiment->inspectable(0);
+    const auto all = rig.experiment->inspectables();
+    ASSERT_EQ(all.size(), names.size());
+    EXPECT_EQ(all[0], e);
+    std::vector<double> direct(names.size());
+    rig.controller->inspectables(direct);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      EXPECT_EQ(all[i], direct[i]) << names[i];
+      EXPECT_EQ(rig.experiment->inspectable(i), direct[i]) << names[i];
+    }
+  }
+}
+
 TEST(Recorder, WritesHeaderAndRowsAtTheInterval) {
   const auto dir = std::filesystem::temp_directory_path() / "playful_test_recorder";
   std::filesystem::create_directories(dir);

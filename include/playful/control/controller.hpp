@@ -32,6 +32,10 @@ class Controller {
   virtual const std::vector<std::string>& inspectable_names() const;
   /// writes the current inspectable values, in the order of inspectable_names()
   virtual void inspectables(std::span<double> out) const;
+  /// the current value of one inspectable (index into inspectable_names(); throws
+  /// std::out_of_range past the end). The default reads them all into a buffer sized on first
+  /// use; a controller with a costly inspectable overrides it to compute only what is asked.
+  virtual double inspectable(std::size_t index) const;
   /// everything the controller has learned or counted, as JSON text (doubles round-trip
   /// exactly), for checkpoints; "{}" for a controller without state
   virtual std::string state_json() const;
@@ -46,6 +50,7 @@ class Controller {
  private:
   std::size_t n_;
   std::size_t m_;
+  mutable std::vector<double> inspect_buffer_;  // for the default inspectable()
 };
 
 /// Parameters of the sine controller.

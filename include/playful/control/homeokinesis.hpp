@@ -63,7 +63,7 @@ struct HomeokinesisConfig {
 
   // switches and monitoring
   bool learning = true;  ///< false: step() behaves like step_no_learning() (frozen)
-  int feedback_every = 10;  ///< the "feedback" inspectable (spectral radius of L) is computed every this many steps, steps, [1, 1000000]
+  int feedback_every = 10;  ///< the "feedback" inspectable (spectral radius of L) is sampled every this many steps and computed when read, steps, [1, 1000000]
   bool inspect_all = false;  ///< inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
   int inspect_block = 2;  ///< size of the leading block of each matrix that is inspected besides the diagonal, -, [0, 1000]
 
@@ -137,6 +137,8 @@ class Homeokinesis : public Controller {
   const std::vector<std::string>& inspectable_names() const override;
   /// the current values, in the order of inspectable_names()
   void inspectables(std::span<double> out) const override;
+  /// one current value; only "feedback" costs an eigenvalue solve (see feedback())
+  double inspectable(std::size_t index) const override;
 
   /// the parameters
   const HomeokinesisConfig& config() const { return cfg_; }
@@ -161,8 +163,11 @@ class Homeokinesis : public Controller {
   double E() const { return E_; }
   /// |xi| of the last evaluated step
   double xi_norm() const { return xi_norm_; }
-  /// spectral radius of the loop Jacobian L, as last computed
-  double feedback() const { return feedback_; }
+  /// spectral radius of the loop Jacobian L as sampled at the last multiple of feedback_every
+  /// steps. The eigenvalue solve runs at the first read after a sample, so a sample nobody reads
+  /// costs nothing; the result is cached inside this const call (concurrent readers of one brain
+  /// need a lock). A solve that fails keeps the last value computed.
+  double feedback() const;
   /// the loop Jacobian L = A G' C + S of the last evaluated step (n x n)
   const Eigen::MatrixXd& loop_jacobian() const { return ws_.L; }
   /// learning steps skipped because an update came out non-finite (never expected)
@@ -184,8 +189,9 @@ class Homeokinesis : public Controller {
   void run(std::span<const double> x, std::span<double> y, bool learn);
   void learn_controller(double factor);
   void learn_model(Eigen::Index past, double factor);
-  void update_feedback();
+  void sample_feedback();
   void build_inspectables();
+  double entry_value(std::size_t k) const;
   static double norm_factor(ErrorNorm kind, double e2, const HomeokinesisConfig& cfg);
   Eigen::Index slot(std::uint64_t t) const { return static_cast<Eigen::Index>(t % buffer_size_); }
 
@@ -209,12 +215,14 @@ class Homeokinesis : public Controller {
   Eigen::VectorXd xi_, x_learn_, x_act_, z_act_, Atxi_;
   Eigen::MatrixXd dC_, dA_, dS_;
   Eigen::VectorXd dh_, db_;
-  Eigen::EigenSolver<Eigen::MatrixXd> eig_;
+  Eigen::MatrixXd feedback_L_;     // L at the last feedback sample
+  mutable Eigen::EigenSolver<Eigen::MatrixXd> eig_;  // the solve, run by feedback() when the sample is new
 
   // monitoring
   double E_ = 0;
   double xi_norm_ = 0;
-  double feedback_ = 0;
+  mutable double feedback_ = 0;
+  mutable bool feedback_stale_ = false;  // feedback_L_ is newer than feedback_
   std::uint64_t skipped_ = 0;
   struct Entry {
     char what;  // 'C', 'h', 'A', 'S', 'b'

@@ -79,8 +79,13 @@ class Experiment {
   /// the motor values of the last step
   std::span<const double> motors() const { return y_; }
   /// the controller's inspectables after the last step, in the order of its inspectable_names();
-  /// read from the controller once per step, for every observer
-  std::span<const double> inspectables() const { return inspect_; }
+  /// read from the controller at the first call after a step and shared by every observer, so a
+  /// step whose observers ask for none computes none (cached inside this const call: not for
+  /// concurrent callers)
+  std::span<const double> inspectables() const;
+  /// one of inspectables() (index into the controller's inspectable_names()); read alone unless
+  /// the whole set was read in this step already
+  double inspectable(std::size_t index) const;
   /// the parts
   physics::World& world() const { return world_; }
   /// the robot
@@ -105,7 +110,8 @@ class Experiment {
   ExperimentConfig cfg_;
   control::Noise noise_;
   std::vector<double> x_, x_noisy_, y_;
-  std::vector<double> inspect_;
+  mutable std::vector<double> inspect_;
+  mutable bool inspect_fresh_ = false;  // inspect_ holds this step's values
   std::vector<StepObserver*> observers_;
   std::uint64_t steps_ = 0;
   bool holding_ = false;

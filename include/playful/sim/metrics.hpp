@@ -72,6 +72,7 @@ class StandardMetrics : public Metric {
   std::size_t filled_ = 0, head_ = 0;
   double activity_ = 0, activity_sum_ = 0;
   std::optional<double> left_rest_;
+  bool has_inspectables_ = false;
   int index_e_ = -1, index_xi_ = -1;
   std::size_t last_n_;
   std::vector<double> last_e_, last_xi_;  // ring buffers over the last window
