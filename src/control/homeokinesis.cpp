@@ -28,6 +28,13 @@ auto clipped(const Eigen::MatrixBase<Derived>& d, double limit) {
   return d.cwiseMax(-limit).cwiseMin(limit);
 }
 
+// the same answer as allFinite(): d - d is 0 for a finite entry and nan otherwise, and a sum
+// vectorises where allFinite()'s elementwise comparison does not
+template <class Derived>
+bool finite(const Eigen::MatrixBase<Derived>& d) {
+  return (d.array() - d.array()).sum() == 0;
+}
+
 }  // namespace
 
 void HomeokinesisConfig::validate() const {
@@ -366,7 +373,7 @@ void Homeokinesis::learn_controller(double factor) {
   }
 
   // clip elementwise and apply
-  if (!dC_.allFinite() || !dh_.allFinite()) {
+  if (!finite(dC_) || !finite(dh_)) {
     ++skipped_;
     return;
   }
@@ -385,7 +392,7 @@ void Homeokinesis::learn_model(Eigen::Index past, double factor) {
   db_ -= cfg_.damping * (b_ - b0_);
 
   // clip elementwise and apply
-  if (!dA_.allFinite() || !dS_.allFinite() || !db_.allFinite()) {
+  if (!finite(dA_) || !finite(dS_) || !finite(db_)) {
     ++skipped_;
     return;
   }
