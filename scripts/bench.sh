@@ -5,7 +5,8 @@
 # Usage: scripts/bench.sh [build folder]   (default build/)
 # Environment: MIN_TIME (s per benchmark repetition, default 0.1), REPS (repetitions, default 3),
 # SIMTIME (the whole run's simulated time, default 10m), RUN_ARGS (more options for that run, e.g.
-# "--set world.quick_iterations=10 --set dog.servo_mode=pid").
+# "--set world.quick_iterations=30 --set dog.servo_mode=velocity --set dog.damping_factor=1",
+# the earlier setting).
 # Times are CPU times (the process's own, so that other load on a shared machine counts less),
 # except the rendered frames and the whole run, which are wall times (the renderer's threads).
 # The benchmarks' JSON is parsed with awk (one field per line), so nothing beyond bash, awk and
@@ -43,7 +44,7 @@ bench() {
 : >"$work/results.tsv"
 bench bench_controller 'BM_HomeokinesisStep/'
 bench bench_bodies '.'
-bench bench_loop 'BM_(BareDogArena|FullControlStep)/quick:(0/iters:30/pid:0|1/iters:30/pid:0|1/iters:10/pid:1)$'
+bench bench_loop 'BM_(BareDogArena|FullControlStep)/quick:(0/iters:30/pid:1|1/iters:30/pid:0|1/iters:10/pid:1)$'
 bench bench_render 'shadows:[01]/msaa:0/ss:1'
 
 # the whole process: 10 simulated minutes headless, wall time from its summary.json
@@ -83,7 +84,7 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
         row("frame " p[2] "x" p[3] (p[4] == "1" ? ", shadows" : ", no shadows") " (wall)", sprintf("%.1f ms", ms), "")
       } else if (name ~ /^BM_(BareDogArena|FullControlStep)/) {
         what = name ~ /Bare/ ? "bare ODE floor" : "full control step"
-        cfg = name ~ /quick:0/ ? "step velocity" : name ~ /iters:30/ ? "quick30 velocity" : "quick10 pid"
+        cfg = name ~ /quick:0/ ? "step pid" : name ~ /iters:30/ ? "quick30 velocity" : "quick10 pid"
         row(what ", dog (" cfg ", 2 physics steps)", sprintf("%.1f us", t), sprintf("%.0f", 0.02 / (t * 1e-6)))
         v[(name ~ /Bare/ ? "bare " : "full ") cfg] = t; cfgs[cfg] = 1
       } else {

@@ -313,7 +313,8 @@ double time_to_get_up(int pattern, double f) {
 
 TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
   // laid on its side with the motors at 0 it stays there; agitating the legs with sines (three
-  // phase patterns, five frequencies) gets it back onto its feet in about half the sequences
+  // phase patterns, five frequencies) gets it back onto its feet in about two thirds of the
+  // sequences (10 of 15 with the torque servos)
   int stood_up = 0;
   for (int pattern = 0; pattern < 3; ++pattern)
     for (double f : {0.5, 1.0, 1.5, 2.0, 3.0}) {
@@ -321,7 +322,7 @@ TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
       ASSERT_NE(t, -2) << "the hippodog did not stay on its side";
       if (t >= 0) ++stood_up;
     }
-  EXPECT_GE(stood_up, 1);
+  EXPECT_GE(stood_up, 5);
   RecordProperty("sequences_that_stood_up", stood_up);
 }
 
