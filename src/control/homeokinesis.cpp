@@ -209,10 +209,12 @@ Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfi
   dh_.setZero(m_);
   db_.setZero(n_);
 
-  // the loop as it stands at rest
+  // the loop as it stands at rest, its feedback solved once (a brain is copied on restore, and
+  // an eigen solver that never ran has no status to copy)
   feedback_L_.setZero(n_, n_);
   ws_.evaluate(C_, h_, A_, S_, x_learn_, xi_, cfg_.lambda);
   sample_feedback();
+  feedback();
   build_inspectables();
 }
 
