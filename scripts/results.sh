@@ -90,13 +90,12 @@ def in_windows(c):
     return all(c[i] is not None and lo <= c[i] <= hi for i, (lo, hi) in enumerate(windows))
 
 def window_line(names):
-    done = [load(n) for n in names]
-    done = [s for s in done if s is not None]
-    both = sum(in_windows(s["metrics"].get("barrier_crossed_s", [None] * 3)) for s in done)
-    third = sum(s["metrics"].get("barrier_crossed_s", [None] * 3)[2] is not None for s in done)
-    third_hour = sum((s["metrics"].get("barrier_crossed_s", [None] * 3)[2] or 1e9) <= 3600 for s in done)
+    crossed = [s["metrics"].get("barrier_crossed_s", [None] * 3) for s in map(load, names) if s]
+    both = sum(in_windows(c) for c in crossed)
+    third = sum(c[2] is not None for c in crossed)
+    third_hour = sum(c[2] is not None and c[2] <= 3600 for c in crossed)
     lines.append(f"First two barriers within the original's windows (3-14 min, 10-80 min): {both} of "
-                 f"{len(done)} seeds. Third barrier crossed: {third} of {len(done)} ({third_hour} within "
+                 f"{len(crossed)} seeds. Third barrier crossed: {third} of {len(crossed)} ({third_hour} within "
                  f"the first hour).\n")
 
 def barrier_table(title, names):

@@ -39,6 +39,7 @@ void ServoConfig::validate() const {
 
 Servo::Servo(Joint& j, int axis, const ServoConfig& cfg, double step)
     : joint_(&j), axis_(axis), cfg_(cfg), step_(step), inertia_(j.axis_inertia(axis)) {
+  set_power(cfg_.power, cfg_.damping);
   // joint stops a margin beyond the range (hinge stops must stay within [-pi, pi])
   const double margin = cfg_.stop_margin * (cfg_.max - cfg_.min);
   double lo = cfg_.min - margin;
@@ -64,6 +65,8 @@ double Servo::to_position(double y) const { return motor_to_position(y, cfg_.min
 void Servo::set_power(double power, double damping) {
   cfg_.power = power;
   cfg_.damping = damping;
+  // the pid damper's implicit factor, fixed until the damping changes
+  implicit_ = 1.0 + cfg_.damping * step_ / inertia_;
 }
 
 void Servo::update() {
@@ -81,8 +84,7 @@ void Servo::update() {
     // a strong damper on a light link slows it to rest instead of reversing it:
     // effort = (k e - c w) / (1 + c h / I)
     const double stiffness = cfg_.gain * cfg_.power / (cfg_.max - cfg_.min);
-    const double implicit = 1.0 + cfg_.damping * step_ / inertia_;
-    const double effort = std::clamp((stiffness * error - cfg_.damping * rate) / implicit,
+    const double effort = std::clamp((stiffness * error - cfg_.damping * rate) / implicit_,
                                      -cfg_.power, cfg_.power);
     joint_->add_effort(axis_, effort);
   }

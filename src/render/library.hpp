@@ -15,10 +15,10 @@ void* open_library(std::initializer_list<const char*> names, const std::string& 
 /// the address of `symbol` in `library`; throws std::runtime_error naming `what` when it is missing
 void* library_symbol(void* library, const char* symbol, const std::string& what);
 
-/// `library_symbol` cast to the function type F
+/// sets `function` to `symbol` in `library`, cast to the pointer's own type
 template <class F>
-F library_function(void* library, const char* symbol, const std::string& what) {
-  return reinterpret_cast<F>(library_symbol(library, symbol, what));
+void load_function(F& function, void* library, const char* symbol, const std::string& what) {
+  function = reinterpret_cast<F>(library_symbol(library, symbol, what));
 }
 
 }  // namespace playful::render::detail

@@ -25,13 +25,13 @@ const OsmesaApi& osmesa() {
   static const OsmesaApi api = [] {
     const std::string what = "OSMesa";
     void* lib = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what);
+    const auto load = [&](auto& function, const char* symbol) { load_function(function, lib, symbol, what); };
     OsmesaApi a{};
-    a.create_context_attribs =
-        library_function<decltype(a.create_context_attribs)>(lib, "OSMesaCreateContextAttribs", what);
-    a.create_context_ext = library_function<decltype(a.create_context_ext)>(lib, "OSMesaCreateContextExt", what);
-    a.make_current = library_function<decltype(a.make_current)>(lib, "OSMesaMakeCurrent", what);
-    a.destroy_context = library_function<decltype(a.destroy_context)>(lib, "OSMesaDestroyContext", what);
-    a.get_proc_address = library_function<decltype(a.get_proc_address)>(lib, "OSMesaGetProcAddress", what);
+    load(a.create_context_attribs, "OSMesaCreateContextAttribs");
+    load(a.create_context_ext, "OSMesaCreateContextExt");
+    load(a.make_current, "OSMesaMakeCurrent");
+    load(a.destroy_context, "OSMesaDestroyContext");
+    load(a.get_proc_address, "OSMesaGetProcAddress");
     return a;
   }();
   return api;

@@ -235,6 +235,7 @@ class Servo {
   double target_ = 0;
   double step_;     // physics step, s
   double inertia_;  // the axis' inertia in the pose the servo was made in
+  double implicit_;  // the pid damper's implicit factor 1 + damping x step / inertia
 };
 
 /// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.
