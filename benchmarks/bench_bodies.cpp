@@ -40,15 +40,22 @@ void time_steps(benchmark::State& state, World& world, R& robot) {
   state.counters["contacts"] = world.last_contacts();
 }
 
+// the dog's world: range(1) = 1 for QuickStep without over-relaxation (the dog's setting)
+WorldConfig dog_world(const benchmark::State& state) {
+  WorldConfig w = world_config(state, 3);
+  if (state.range(1) == 1) w.quick_relaxation = 1.0;
+  return w;
+}
+
 void BM_Dog(benchmark::State& state) {
-  World world(world_config(state, 3));
+  World world(dog_world(state));
   world.add_ground();
   Dog dog(world, DogConfig{});
   time_steps(state, world, dog);
 }
 
 void BM_Hippodog(benchmark::State& state) {
-  World world(world_config(state, 3));
+  World world(dog_world(state));
   world.add_ground();
   Dog dog(world, hippodog_config());
   time_steps(state, world, dog);
@@ -89,8 +96,13 @@ void BM_Wheeled(benchmark::State& state) {
 void steppers(benchmark::internal::Benchmark* b) {
   b->ArgName("quick_iterations")->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 }
-BENCHMARK(BM_Dog)->Apply(steppers);
-BENCHMARK(BM_Hippodog)->Apply(steppers);
+// the dogs: both steppers, and the dog's 8 sweeps without over-relaxation
+void dog_steppers(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"quick_iterations", "sor1"})->Args({0, 0})->Args({10, 0})->Args({30, 0})->Args({8, 1});
+  b->Unit(benchmark::kMicrosecond);
+}
+BENCHMARK(BM_Dog)->Apply(dog_steppers);
+BENCHMARK(BM_Hippodog)->Apply(dog_steppers);
 BENCHMARK(BM_Snake3d)->Apply(steppers);
 BENCHMARK(BM_FlatFootedSnake)->Apply(steppers);
 BENCHMARK(BM_HurlingSnake)->Apply(steppers);

@@ -6,7 +6,8 @@
 // - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
 //   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
 // - BM_DogTracking: how well the servos follow sine targets, and the standing height, per stepper.
-// Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid).
+// Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid),
+// QuickStep's over-relaxation in tenths (13 = ODE's 1.3, 10 = plain Gauss-Seidel, the dog's).
 // Counter "x_realtime": simulated seconds per wall second.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -44,6 +45,7 @@ Setup published(const benchmark::State& state) {
   sim::dog_reference_setup(s.world, s.brain, s.experiment);
   s.world.stepper = state.range(0) == 0 ? ph::Stepper::step : ph::Stepper::quick;
   s.world.quick_iterations = static_cast<int>(state.range(1));
+  s.world.quick_relaxation = static_cast<double>(state.range(3)) / 10.0;
   // velocity servos in their earlier setting (the reference damping), pid servos as the dog has them
   if (state.range(2) == 0) {
     s.dog.servo_mode = ph::ServoMode::velocity;
@@ -54,6 +56,7 @@ Setup published(const benchmark::State& state) {
 
 std::string label(const Setup& s) {
   std::string l = s.world.stepper == ph::Stepper::step ? "step" : "quick" + std::to_string(s.world.quick_iterations);
+  if (s.world.stepper == ph::Stepper::quick && s.world.quick_relaxation == 1.0) l += " sor1";
   return l + (s.dog.servo_mode == ph::ServoMode::pid ? " pid" : " velocity");
 }
 
@@ -153,11 +156,13 @@ void BM_DogTracking(benchmark::State& state) {
   state.SetLabel(label(s));
 }
 
-// {stepper, quick iterations, servo mode}
+// {stepper, quick iterations, servo mode, over-relaxation x 10}: both steppers with either servo,
+// QuickStep's sweeps at ODE's over-relaxation, and the dog's 8 plain sweeps
 void loop_args(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"quick", "iters", "pid"});
-  b->Args({0, 30, 0})->Args({0, 30, 1});
-  for (int iters : {5, 10, 20, 30}) b->Args({1, iters, 0})->Args({1, iters, 1});
+  b->ArgNames({"quick", "iters", "pid", "w10"});
+  b->Args({0, 30, 0, 13})->Args({0, 30, 1, 13});
+  for (int iters : {5, 8, 10, 20, 30}) b->Args({1, iters, 0, 13})->Args({1, iters, 1, 13});
+  b->Args({1, 8, 1, 10})->Args({1, 10, 1, 10});
   b->Unit(benchmark::kMicrosecond);
 }
 

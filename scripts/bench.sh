@@ -44,7 +44,7 @@ bench() {
 : >"$work/results.tsv"
 bench bench_controller 'BM_HomeokinesisStep/'
 bench bench_bodies '.'
-bench bench_loop 'BM_(BareDogArena|FullControlStep)/quick:(0/iters:30/pid:1|1/iters:30/pid:0|1/iters:10/pid:1)$'
+bench bench_loop 'BM_(BareDogArena|FullControlStep)/quick:(0/iters:30/pid:1|1/iters:30/pid:0|1/iters:10/pid:1)/w10:13$|BM_(BareDogArena|FullControlStep)/quick:1/iters:8/pid:1/w10:10$'
 bench bench_render 'shadows:[01]/msaa:0/ss:1'
 
 # the whole process: 10 simulated minutes headless, wall time from its summary.json
@@ -84,13 +84,14 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
         row("frame " p[2] "x" p[3] (p[4] == "1" ? ", shadows" : ", no shadows") " (wall)", sprintf("%.1f ms", ms), "")
       } else if (name ~ /^BM_(BareDogArena|FullControlStep)/) {
         what = name ~ /Bare/ ? "bare ODE floor" : "full control step"
-        cfg = name ~ /quick:0/ ? "step pid" : name ~ /iters:30/ ? "quick30 velocity" : "quick10 pid"
+        cfg = name ~ /quick:0/ ? "step pid" : name ~ /iters:30/ ? "quick30 velocity" : name ~ /iters:10/ ? "quick10 pid" : "quick8 sor1 pid"
         row(what ", dog (" cfg ", 2 physics steps)", sprintf("%.1f us", t), sprintf("%.0f", 0.02 / (t * 1e-6)))
         v[(name ~ /Bare/ ? "bare " : "full ") cfg] = t; cfgs[cfg] = 1
       } else {
         split(name, p, "/"); body = p[1]; sub("BM_", "", body); it = p[2]; sub("quick_iterations:", "", it)
         stepper = it == "0" ? "dWorldStep" : "quick " it
-        extra = p[3] != "" ? " " p[3] : ""
+        extra = p[3] != "" && p[3] !~ /^sor1/ ? " " p[3] : ""
+        if (p[3] == "sor1:1") stepper = stepper ", no over-relaxation"
         row("physics step: " body extra " (" stepper ")", sprintf("%.1f us", t), sprintf("%.0f", 0.01 / (t * 1e-6)))
       }
     }

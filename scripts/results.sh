@@ -33,8 +33,12 @@ runs=()
 # the long runs record a row every simulated second or half second, which keeps series.csv
 # small enough for the plots
 for s in $(seq 1 10); do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
-# the same dog with the exact stepper: the behaviour does not hang on QuickStep
-for s in 1 2 3 4 5; do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
+# the same dog with the exact stepper (the behaviour does not hang on QuickStep), and with 8
+# plain QuickStep sweeps, 10 % cheaper, whose third barrier takes longer (docs/performance.md)
+for s in $(seq 1 10); do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
+for s in $(seq 1 10); do
+  runs+=("dog_q8_s$s dog_barriers 7200 $s --record-interval 1 --set world.quick_iterations=8 --set world.quick_relaxation=1")
+done
 # the dog with velocity servos (joint motors) at QuickStep 30, the earlier setting, for comparison
 for s in 1 2 3; do
   runs+=("dog_velocity_s$s dog_barriers 7200 $s --record-interval 1 --set dog.servo_mode=velocity --set dog.damping_factor=1 --set world.quick_iterations=30")
@@ -90,13 +94,17 @@ def in_windows(c):
     return all(c[i] is not None and lo <= c[i] <= hi for i, (lo, hi) in enumerate(windows))
 
 def window_line(names):
-    crossed = [s["metrics"].get("barrier_crossed_s", [None] * 3) for s in map(load, names) if s]
+    summaries = [s for s in map(load, names) if s]
+    crossed = [s["metrics"].get("barrier_crossed_s", [None] * 3) for s in summaries]
     both = sum(in_windows(c) for c in crossed)
     third = sum(c[2] is not None for c in crossed)
     third_hour = sum(c[2] is not None and c[2] <= 3600 for c in crossed)
+    activity = [s["metrics"]["mean_activity"] for s in summaries if "mean_activity" in s["metrics"]]
+    spread = (f" Mean activity {sum(activity) / len(activity):.3f} ({min(activity):.3f}-{max(activity):.3f})."
+              if activity else "")
     lines.append(f"First two barriers within the original's windows (3-14 min, 10-80 min): {both} of "
                  f"{len(crossed)} seeds. Third barrier crossed: {third} of {len(crossed)} ({third_hour} within "
-                 f"the first hour).\n")
+                 f"the first hour).{spread}\n")
 
 def barrier_table(title, names):
     lines.append(f"### {title}\n")
@@ -138,8 +146,11 @@ def motion_table(title, names):
 
 barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 11)])
 window_line([f"dog_s{s}" for s in range(1, 11)])
-barrier_table("Dog with the exact stepper (world.stepper=step), for comparison", [f"dog_exact_s{s}" for s in range(1, 6)])
-window_line([f"dog_exact_s{s}" for s in range(1, 6)])
+barrier_table("Dog with the exact stepper (world.stepper=step), for comparison", [f"dog_exact_s{s}" for s in range(1, 11)])
+window_line([f"dog_exact_s{s}" for s in range(1, 11)])
+barrier_table("Dog with 8 QuickStep sweeps without over-relaxation (world.quick_iterations=8, "
+              "world.quick_relaxation=1), for comparison", [f"dog_q8_s{s}" for s in range(1, 11)])
+window_line([f"dog_q8_s{s}" for s in range(1, 11)])
 barrier_table("Dog with velocity servos at QuickStep 30 (the earlier setting), for comparison",
               [f"dog_velocity_s{s}" for s in range(1, 4)])
 window_line([f"dog_velocity_s{s}" for s in range(1, 4)])

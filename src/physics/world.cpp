@@ -14,6 +14,9 @@
 
 namespace playful::physics {
 
+// the joint angle cache, the state hash and the checkpoints read ODE's reals as doubles
+static_assert(sizeof(dReal) == sizeof(double), "playful needs ODE built in double precision");
+
 namespace {
 
 // ode's init and close are process-wide: count the live worlds
@@ -107,6 +110,7 @@ void WorldConfig::validate() const {
   check_range("world.erp", erp, 0, 1);
   check_range("world.cfm", cfm, 0, 1);
   check_range("world.quick_iterations", quick_iterations, 1, 1000);
+  check_range("world.quick_relaxation", quick_relaxation, 1e-3, 1.999);
   check_range("world.max_contacts", max_contacts, 1, 64);
   check_open_range("world.max_speed", max_speed, 0, 1e9);
   check_open_range("world.max_angular_speed", max_angular_speed, 0, 1e9);
@@ -121,6 +125,8 @@ void WorldConfig::bind(ParamTable& table, const std::string& prefix) {
                "ODE stepper: exact dense step or iterative quick step");
   table.integer(prefix + ".quick_iterations", quick_iterations, 1, 1000, "-",
                 "solver sweeps per quick step");
+  table.real(prefix + ".quick_relaxation", quick_relaxation, 1e-3, 1.999, "-",
+             "successive over-relaxation factor of the quick step's sweeps");
   table.integer(prefix + ".max_contacts", max_contacts, 1, 64, "-",
                 "contact points per colliding pair of shapes");
   table.real(prefix + ".max_speed", max_speed, 1e-3, 1e9, "m/s",
@@ -201,7 +207,19 @@ Vec3 Body::to_world(const Vec3& local) const {
 
 double Joint::position(int axis) const {
   switch (kind_) {
-    case JointKind::hinge: return dJointGetHingeAngle(id_);
+    case JointKind::hinge: {
+      // the angle depends only on the two bodies' orientations (axis and reference are fixed at
+      // creation): recompute it only when one of them has changed
+      double key[8] = {};
+      std::memcpy(key, dBodyGetQuaternion(bodies_[0]), 4 * sizeof(double));
+      if (bodies_[1]) std::memcpy(key + 4, dBodyGetQuaternion(bodies_[1]), 4 * sizeof(double));
+      if (!hinge_cached_ || std::memcmp(key, hinge_key_, sizeof key) != 0) {
+        std::memcpy(hinge_key_, key, sizeof key);
+        hinge_angle_ = dJointGetHingeAngle(id_);
+        hinge_cached_ = true;
+      }
+      return hinge_angle_;
+    }
     case JointKind::universal:
       return axis == 0 ? dJointGetUniversalAngle1(id_) : dJointGetUniversalAngle2(id_);
     case JointKind::slider: return dJointGetSliderPosition(id_);
@@ -345,6 +363,7 @@ World::World(const WorldConfig& config, std::uint64_t seed) : cfg_(config) {
   dWorldSetERP(world_, cfg_.erp);
   dWorldSetCFM(world_, cfg_.cfm);
   dWorldSetQuickStepNumIterations(world_, cfg_.quick_iterations);
+  dWorldSetQuickStepW(world_, cfg_.quick_relaxation);
   dWorldSetAutoDisableFlag(world_, 0);
   rand_state_ = static_cast<unsigned long>(seed);
   contact_buffer_.resize(static_cast<std::size_t>(cfg_.max_contacts) * sizeof(dContact));
@@ -489,7 +508,7 @@ Joint& World::add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis) 
   dJointAttach(j, a.id(), b ? b->id() : nullptr);
   dJointSetHingeAnchor(j, anchor[0], anchor[1], anchor[2]);
   dJointSetHingeAxis(j, axis[0], axis[1], axis[2]);
-  joints_.push_back(std::unique_ptr<Joint>(new Joint(j, JointKind::hinge)));
+  joints_.push_back(std::unique_ptr<Joint>(new Joint(j, JointKind::hinge, a.id(), b ? b->id() : nullptr)));
   return *joints_.back();
 }
 

@@ -1,6 +1,8 @@
 // test_world.cpp: contacts, friction, collision filtering, scene export, validation.
 #include <gtest/gtest.h>
 
+#include <ode/ode.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -291,6 +293,35 @@ TEST(World, JointReadsAndEffort) {
   EXPECT_GT(sl.position(), 0);
 }
 
+// a hinge's angle is kept between reads of the same pose; a pose set between steps must show
+TEST(World, HingeAngleFollowsAPoseSetBetweenSteps) {
+  WorldConfig cfg;
+  cfg.gravity = 0;
+  World w(cfg);
+  BodySpec s;
+  s.name = "base";
+  s.shape = Shape::box(0.2, 0.2, 0.2);
+  s.mass = 1;
+  Body& base = w.add_body(s);
+  s.name = "arm";
+  s.pose.position = {0.3, 0, 0};
+  Body& arm = w.add_body(s);
+  Joint& h = w.add_hinge(base, &arm, {0.15, 0, 0}, {0, 0, 1});
+  EXPECT_NEAR(h.position(), 0, 1e-12);
+  // turn the arm by 0.4 rad about z, and then the base by 0.1 rad, without a step
+  auto about_z = [](double a) {
+    return Mat3{std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1};
+  };
+  arm.set_pose({{0.3, 0, 0}, about_z(0.4)});
+  const double turned = h.position();
+  EXPECT_NEAR(std::abs(turned), 0.4, 1e-12);
+  base.set_pose({{0, 0, 0}, about_z(0.1)});
+  EXPECT_NEAR(std::abs(h.position()), 0.3, 1e-12);
+  EXPECT_EQ(h.position() > 0, turned > 0);
+  // and the value read twice is the same
+  EXPECT_EQ(h.position(), h.position());
+}
+
 TEST(WorldConfig, ValidateNamesMemberAndValue) {
   WorldConfig c;
   EXPECT_NO_THROW(c.validate());
@@ -305,10 +336,27 @@ TEST(WorldConfig, ValidateNamesMemberAndValue) {
   d.quick_iterations = 0;
   EXPECT_THROW(d.validate(), InputError);
   EXPECT_THROW(World{d}, InputError);
+  WorldConfig r;
+  r.quick_relaxation = 2;
+  try {
+    r.validate();
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "world.quick_relaxation: 2 is out of range [0.001, 1.999]");
+  }
   Material m;
   EXPECT_NO_THROW(m.validate());
   m.stiffness = 0;
   EXPECT_THROW(m.validate(), InputError);
+}
+
+TEST(WorldConfig, QuickStepSettingsReachTheSolver) {
+  WorldConfig c;
+  c.quick_iterations = 8;
+  c.quick_relaxation = 1.0;
+  World w(c);
+  EXPECT_EQ(dWorldGetQuickStepNumIterations(w.world_id()), 8);
+  EXPECT_DOUBLE_EQ(dWorldGetQuickStepW(w.world_id()), 1.0);
 }
 
 TEST(WorldConfig, BindSetsMembers) {
@@ -324,6 +372,9 @@ TEST(WorldConfig, BindSetsMembers) {
   EXPECT_DOUBLE_EQ(c.step, 0.005);
   t.set("world.quick_iterations", "12");
   EXPECT_EQ(c.quick_iterations, 12);
+  t.set("world.quick_relaxation", "1");
+  EXPECT_DOUBLE_EQ(c.quick_relaxation, 1.0);
+  EXPECT_THROW(t.set("world.quick_relaxation", "0"), InputError);
   EXPECT_THROW(t.set("world.step", "1"), InputError);
   t.set("ground.friction", "0.3");
   EXPECT_DOUBLE_EQ(m.friction, 0.3);

@@ -63,7 +63,7 @@ struct HomeokinesisConfig {
 
   // switches and monitoring
   bool learning = true;  ///< false: step() behaves like step_no_learning() (frozen)
-  int feedback_every = 10;  ///< the "feedback" inspectable (spectral radius of L) is sampled every this many steps and computed when read, steps, [1, 1000000]
+  int feedback_every = 50;  ///< the "feedback" inspectable (spectral radius of L) is sampled every this many steps and computed when read, steps, [1, 1000000]
   bool inspect_all = false;  ///< inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
   int inspect_block = 2;  ///< size of the leading block of each matrix that is inspected besides the diagonal, -, [0, 1000]
 

@@ -35,6 +35,7 @@ struct WorldConfig {
   double cfm = 1e-5;            ///< global constraint force mixing, -, [0, 1]
   Stepper stepper = Stepper::quick;  ///< which ODE stepper advances the world
   int quick_iterations = 30;    ///< QuickStep sweeps per step, [1, 1000]
+  double quick_relaxation = 1.3;  ///< QuickStep's successive over-relaxation factor (ODE's default; 1 is plain Gauss-Seidel), -, [0.001, 1.999]
   int max_contacts = 8;         ///< contact points per colliding pair, [1, 64]
   double max_speed = 200;       ///< divergence bound on any body's linear speed, m/s
   double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
@@ -175,9 +176,16 @@ class Joint {
 
  private:
   friend class World;
-  Joint(dxJoint* id, JointKind kind) : id_(id), kind_(kind) {}
+  Joint(dxJoint* id, JointKind kind, dxBody* a = nullptr, dxBody* b = nullptr)
+      : id_(id), kind_(kind), bodies_{a, b} {}
   dxJoint* id_;
   JointKind kind_;
+  dxBody* bodies_[2];  // a hinge's attached bodies (b may be null: the static world)
+  // a hinge's last angle and the body orientations it was computed from: the servo and the
+  // sensor read the same pose, and ODE's angle costs a quaternion product and an atan2
+  mutable double hinge_key_[8] = {};
+  mutable double hinge_angle_ = 0;
+  mutable bool hinge_cached_ = false;
 };
 
 /// How a servo produces its effort.
