@@ -22,6 +22,16 @@ BodySpec sphere_spec(double r, double z, const std::string& name = "ball") {
   return s;
 }
 
+// a box of 1 kg
+BodySpec box_spec(const std::string& name, const Vec3& size, const Vec3& position) {
+  BodySpec s;
+  s.name = name;
+  s.shape = Shape::box(size[0], size[1], size[2]);
+  s.mass = 1.0;
+  s.pose.position = position;
+  return s;
+}
+
 double speed(const Body& b) {
   const Vec3 v = b.linear_velocity();
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -263,12 +273,7 @@ TEST(World, JointReadsAndEffort) {
   WorldConfig cfg;
   cfg.gravity = 0;
   World w(cfg);
-  BodySpec s;
-  s.name = "arm";
-  s.shape = Shape::box(0.2, 0.05, 0.05);
-  s.mass = 1;
-  s.pose.position = {0.1, 0, 1};
-  Body& b = w.add_body(s);
+  Body& b = w.add_body(box_spec("arm", {0.2, 0.05, 0.05}, {0.1, 0, 1}));
   Joint& h = w.add_hinge(b, nullptr, {0, 0, 1}, {0, 0, 1});
   EXPECT_EQ(h.kind(), JointKind::hinge);
   EXPECT_NEAR(h.position(), 0, 1e-12);
@@ -282,10 +287,7 @@ TEST(World, JointReadsAndEffort) {
   for (int i = 0; i < 100; ++i) w.step();
   EXPECT_LT(h.position(), 1.25);
   // slider: a force moves it along its axis
-  BodySpec s2 = s;
-  s2.name = "slide";
-  s2.pose.position = {0, 3, 1};
-  Body& b2 = w.add_body(s2);
+  Body& b2 = w.add_body(box_spec("slide", {0.2, 0.05, 0.05}, {0, 3, 1}));
   Joint& sl = w.add_slider(b2, nullptr, {1, 0, 0});
   sl.add_effort(0, 1.0);
   w.step();
@@ -298,14 +300,8 @@ TEST(World, HingeAngleFollowsAPoseSetBetweenSteps) {
   WorldConfig cfg;
   cfg.gravity = 0;
   World w(cfg);
-  BodySpec s;
-  s.name = "base";
-  s.shape = Shape::box(0.2, 0.2, 0.2);
-  s.mass = 1;
-  Body& base = w.add_body(s);
-  s.name = "arm";
-  s.pose.position = {0.3, 0, 0};
-  Body& arm = w.add_body(s);
+  Body& base = w.add_body(box_spec("base", {0.2, 0.2, 0.2}, {0, 0, 0}));
+  Body& arm = w.add_body(box_spec("arm", {0.2, 0.2, 0.2}, {0.3, 0, 0}));
   Joint& h = w.add_hinge(base, &arm, {0.15, 0, 0}, {0, 0, 1});
   EXPECT_NEAR(h.position(), 0, 1e-12);
   // turn the arm by 0.4 rad about z, and then the base by 0.1 rad, without a step
