@@ -40,7 +40,7 @@ void time_steps(benchmark::State& state, World& world, R& robot) {
   state.counters["contacts"] = world.last_contacts();
 }
 
-// the dog's world: range(1) = 1 for QuickStep without over-relaxation (the dog's setting)
+// the dogs' world: range(1) = 1 for QuickStep without over-relaxation (tried for the dog)
 WorldConfig dog_world(const benchmark::State& state) {
   WorldConfig w = world_config(state, 3);
   if (state.range(1) == 1) w.quick_relaxation = 1.0;
@@ -96,7 +96,7 @@ void BM_Wheeled(benchmark::State& state) {
 void steppers(benchmark::internal::Benchmark* b) {
   b->ArgName("quick_iterations")->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 }
-// the dogs: both steppers, and the dog's 8 sweeps without over-relaxation
+// the dogs: both steppers, and 8 sweeps without over-relaxation (the cheaper setting tried)
 void dog_steppers(benchmark::internal::Benchmark* b) {
   b->ArgNames({"quick_iterations", "sor1"})->Args({0, 0})->Args({10, 0})->Args({30, 0})->Args({8, 1});
   b->Unit(benchmark::kMicrosecond);

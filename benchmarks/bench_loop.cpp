@@ -7,7 +7,7 @@
 //   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
 // - BM_DogTracking: how well the servos follow sine targets, and the standing height, per stepper.
 // Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid),
-// QuickStep's over-relaxation in tenths (13 = ODE's 1.3, 10 = plain Gauss-Seidel, the dog's).
+// QuickStep's over-relaxation in tenths (13 = ODE's 1.3, the dog's; 10 = plain Gauss-Seidel).
 // Counter "x_realtime": simulated seconds per wall second.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -157,7 +157,7 @@ void BM_DogTracking(benchmark::State& state) {
 }
 
 // {stepper, quick iterations, servo mode, over-relaxation x 10}: both steppers with either servo,
-// QuickStep's sweeps at ODE's over-relaxation, and the dog's 8 plain sweeps
+// QuickStep's sweeps at ODE's over-relaxation, and plain sweeps (the cheaper setting tried)
 void loop_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"quick", "iters", "pid", "w10"});
   b->Args({0, 30, 0, 13})->Args({0, 30, 1, 13});

@@ -508,7 +508,8 @@ Joint& World::add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis) 
   dJointAttach(j, a.id(), b ? b->id() : nullptr);
   dJointSetHingeAnchor(j, anchor[0], anchor[1], anchor[2]);
   dJointSetHingeAxis(j, axis[0], axis[1], axis[2]);
-  joints_.push_back(std::unique_ptr<Joint>(new Joint(j, JointKind::hinge, a.id(), b ? b->id() : nullptr)));
+  joints_.push_back(
+      std::unique_ptr<Joint>(new Joint(j, JointKind::hinge, a.id(), b ? b->id() : nullptr)));
   return *joints_.back();
 }
 
