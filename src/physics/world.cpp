@@ -213,10 +213,9 @@ double Joint::position(int axis) const {
       double key[8] = {};
       std::memcpy(key, dBodyGetQuaternion(bodies_[0]), 4 * sizeof(double));
       if (bodies_[1]) std::memcpy(key + 4, dBodyGetQuaternion(bodies_[1]), 4 * sizeof(double));
-      if (!hinge_cached_ || std::memcmp(key, hinge_key_, sizeof key) != 0) {
+      if (std::memcmp(key, hinge_key_, sizeof key) != 0) {
         std::memcpy(hinge_key_, key, sizeof key);
         hinge_angle_ = dJointGetHingeAngle(id_);
-        hinge_cached_ = true;
       }
       return hinge_angle_;
     }

@@ -181,11 +181,11 @@ class Joint {
   dxJoint* id_;
   JointKind kind_;
   dxBody* bodies_[2];  // a hinge's attached bodies (b may be null: the static world)
-  // a hinge's last angle and the body orientations it was computed from: the servo and the
-  // sensor read the same pose, and ODE's angle costs a quaternion product and an atan2
+  // a hinge's last angle and the body orientations it was computed from (zeros, which no unit
+  // quaternion matches, before the first read): the servo and the sensor read the same pose, and
+  // ODE's angle costs a quaternion product and an atan2
   mutable double hinge_key_[8] = {};
   mutable double hinge_angle_ = 0;
-  mutable bool hinge_cached_ = false;
 };
 
 /// How a servo produces its effort.
