@@ -17,6 +17,11 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/programs.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/programs)
   set_tests_properties(e2e.programs PROPERTIES TIMEOUT 300)
+  # every program's series and metrics, hashed, against tests/e2e/golden.sha256
+  add_test(NAME e2e.golden
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/golden)
+  set_tests_properties(e2e.golden PROPERTIES TIMEOUT 600)
 endif()
 add_test(NAME e2e.install
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
