@@ -36,7 +36,7 @@ void time_steps(benchmark::State& state, World& world, R& robot) {
   for (int i = 0; i < 200; ++i) world.step();
   for (auto _ : state) world.step();
   state.SetLabel(stepper_of(state) == Stepper::step ? "step"
-                                                     : "quick" + std::to_string(state.range(0)));
+                                                    : "quick" + std::to_string(state.range(0)));
   state.counters["contacts"] = world.last_contacts();
 }
 
@@ -98,7 +98,11 @@ void steppers(benchmark::internal::Benchmark* b) {
 }
 // the dogs: both steppers, and 8 sweeps without over-relaxation (the cheaper setting tried)
 void dog_steppers(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"quick_iterations", "sor1"})->Args({0, 0})->Args({10, 0})->Args({30, 0})->Args({8, 1});
+  b->ArgNames({"quick_iterations", "sor1"})
+      ->Args({0, 0})
+      ->Args({10, 0})
+      ->Args({30, 0})
+      ->Args({8, 1});
   b->Unit(benchmark::kMicrosecond);
 }
 BENCHMARK(BM_Dog)->Apply(dog_steppers);

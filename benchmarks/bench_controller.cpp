@@ -17,7 +17,8 @@ void BM_HomeokinesisStep(benchmark::State& state) {
   std::vector<double> x(n), y(n);
   std::size_t t = 0;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) x[i] = 0.5 * std::sin(0.01 * static_cast<double>(t + 7 * i)) + 0.5 * y[i];
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = 0.5 * std::sin(0.01 * static_cast<double>(t + 7 * i)) + 0.5 * y[i];
     brain.step(x, y);
     benchmark::DoNotOptimize(y.data());
     ++t;
@@ -32,7 +33,8 @@ void BM_HomeokinesisFrozenStep(benchmark::State& state) {
   std::vector<double> x(n), y(n);
   std::size_t t = 0;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) x[i] = 0.5 * std::sin(0.01 * static_cast<double>(t + 7 * i)) + 0.5 * y[i];
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = 0.5 * std::sin(0.01 * static_cast<double>(t + 7 * i)) + 0.5 * y[i];
     brain.step_no_learning(x, y);
     benchmark::DoNotOptimize(y.data());
     ++t;

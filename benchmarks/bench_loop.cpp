@@ -46,7 +46,8 @@ Setup published(const benchmark::State& state) {
   s.world.stepper = state.range(0) == 0 ? ph::Stepper::step : ph::Stepper::quick;
   s.world.quick_iterations = static_cast<int>(state.range(1));
   s.world.quick_relaxation = static_cast<double>(state.range(3)) / 10.0;
-  // velocity servos in their earlier setting (the reference damping), pid servos as the dog has them
+  // velocity servos in their earlier setting (the reference damping), pid servos as the dog has
+  // them
   if (state.range(2) == 0) {
     s.dog.servo_mode = ph::ServoMode::velocity;
     s.dog.damping_factor = 1.0;
@@ -55,7 +56,9 @@ Setup published(const benchmark::State& state) {
 }
 
 std::string label(const Setup& s) {
-  std::string l = s.world.stepper == ph::Stepper::step ? "step" : "quick" + std::to_string(s.world.quick_iterations);
+  std::string l = s.world.stepper == ph::Stepper::step
+                      ? "step"
+                      : "quick" + std::to_string(s.world.quick_iterations);
   if (s.world.stepper == ph::Stepper::quick && s.world.quick_relaxation == 1.0) l += " sor1";
   return l + (s.dog.servo_mode == ph::ServoMode::pid ? " pid" : " velocity");
 }
@@ -73,7 +76,8 @@ void BM_BareDogArena(benchmark::State& state) {
     world.step();
     world.step();
   }
-  state.counters["x_realtime"] = benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["x_realtime"] =
+      benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["contacts"] = world.last_contacts();
   state.SetLabel(label(s));
 }
@@ -100,7 +104,8 @@ void BM_FullControlStep(benchmark::State& state) {
     // past the hold
     for (int i = 0; i < 100; ++i) e.step();
     for (auto _ : state) e.step();
-    state.counters["x_realtime"] = benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["x_realtime"] =
+        benchmark::Counter(0.02, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["contacts"] = world.last_contacts();
     state.SetLabel(label(s));
     series.finish();

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
-
 #include <vector>
 
 #include "playful/physics/arena.hpp"
@@ -25,7 +24,11 @@ using playful::Scene;
 // between frames so that the camera and the shadows follow a moving body
 class DogArena {
  public:
-  DogArena() : world_(world_config(), 1), arena_(world_), dog_(world_, ph::DogConfig{}), y_(dog_.motor_count()) {}
+  DogArena()
+      : world_(world_config(), 1),
+        arena_(world_),
+        dog_(world_, ph::DogConfig{}),
+        y_(dog_.motor_count()) {}
   // advances 1/25 s of simulated time
   void advance() {
     for (std::size_t i = 0; i < y_.size(); ++i)
@@ -59,7 +62,8 @@ class DogArena {
 double process_cpu_ms() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
 // args: width, height, shadows (0/1), GL multisamples (0 = off), supersampling factor

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, exactly the Debian packages playful needs that are missing:
-# the compiler, CMake, pkg-config, the libraries, and ffmpeg and gnuplot as programs.
+# the compiler, CMake, pkg-config, the libraries, ffmpeg and gnuplot as programs, and
+# clang-format-14 for the format check.
 # Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
 set -euo pipefail
 
@@ -8,7 +9,7 @@ packages=(
   g++ make cmake pkg-config
   libode-dev libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0
   libgtest-dev libbenchmark-dev libpng-dev libcli11-dev nlohmann-json3-dev
-  ffmpeg gnuplot-nox
+  ffmpeg gnuplot-nox clang-format-14
 )
 
 missing=()

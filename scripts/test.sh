@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release, build/) and runs every test.
+# Installs what is missing, checks the format, builds (Release, build/) and runs every test.
 #   scripts/test.sh             the test suite
 #   scripts/test.sh --sanitize  the same suite built with ASan+UBSan in build-sanitize/
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
+# unformatted code fails before anything is built (scripts/format.sh formats it)
+"$root/scripts/format.sh" --check
 
 build=$root/build
 extra=()

@@ -3,7 +3,6 @@
 // brain. The program gets playful's whole command line (--simtime, --frames, --set, ...), writes
 // series.csv, summary.json and the plots, a picture of the start pose, and a metric of its own.
 #include <filesystem>
-
 #include <playful/playful.hpp>
 
 using namespace playful;
@@ -69,7 +68,8 @@ class ForwardMetric : public sim::Metric {
 };
 
 int main(int argc, char** argv) {
-  sim::Program program("my_robot", "an inchworm from playful's parts, driven by the homeokinetic brain", "60s");
+  sim::Program program("my_robot",
+                       "an inchworm from playful's parts, driven by the homeokinetic brain", "60s");
 
   // every part is described by a plain config struct; change the defaults here ...
   physics::WorldConfig world;
@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
     w.export_scene(scene);
     scene.focus = robot.main_body().position();
     std::filesystem::create_directories(run.out());
-    render::write_png(run.out() / "start.png", render::snapshot(scene, program.camera(), program.render()));
+    render::write_png(run.out() / "start.png",
+                      render::snapshot(scene, program.camera(), program.render()));
 
     ForwardMetric forward;
     run.add_metric(forward);

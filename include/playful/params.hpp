@@ -16,7 +16,8 @@
 
 namespace playful {
 
-/// Bad user input: an unknown name, a malformed or out-of-range value. Programs print what() and exit 2.
+/// Bad user input: an unknown name, a malformed or out-of-range value. Programs print what() and
+/// exit 2.
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -62,11 +63,11 @@ inline std::string format_real(double v) {
 
 /// One named parameter: how to read, write and describe it.
 struct Param {
-  std::string name;         ///< dotted name, e.g. "dog.power_factor"
-  std::string type;         ///< "real", "int", "bool" or "choice"
-  std::string unit;         ///< SI unit or "-" for none
-  std::string range;        ///< human-readable range, e.g. "[0, 10]" or "step|quick"
-  std::string description;  ///< one line
+  std::string name;           ///< dotted name, e.g. "dog.power_factor"
+  std::string type;           ///< "real", "int", "bool" or "choice"
+  std::string unit;           ///< SI unit or "-" for none
+  std::string range;          ///< human-readable range, e.g. "[0, 10]" or "step|quick"
+  std::string description;    ///< one line
   std::string default_value;  ///< the value when bound, as text
   std::function<void(const std::string&)> set;  ///< parse, range-check and store; throws InputError
   std::function<std::string()> get;             ///< the current value as text

@@ -20,7 +20,7 @@ inline constexpr Mat3 kIdentity3 = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
 /// Position (m) and orientation of a shape's centre in the world frame.
 struct Pose {
-  Vec3 position{0, 0, 0};  ///< centre, m
+  Vec3 position{0, 0, 0};      ///< centre, m
   Mat3 rotation = kIdentity3;  ///< body-to-world rotation, row-major
 };
 
@@ -39,11 +39,12 @@ enum class ShapeKind : std::uint8_t { box, sphere, capsule, cylinder, plane };
 struct SceneShape {
   ShapeKind kind = ShapeKind::box;  ///< what to draw
   /// box: full side lengths (x, y, z); sphere: (radius, -, -); capsule and cylinder:
-  /// (radius, length of the straight part along local z, -); plane: (half extent x, half extent y, -).
+  /// (radius, length of the straight part along local z, -); plane: (half extent x, half extent y,
+  /// -).
   Vec3 size{1, 1, 1};
-  Pose pose;       ///< where the shape's centre is
-  Colour colour;   ///< surface colour
-  int group = 0;   ///< free tag: 0 = environment, > 0 = robot parts (for cameras, tests)
+  Pose pose;      ///< where the shape's centre is
+  Colour colour;  ///< surface colour
+  int group = 0;  ///< free tag: 0 = environment, > 0 = robot parts (for cameras, tests)
 };
 
 /// Everything to draw in one frame.

@@ -4,8 +4,9 @@
 
 int main(int argc, char** argv) {
   using namespace playful;
-  sim::Program program("crawler", "three capsules on two servos on a flat floor, driven by the homeokinetic brain",
-                       "60s");
+  sim::Program program(
+      "crawler", "three capsules on two servos on a flat floor, driven by the homeokinetic brain",
+      "60s");
   physics::WorldConfig world;
   physics::ThreeSegmentConfig body;
   physics::FloorConfig floor;

@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
   using namespace playful;
-  sim::Program program("dog_barriers", "the dog in the concentric barrier arena, driven by the homeokinetic brain",
+  sim::Program program("dog_barriers",
+                       "the dog in the concentric barrier arena, driven by the homeokinetic brain",
                        "10m");
   // the published setup (docs/bodies.md, sim::dog_reference_setup)
   physics::WorldConfig world;

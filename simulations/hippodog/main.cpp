@@ -6,7 +6,8 @@
 
 int main(int argc, char** argv) {
   using namespace playful;
-  sim::Program program("hippodog", "the spherical-trunk dog without support in the barrier arena", "10m");
+  sim::Program program("hippodog", "the spherical-trunk dog without support in the barrier arena",
+                       "10m");
   // the published setup (docs/bodies.md, sim::dog_reference_setup)
   physics::WorldConfig world;
   sim::BrainConfig brain;

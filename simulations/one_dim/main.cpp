@@ -8,8 +8,8 @@
 
 int main(int argc, char** argv) {
   using namespace playful;
-  sim::Program program("one_dim", "the one-dimensional homeokinetic loop x' = tanh(c x + h) + noise",
-                       "20000steps");
+  sim::Program program(
+      "one_dim", "the one-dimensional homeokinetic loop x' = tanh(c x + h) + noise", "20000steps");
   control::OneDimConfig loop;
   control::HomeokinesisConfig brain = control::one_dim_controller_config();
   int record_every = 50;
@@ -22,10 +22,13 @@ int main(int argc, char** argv) {
     // one step stands for 0.01 s, so --simtime 200s is 20000 steps
     constexpr double step_s = 0.01;
     loop.steps = static_cast<std::uint64_t>(std::llround(run.simtime(step_s) / step_s));
-    if (loop.steps == 0) throw InputError("--simtime: " + run.options().simtime + " is less than one step");
+    if (loop.steps == 0)
+      throw InputError("--simtime: " + run.options().simtime + " is less than one step");
     const auto start = std::chrono::steady_clock::now();
-    const auto samples = control::run_one_dim(loop, brain, run.seed(), static_cast<std::uint64_t>(record_every));
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto samples =
+        control::run_one_dim(loop, brain, run.seed(), static_cast<std::uint64_t>(record_every));
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     // the table and what it shows
     std::vector<std::vector<double>> rows;
@@ -43,19 +46,22 @@ int main(int argc, char** argv) {
       m.number("h_final", last.h);
       m.number("amplitude_rms_final", last.amplitude_rms);
       m.number("noise_rms", noise);
-      m.number("amplitude_gain", noise > 0 ? std::optional<double>(last.amplitude_rms / noise) : std::nullopt);
+      m.number("amplitude_gain",
+               noise > 0 ? std::optional<double>(last.amplitude_rms / noise) : std::nullopt);
       m.number("step_c_passed_1", passed);
       m.number("mean_tle_last_min", last.E);
       m.number("mean_model_error_last_min", last.xi);
     };
     const std::string plot =
         "set datafile separator ','\nset terminal pngcairo size 1000,600 noenhanced\nset grid\n"
-        "set output 'one_dim.png'\nset title 'one-dimensional loop: feedback c and amplitude of x'\n"
+        "set output 'one_dim.png'\nset title 'one-dimensional loop: feedback c and amplitude of "
+        "x'\n"
         "set xlabel 'step'\nset ylabel 'c'\nset y2label 'RMS of x'\nset y2tics\n"
         "plot 'series.csv' using 1:3 with lines lw 2 title 'c', "
         "'series.csv' using 1:5 axes x1y2 with lines title 'RMS x', "
         "'series.csv' using 1:6 axes x1y2 with lines title 'RMS noise'\n";
-    return run.write_outputs({"step", "t", "c", "h", "amplitude_rms", "noise_rms", "E", "xi_norm"}, rows,
-                             static_cast<double>(loop.steps) * step_s, loop.steps, wall, metrics, plot);
+    return run.write_outputs({"step", "t", "c", "h", "amplitude_rms", "noise_rms", "E", "xi_norm"},
+                             rows, static_cast<double>(loop.steps) * step_s, loop.steps, wall,
+                             metrics, plot);
   });
 }

@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
   using namespace playful;
-  sim::Program program("snake", "a snake (planar, servo3d, flatfoot or hurling) on a flat floor", "5m");
+  sim::Program program("snake", "a snake (planar, servo3d, flatfoot or hurling) on a flat floor",
+                       "5m");
   // the reference snakes (docs/bodies.md) under full gravity, coloured sensor noise 0.05,
   // the root normalisation that the dog uses, which keeps the learning steps bounded
   physics::WorldConfig world;

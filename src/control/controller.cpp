@@ -1,15 +1,15 @@
 #include "playful/control/controller.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 namespace playful::control {
 
 Controller::Controller(std::size_t n, std::size_t m) : n_(n), m_(m) {
-  if (n == 0 || m == 0) throw std::invalid_argument("controller needs at least one sensor and one motor");
+  if (n == 0 || m == 0)
+    throw std::invalid_argument("controller needs at least one sensor and one motor");
 }
 
 const std::vector<std::string>& Controller::inspectable_names() const {
@@ -22,7 +22,8 @@ void Controller::inspectables(std::span<double>) const {}
 double Controller::inspectable(std::size_t index) const {
   const std::size_t count = inspectable_names().size();
   if (index >= count)
-    throw std::out_of_range("controller: inspectable " + std::to_string(index) + " of " + std::to_string(count));
+    throw std::out_of_range("controller: inspectable " + std::to_string(index) + " of " +
+                            std::to_string(count));
   inspect_buffer_.resize(count);
   inspectables(inspect_buffer_);
   return inspect_buffer_[index];
@@ -33,21 +34,24 @@ std::string Controller::state_json() const { return "{}"; }
 void Controller::restore_state_json(const std::string& text) {
   // a stateless controller accepts only an empty object
   const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object() || !j.empty()) throw InputError("controller state: expected {} for a controller without state");
+  if (!j.is_object() || !j.empty())
+    throw InputError("controller state: expected {} for a controller without state");
 }
 
 void Controller::check_sizes(std::span<const double> x, std::span<double> y) const {
   if (x.size() != n_)
-    throw std::invalid_argument("controller: " + std::to_string(x.size()) + " sensor values, expected " +
-                                std::to_string(n_));
+    throw std::invalid_argument("controller: " + std::to_string(x.size()) +
+                                " sensor values, expected " + std::to_string(n_));
   if (y.size() != m_)
-    throw std::invalid_argument("controller: " + std::to_string(y.size()) + " motor values, expected " +
-                                std::to_string(m_));
+    throw std::invalid_argument("controller: " + std::to_string(y.size()) +
+                                " motor values, expected " + std::to_string(m_));
 }
 
 void SineConfig::validate() const {
-  if (!(amplitude >= 0 && amplitude <= 1)) throw InputError("sine.amplitude: " + format_real(amplitude) + " is not in [0, 1]");
-  if (!(period >= 2 && period <= 1e9)) throw InputError("sine.period: " + format_real(period) + " is not in [2, 1e9]");
+  if (!(amplitude >= 0 && amplitude <= 1))
+    throw InputError("sine.amplitude: " + format_real(amplitude) + " is not in [0, 1]");
+  if (!(period >= 2 && period <= 1e9))
+    throw InputError("sine.period: " + format_real(period) + " is not in [2, 1e9]");
   if (!(std::abs(phase_shift) <= std::numbers::pi))
     throw InputError("sine.phase_shift: " + format_real(phase_shift) + " is not in [-pi, pi]");
 }
@@ -64,7 +68,9 @@ SineController::SineController(std::size_t n, std::size_t m, const SineConfig& c
   cfg_.validate();
 }
 
-void SineController::step(std::span<const double> x, std::span<double> y) { step_no_learning(x, y); }
+void SineController::step(std::span<const double> x, std::span<double> y) {
+  step_no_learning(x, y);
+}
 
 void SineController::step_no_learning(std::span<const double> x, std::span<double> y) {
   check_sizes(x, y);
@@ -75,22 +81,27 @@ void SineController::step_no_learning(std::span<const double> x, std::span<doubl
   ++t_;
 }
 
-std::string SineController::state_json() const { return nlohmann::json{{"kind", "sine"}, {"t", t_}}.dump(); }
+std::string SineController::state_json() const {
+  return nlohmann::json{{"kind", "sine"}, {"t", t_}}.dump();
+}
 
 void SineController::restore_state_json(const std::string& text) {
   const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object() || j.size() != 2 || j.value("kind", nlohmann::json()) != "sine" || !j.contains("t") ||
-      !j["t"].is_number_unsigned())
+  if (!j.is_object() || j.size() != 2 || j.value("kind", nlohmann::json()) != "sine" ||
+      !j.contains("t") || !j["t"].is_number_unsigned())
     throw InputError("sine controller state: expected {\"kind\": \"sine\", \"t\": steps}");
   t_ = j["t"].get<std::uint64_t>();
 }
 
 ConstantController::ConstantController(std::size_t n, std::size_t m, double value)
     : Controller(n, m), value_(value) {
-  if (!(value >= -1 && value <= 1)) throw InputError("constant controller: value " + format_real(value) + " is not in [-1, 1]");
+  if (!(value >= -1 && value <= 1))
+    throw InputError("constant controller: value " + format_real(value) + " is not in [-1, 1]");
 }
 
-void ConstantController::step(std::span<const double> x, std::span<double> y) { step_no_learning(x, y); }
+void ConstantController::step(std::span<const double> x, std::span<double> y) {
+  step_no_learning(x, y);
+}
 
 void ConstantController::step_no_learning(std::span<const double> x, std::span<double> y) {
   check_sizes(x, y);

@@ -12,14 +12,14 @@ namespace {
 void check_real(const std::string& name, double v, double lo, double hi, bool open_low = false) {
   const bool ok = std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
   if (!ok)
-    throw InputError("controller." + name + ": " + format_real(v) + " is not in " + (open_low ? "(" : "[") +
-                     format_real(lo) + ", " + format_real(hi) + "]");
+    throw InputError("controller." + name + ": " + format_real(v) + " is not in " +
+                     (open_low ? "(" : "[") + format_real(lo) + ", " + format_real(hi) + "]");
 }
 
 void check_int(const std::string& name, long long v, long long lo, long long hi) {
   if (v < lo || v > hi)
-    throw InputError("controller." + name + ": " + std::to_string(v) + " is not in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+    throw InputError("controller." + name + ": " + std::to_string(v) + " is not in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 // elementwise clip of an update to [-limit, limit]
@@ -64,29 +64,43 @@ void HomeokinesisConfig::bind(ParamTable& t, const std::string& p) {
   const std::vector<std::pair<std::string, ErrorNorm>> norms = {
       {"plain", ErrorNorm::plain}, {"root", ErrorNorm::root}, {"log", ErrorNorm::log}};
   t.real(p + ".epsC", epsC, 0, 10, "1/step", "controller learning rate (0 freezes C, h)");
-  t.real(p + ".c0", c0, -10, 10, "-", "initial feedback strength, C = c0 I; below 1 the body rests at start");
+  t.real(p + ".c0", c0, -10, 10, "-",
+         "initial feedback strength, C = c0 I; below 1 the body rests at start");
   t.real(p + ".lambda", lambda, 1e-12, 10, "-", "regulariser of (L L^T + lambda I)^-1");
   t.real(p + ".cmax", cmax, 1e-12, 10, "-", "elementwise clip of one update of C");
   t.real(p + ".hmax", hmax, 1e-12, 10, "-", "elementwise clip of one update of h");
-  t.choice(p + ".ctrl_norm", ctrl_norm, norms, "controller step normalisation by |v|: plain|root|log");
-  t.real(p + ".creativity", creativity, -1, 2, "-", "act and learn at x + creativity v_avg (0: plain rule)");
+  t.choice(p + ".ctrl_norm", ctrl_norm, norms,
+           "controller step normalisation by |v|: plain|root|log");
+  t.real(p + ".creativity", creativity, -1, 2, "-",
+         "act and learn at x + creativity v_avg (0: plain rule)");
   t.real(p + ".v_avg_rate", v_avg_rate, 1e-12, 1, "1/step", "averaging rate of v_avg");
-  t.real(p + ".harmony", harmony, 0, 10, "-", "weight of C, h descending |xi|^2/2 through y (0: plain rule)");
+  t.real(p + ".harmony", harmony, 0, 10, "-",
+         "weight of C, h descending |xi|^2/2 through y (0: plain rule)");
   t.real(p + ".epsA", epsA, 0, 10, "1/step", "model learning rate (0 freezes A, S, b)");
   t.real(p + ".amax", amax, 1e-12, 10, "-", "elementwise clip of one update of A, S, b");
-  t.real(p + ".damping", damping, 0, 1, "1/step", "relaxation of A, S, b towards their initial values");
-  t.real(p + ".factorS", factorS, 0, 10, "-", "learning-rate factor of S (0: plain model without S)");
+  t.real(p + ".damping", damping, 0, 1, "1/step",
+         "relaxation of A, S, b towards their initial values");
+  t.real(p + ".factorS", factorS, 0, 10, "-",
+         "learning-rate factor of S (0: plain model without S)");
   t.real(p + ".factorb", factorb, 0, 10, "-", "learning-rate factor of b (0: no model bias)");
-  t.choice(p + ".model_norm", model_norm, norms, "model step normalisation by |xi|: plain|root|log");
-  t.real(p + ".root_scale", root_scale, 1e-12, 100, "-", "root normalisation: step times root_scale / sqrt(e^2 + norm_eps)");
-  t.real(p + ".log_scale", log_scale, 1e-12, 100, "-", "log normalisation: step times log_scale / (e^2 + norm_eps)");
-  t.real(p + ".norm_eps", norm_eps, 1e-12, 1, "-", "floor under e^2 in the root and log normalisations");
+  t.choice(p + ".model_norm", model_norm, norms,
+           "model step normalisation by |xi|: plain|root|log");
+  t.real(p + ".root_scale", root_scale, 1e-12, 100, "-",
+         "root normalisation: step times root_scale / sqrt(e^2 + norm_eps)");
+  t.real(p + ".log_scale", log_scale, 1e-12, 100, "-",
+         "log normalisation: step times log_scale / (e^2 + norm_eps)");
+  t.real(p + ".norm_eps", norm_eps, 1e-12, 1, "-",
+         "floor under e^2 in the root and log normalisations");
   t.integer(p + ".steps4Delay", steps4Delay, 1, 100, "steps", "delay d: learn at x_{t-d}, y_{t-d}");
-  t.integer(p + ".steps4Averaging", steps4Averaging, 1, 100, "steps", "act on the mean of this many sensor vectors");
+  t.integer(p + ".steps4Averaging", steps4Averaging, 1, 100, "steps",
+            "act on the mean of this many sensor vectors");
   t.flag(p + ".learning", learning, "learn (false: frozen, step() does not change C, h, A, S, b)");
-  t.integer(p + ".feedback_every", feedback_every, 1, 1000000, "steps", "compute the spectral radius of L every this many steps");
-  t.flag(p + ".inspect_all", inspect_all, "inspect every matrix entry (else diagonals and a leading block)");
-  t.integer(p + ".inspect_block", inspect_block, 0, 1000, "-", "size of the inspected leading block of each matrix");
+  t.integer(p + ".feedback_every", feedback_every, 1, 1000000, "steps",
+            "compute the spectral radius of L every this many steps");
+  t.flag(p + ".inspect_all", inspect_all,
+         "inspect every matrix entry (else diagonals and a leading block)");
+  t.integer(p + ".inspect_block", inspect_block, 0, 1000, "-",
+            "size of the inspected leading block of each matrix");
 }
 
 TleWorkspace::TleWorkspace(std::size_t n_sensors, std::size_t m_motors) {
@@ -110,9 +124,9 @@ TleWorkspace::TleWorkspace(std::size_t n_sensors, std::size_t m_motors) {
   dE_dh.setZero(m);
 }
 
-void TleWorkspace::evaluate(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
-                            const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
-                            double lambda) {
+void TleWorkspace::evaluate(const Eigen::MatrixXd& C, const Eigen::VectorXd& h,
+                            const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                            const Eigen::VectorXd& x, const Eigen::VectorXd& xi, double lambda) {
   // controller at the learning point: z = C x + h, y = g(z), g' = 1 - y^2
   z.noalias() = C * x;
   z += h;
@@ -159,13 +173,13 @@ void TleWorkspace::evaluate(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, 
   dE_dh = 4.0 * rho;
 }
 
-TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
-                         const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
-                         double lambda) {
+TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h,
+                         const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                         const Eigen::VectorXd& x, const Eigen::VectorXd& xi, double lambda) {
   const auto m = C.rows();
   const auto n = C.cols();
-  if (h.size() != m || A.rows() != n || A.cols() != m || S.rows() != n || S.cols() != n || x.size() != n ||
-      xi.size() != n)
+  if (h.size() != m || A.rows() != n || A.cols() != m || S.rows() != n || S.cols() != n ||
+      x.size() != n || xi.size() != n)
     throw std::invalid_argument("tle_gradient: inconsistent shapes");
   TleWorkspace ws(static_cast<std::size_t>(n), static_cast<std::size_t>(m));
   ws.evaluate(C, h, A, S, x, xi, lambda);
@@ -227,7 +241,8 @@ void Homeokinesis::build_inspectables() {
       for (Eigen::Index j = 0; j < cols; ++j)
         if (cfg_.inspect_all || i == j || (i < k && j < k)) {
           entries_.push_back({what, i, j});
-          names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+          names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "][" +
+                           std::to_string(j) + "]");
         }
   };
   auto vector = [&](char what, Eigen::Index size) {
@@ -247,8 +262,8 @@ const std::vector<std::string>& Homeokinesis::inspectable_names() const { return
 
 void Homeokinesis::inspectables(std::span<double> out) const {
   if (out.size() != names_.size())
-    throw std::invalid_argument("homeokinesis: " + std::to_string(out.size()) + " inspectable slots, expected " +
-                                std::to_string(names_.size()));
+    throw std::invalid_argument("homeokinesis: " + std::to_string(out.size()) +
+                                " inspectable slots, expected " + std::to_string(names_.size()));
   out[0] = E_;
   out[1] = xi_norm_;
   out[2] = feedback();
@@ -260,33 +275,44 @@ double Homeokinesis::inspectable(std::size_t index) const {
     throw std::out_of_range("homeokinesis: inspectable " + std::to_string(index) + " of " +
                             std::to_string(names_.size()));
   switch (index) {
-    case 0: return E_;
-    case 1: return xi_norm_;
-    case 2: return feedback();
-    default: return entry_value(index - 3);
+    case 0:
+      return E_;
+    case 1:
+      return xi_norm_;
+    case 2:
+      return feedback();
+    default:
+      return entry_value(index - 3);
   }
 }
 
 double Homeokinesis::entry_value(std::size_t k) const {
   const Entry& e = entries_[k];
   switch (e.what) {
-    case 'C': return C_(e.i, e.j);
-    case 'h': return h_(e.i);
-    case 'A': return A_(e.i, e.j);
-    case 'S': return S_(e.i, e.j);
-    default: return b_(e.i);
+    case 'C':
+      return C_(e.i, e.j);
+    case 'h':
+      return h_(e.i);
+    case 'A':
+      return A_(e.i, e.j);
+    case 'S':
+      return S_(e.i, e.j);
+    default:
+      return b_(e.i);
   }
 }
 
 void Homeokinesis::set_controller(const Eigen::MatrixXd& C, const Eigen::VectorXd& h) {
   if (C.rows() != m_ || C.cols() != n_ || h.size() != m_)
     throw std::invalid_argument("homeokinesis: set_controller needs C of m x n and h of m");
-  if (!C.allFinite() || !h.allFinite()) throw std::invalid_argument("homeokinesis: set_controller with non-finite values");
+  if (!C.allFinite() || !h.allFinite())
+    throw std::invalid_argument("homeokinesis: set_controller with non-finite values");
   C_ = C;
   h_ = h;
 }
 
-void Homeokinesis::set_model(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S, const Eigen::VectorXd& b) {
+void Homeokinesis::set_model(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                             const Eigen::VectorXd& b) {
   if (A.rows() != n_ || A.cols() != m_ || S.rows() != n_ || S.cols() != n_ || b.size() != n_)
     throw std::invalid_argument("homeokinesis: set_model needs A of n x m, S of n x n and b of n");
   if (!A.allFinite() || !S.allFinite() || !b.allFinite())
@@ -298,15 +324,22 @@ void Homeokinesis::set_model(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
 
 double Homeokinesis::norm_factor(ErrorNorm kind, double e2, const HomeokinesisConfig& cfg) {
   switch (kind) {
-    case ErrorNorm::root: return cfg.root_scale / std::sqrt(e2 + cfg.norm_eps);
-    case ErrorNorm::log: return cfg.log_scale / (e2 + cfg.norm_eps);
-    default: return 1.0;
+    case ErrorNorm::root:
+      return cfg.root_scale / std::sqrt(e2 + cfg.norm_eps);
+    case ErrorNorm::log:
+      return cfg.log_scale / (e2 + cfg.norm_eps);
+    default:
+      return 1.0;
   }
 }
 
-void Homeokinesis::step(std::span<const double> x, std::span<double> y) { run(x, y, cfg_.learning); }
+void Homeokinesis::step(std::span<const double> x, std::span<double> y) {
+  run(x, y, cfg_.learning);
+}
 
-void Homeokinesis::step_no_learning(std::span<const double> x, std::span<double> y) { run(x, y, false); }
+void Homeokinesis::step_no_learning(std::span<const double> x, std::span<double> y) {
+  run(x, y, false);
+}
 
 void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool learn) {
   check_sizes(x, y);
@@ -345,7 +378,8 @@ void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool lear
   }
 
   // act on the mean of the last steps4Averaging sensor vectors
-  const std::uint64_t k = std::min<std::uint64_t>(static_cast<std::uint64_t>(cfg_.steps4Averaging), t_ + 1);
+  const std::uint64_t k =
+      std::min<std::uint64_t>(static_cast<std::uint64_t>(cfg_.steps4Averaging), t_ + 1);
   x_act_.setZero();
   for (std::uint64_t i = 0; i < k; ++i) x_act_ += x_buf_.col(slot(t_ - i));
   x_act_ /= static_cast<double>(k);
@@ -443,8 +477,9 @@ HomeokinesisConfig one_dim_controller_config() {
   return c;
 }
 
-std::vector<OneDimSample> run_one_dim(const OneDimConfig& config, const HomeokinesisConfig& controller,
-                                      std::uint64_t seed, std::uint64_t record_every) {
+std::vector<OneDimSample> run_one_dim(const OneDimConfig& config,
+                                      const HomeokinesisConfig& controller, std::uint64_t seed,
+                                      std::uint64_t record_every) {
   config.validate();
   if (record_every == 0) throw InputError("one_dim: record_every must be positive");
   Homeokinesis brain(1, 1, controller);
@@ -472,8 +507,8 @@ std::vector<OneDimSample> run_one_dim(const OneDimConfig& config, const Homeokin
     ++count;
     if (s % record_every == 0) {
       const auto c = static_cast<double>(count);
-      samples.push_back({s, brain.C()(0, 0), brain.h()(0), std::sqrt(sum_x2 / c), std::sqrt(sum_n2 / c), brain.E(),
-                         brain.xi_norm()});
+      samples.push_back({s, brain.C()(0, 0), brain.h()(0), std::sqrt(sum_x2 / c),
+                         std::sqrt(sum_n2 / c), brain.E(), brain.xi_norm()});
       sum_x2 = sum_n2 = 0;
       count = 0;
     }

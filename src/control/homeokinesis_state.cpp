@@ -2,9 +2,8 @@
 // ParamTable), learned matrices, history buffers and step count. Doubles are written by
 // nlohmann-json in shortest round-trip form, so a restored brain continues bit-identically.
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "playful/control/homeokinesis.hpp"
 
@@ -68,11 +67,13 @@ class Reader {
   Eigen::MatrixXd matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
     const json& j = member(key);
     const std::string shape = std::to_string(rows) + " x " + std::to_string(cols);
-    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows) fail("'" + key + "' is not " + shape);
+    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows)
+      fail("'" + key + "' is not " + shape);
     Eigen::MatrixXd a(rows, cols);
     for (Eigen::Index i = 0; i < rows; ++i) {
       const json& row = j[static_cast<std::size_t>(i)];
-      if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols) fail("'" + key + "' is not " + shape);
+      if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols)
+        fail("'" + key + "' is not " + shape);
       for (Eigen::Index c = 0; c < cols; ++c) a(i, c) = real(row[static_cast<std::size_t>(c)], key);
     }
     return a;
@@ -131,7 +132,8 @@ std::string Homeokinesis::state_json() const {
 void Homeokinesis::save_state(const std::filesystem::path& file) const {
   const std::string text = state_json();
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("homeokinesis state " + file.string() + ": cannot be opened for writing");
+  if (!out)
+    throw InputError("homeokinesis state " + file.string() + ": cannot be opened for writing");
   out << text << '\n';
   out.close();
   if (!out) throw InputError("homeokinesis state " + file.string() + ": write failed");
@@ -148,12 +150,14 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
 
   // header and shape
   const json& format = r.member("format");
-  if (!format.is_string() || format.get<std::string>() != kFormat) r.fail("not a homeokinesis state (format)");
+  if (!format.is_string() || format.get<std::string>() != kFormat)
+    r.fail("not a homeokinesis state (format)");
   const json& version = r.member("version");
   if (!version.is_number_integer() || version.get<int>() != kVersion) r.fail("unsupported version");
   const std::uint64_t n = r.count("n");
   const std::uint64_t m = r.count("m");
-  if (n == 0 || m == 0 || n > 100000 || m > 100000) r.fail("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
+  if (n == 0 || m == 0 || n > 100000 || m > 100000)
+    r.fail("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
 
   // parameters, range-checked by the parameter table
   HomeokinesisConfig cfg;
@@ -214,9 +218,9 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
 void Homeokinesis::restore_state_json(const std::string& text) {
   Homeokinesis brain = from_state_json(text, "checkpoint");
   if (brain.n_ != n_ || brain.m_ != m_)
-    throw InputError("homeokinesis state checkpoint: " + std::to_string(brain.n_) + " sensors and " +
-                     std::to_string(brain.m_) + " motors, this brain has " + std::to_string(n_) + " and " +
-                     std::to_string(m_));
+    throw InputError("homeokinesis state checkpoint: " + std::to_string(brain.n_) +
+                     " sensors and " + std::to_string(brain.m_) + " motors, this brain has " +
+                     std::to_string(n_) + " and " + std::to_string(m_));
   *this = std::move(brain);
 }
 

@@ -7,15 +7,20 @@
 namespace playful::control {
 
 void NoiseConfig::validate() const {
-  if (!(strength >= 0 && strength <= 10)) throw InputError("noise.strength: " + format_real(strength) + " is not in [0, 10]");
-  if (!(tau > 0 && tau <= 1)) throw InputError("noise.tau: " + format_real(tau) + " is not in (0, 1]");
+  if (!(strength >= 0 && strength <= 10))
+    throw InputError("noise.strength: " + format_real(strength) + " is not in [0, 10]");
+  if (!(tau > 0 && tau <= 1))
+    throw InputError("noise.tau: " + format_real(tau) + " is not in (0, 1]");
 }
 
 void NoiseConfig::bind(ParamTable& t, const std::string& p) {
-  t.choice(p + ".kind", kind, {{"none", NoiseKind::none}, {"white", NoiseKind::white}, {"coloured", NoiseKind::coloured}},
-           "sensor noise: none, white (uniform) or coloured (m += sqrt(tau) u - tau m)");
+  t.choice(
+      p + ".kind", kind,
+      {{"none", NoiseKind::none}, {"white", NoiseKind::white}, {"coloured", NoiseKind::coloured}},
+      "sensor noise: none, white (uniform) or coloured (m += sqrt(tau) u - tau m)");
   t.real(p + ".strength", strength, 0, 10, "-", "u is uniform in [-strength, strength]");
-  t.real(p + ".tau", tau, 1e-6, 1, "-", "coloured noise: relaxation rate of the mean per control step");
+  t.real(p + ".tau", tau, 1e-6, 1, "-",
+         "coloured noise: relaxation rate of the mean per control step");
 }
 
 Noise::Noise(std::size_t channels, const NoiseConfig& config, std::uint64_t seed)
@@ -56,7 +61,8 @@ void Noise::restore(const std::string& rng_state, const std::vector<double>& mea
   std::istringstream is(rng_state);
   std::mt19937_64 rng;
   is >> rng;
-  if (is.fail() || !(is >> std::ws).eof()) throw InputError("noise state: the generator state is malformed");
+  if (is.fail() || !(is >> std::ws).eof())
+    throw InputError("noise state: the generator state is malformed");
   rng_ = rng;
   mean_ = means;
 }

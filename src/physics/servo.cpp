@@ -84,8 +84,8 @@ void Servo::update() {
     // a strong damper on a light link slows it to rest instead of reversing it:
     // effort = (k e - c w) / (1 + c h / I)
     const double stiffness = cfg_.gain * cfg_.power / (cfg_.max - cfg_.min);
-    const double effort = std::clamp((stiffness * error - cfg_.damping * rate) / implicit_,
-                                     -cfg_.power, cfg_.power);
+    const double effort =
+        std::clamp((stiffness * error - cfg_.damping * rate) / implicit_, -cfg_.power, cfg_.power);
     joint_->add_effort(axis_, effort);
   }
 }

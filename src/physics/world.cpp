@@ -221,18 +221,23 @@ double Joint::position(int axis) const {
     }
     case JointKind::universal:
       return axis == 0 ? dJointGetUniversalAngle1(id_) : dJointGetUniversalAngle2(id_);
-    case JointKind::slider: return dJointGetSliderPosition(id_);
-    default: throw std::invalid_argument("joint position: ball and fixed joints have none");
+    case JointKind::slider:
+      return dJointGetSliderPosition(id_);
+    default:
+      throw std::invalid_argument("joint position: ball and fixed joints have none");
   }
 }
 
 double Joint::velocity(int axis) const {
   switch (kind_) {
-    case JointKind::hinge: return dJointGetHingeAngleRate(id_);
+    case JointKind::hinge:
+      return dJointGetHingeAngleRate(id_);
     case JointKind::universal:
       return axis == 0 ? dJointGetUniversalAngle1Rate(id_) : dJointGetUniversalAngle2Rate(id_);
-    case JointKind::slider: return dJointGetSliderPositionRate(id_);
-    default: throw std::invalid_argument("joint velocity: ball and fixed joints have none");
+    case JointKind::slider:
+      return dJointGetSliderPositionRate(id_);
+    default:
+      throw std::invalid_argument("joint velocity: ball and fixed joints have none");
   }
 }
 
@@ -241,10 +246,17 @@ namespace {
 void set_param(dJointID j, JointKind kind, int axis, int param, double value) {
   const int p = param + (axis == 1 ? dParamGroup : 0);
   switch (kind) {
-    case JointKind::hinge: dJointSetHingeParam(j, p, value); break;
-    case JointKind::universal: dJointSetUniversalParam(j, p, value); break;
-    case JointKind::slider: dJointSetSliderParam(j, p, value); break;
-    default: throw std::invalid_argument("joint parameter: ball and fixed joints have no axis");
+    case JointKind::hinge:
+      dJointSetHingeParam(j, p, value);
+      break;
+    case JointKind::universal:
+      dJointSetUniversalParam(j, p, value);
+      break;
+    case JointKind::slider:
+      dJointSetSliderParam(j, p, value);
+      break;
+    default:
+      throw std::invalid_argument("joint parameter: ball and fixed joints have no axis");
   }
 }
 }  // namespace
@@ -256,15 +268,20 @@ void Joint::set_motor(int axis, double velocity, double max_force) {
 
 void Joint::add_effort(int axis, double effort) {
   switch (kind_) {
-    case JointKind::hinge: dJointAddHingeTorque(id_, effort); break;
+    case JointKind::hinge:
+      dJointAddHingeTorque(id_, effort);
+      break;
     case JointKind::universal:
       if (axis == 0)
         dJointAddUniversalTorques(id_, effort, 0);
       else
         dJointAddUniversalTorques(id_, 0, effort);
       break;
-    case JointKind::slider: dJointAddSliderForce(id_, effort); break;
-    default: throw std::invalid_argument("joint effort: ball and fixed joints have no axis");
+    case JointKind::slider:
+      dJointAddSliderForce(id_, effort);
+      break;
+    default:
+      throw std::invalid_argument("joint effort: ball and fixed joints have no axis");
   }
 }
 
@@ -305,8 +322,11 @@ double Joint::axis_inertia(int axis) const {
         dJointGetUniversalAxis2(id_, a);
       dJointGetUniversalAnchor(id_, p);
       break;
-    case JointKind::slider: dJointGetSliderAxis(id_, a); break;
-    default: throw std::invalid_argument("joint inertia: ball and fixed joints have no axis");
+    case JointKind::slider:
+      dJointGetSliderAxis(id_, a);
+      break;
+    default:
+      throw std::invalid_argument("joint inertia: ball and fixed joints have no axis");
   }
   double inverse = 0;
   for (int i = 0; i < 2; ++i) {
@@ -335,15 +355,15 @@ void Joint::set_limits(int axis, double lo, double hi) {
 
 /// What the world knows about each geom, found through dGeomGetData.
 struct World::GeomInfo {
-  dxGeom* geom = nullptr;   ///< ode handle
-  Shape shape;              ///< geometry (kind plane for the ground)
-  Material material;        ///< surface
-  Colour colour;            ///< drawn colour
-  bool visible = true;      ///< exported to the scene
-  bool collides = true;     ///< takes part in collision
+  dxGeom* geom = nullptr;                    ///< ode handle
+  Shape shape;                               ///< geometry (kind plane for the ground)
+  Material material;                         ///< surface
+  Colour colour;                             ///< drawn colour
+  bool visible = true;                       ///< exported to the scene
+  bool collides = true;                      ///< takes part in collision
   std::uint32_t category = category::robot;  ///< what it is
   std::uint32_t mask = category::all;        ///< what it may touch
-  int group = 0;            ///< scene tag
+  int group = 0;                             ///< scene tag
 };
 
 World::World(const WorldConfig& config, std::uint64_t seed) : cfg_(config) {
@@ -382,11 +402,16 @@ World::~World() {
 
 dxGeom* World::make_geom(const Shape& shape, dxSpace* space) {
   switch (shape.kind) {
-    case ShapeKind::box: return dCreateBox(space, shape.size[0], shape.size[1], shape.size[2]);
-    case ShapeKind::sphere: return dCreateSphere(space, shape.size[0]);
-    case ShapeKind::capsule: return dCreateCapsule(space, shape.size[0], shape.size[1]);
-    case ShapeKind::cylinder: return dCreateCylinder(space, shape.size[0], shape.size[1]);
-    case ShapeKind::plane: break;
+    case ShapeKind::box:
+      return dCreateBox(space, shape.size[0], shape.size[1], shape.size[2]);
+    case ShapeKind::sphere:
+      return dCreateSphere(space, shape.size[0]);
+    case ShapeKind::capsule:
+      return dCreateCapsule(space, shape.size[0], shape.size[1]);
+    case ShapeKind::cylinder:
+      return dCreateCylinder(space, shape.size[0], shape.size[1]);
+    case ShapeKind::plane:
+      break;
   }
   throw InputError("shape: a plane cannot be a body or obstacle shape");
 }
@@ -426,10 +451,18 @@ Body& World::add_body(const BodySpec& spec) {
   dMass m;
   const Vec3& s = spec.shape.size;
   switch (spec.shape.kind) {
-    case ShapeKind::box: dMassSetBoxTotal(&m, spec.mass, s[0], s[1], s[2]); break;
-    case ShapeKind::sphere: dMassSetSphereTotal(&m, spec.mass, s[0]); break;
-    case ShapeKind::capsule: dMassSetCapsuleTotal(&m, spec.mass, 3, s[0], s[1]); break;
-    default: dMassSetCylinderTotal(&m, spec.mass, 3, s[0], s[1]); break;
+    case ShapeKind::box:
+      dMassSetBoxTotal(&m, spec.mass, s[0], s[1], s[2]);
+      break;
+    case ShapeKind::sphere:
+      dMassSetSphereTotal(&m, spec.mass, s[0]);
+      break;
+    case ShapeKind::capsule:
+      dMassSetCapsuleTotal(&m, spec.mass, 3, s[0], s[1]);
+      break;
+    default:
+      dMassSetCylinderTotal(&m, spec.mass, 3, s[0], s[1]);
+      break;
   }
   dBodySetMass(b, &m);
   auto body = std::unique_ptr<Body>(new Body(b, spec.name));
@@ -560,7 +593,7 @@ void World::remove_joint(Joint& joint) {
 
 Servo& World::add_servo(Joint& joint, int axis, const ServoConfig& config) {
   config.validate();
-  const int axes = joint.kind() == JointKind::universal ? 2
+  const int axes = joint.kind() == JointKind::universal                                      ? 2
                    : (joint.kind() == JointKind::hinge || joint.kind() == JointKind::slider) ? 1
                                                                                              : 0;
   if (axis < 0 || axis >= axes)
@@ -709,7 +742,6 @@ std::uint64_t World::state_hash() const {
   return h;
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // checkpoints
 
@@ -737,8 +769,9 @@ WorldState World::state() const {
     const int count = dSpaceGetNumGeoms(space);
     for (int i = 0; i < count; ++i) {
       dGeomID g = dSpaceGetGeom(space, i);
-      const auto it = std::find_if(geoms_.begin(), geoms_.end(),
-                                   [g](const std::unique_ptr<GeomInfo>& info) { return info->geom == g; });
+      const auto it =
+          std::find_if(geoms_.begin(), geoms_.end(),
+                       [g](const std::unique_ptr<GeomInfo>& info) { return info->geom == g; });
       s.geom_order.push_back(static_cast<int>(it - geoms_.begin()));
     }
   }
@@ -749,29 +782,35 @@ void World::restore(const WorldState& s) {
   // check everything before changing anything
   auto fail = [](const std::string& what) { throw InputError("world state: " + what); };
   if (s.bodies.size() != bodies_.size())
-    fail(std::to_string(s.bodies.size()) + " bodies, the world has " + std::to_string(bodies_.size()));
+    fail(std::to_string(s.bodies.size()) + " bodies, the world has " +
+         std::to_string(bodies_.size()));
   if (s.servo_targets.size() != servos_.size())
     fail(std::to_string(s.servo_targets.size()) + " servo targets, the world has " +
          std::to_string(servos_.size()) + " servos");
   if (s.geom_order.size() != geoms_.size())
-    fail(std::to_string(s.geom_order.size()) + " geoms, the world has " + std::to_string(geoms_.size()));
+    fail(std::to_string(s.geom_order.size()) + " geoms, the world has " +
+         std::to_string(geoms_.size()));
   std::vector<char> seen(geoms_.size(), 0);
   for (int i : s.geom_order) {
     if (i < 0 || static_cast<std::size_t>(i) >= geoms_.size() || seen[static_cast<std::size_t>(i)])
       fail("geom order is not a permutation");
     seen[static_cast<std::size_t>(i)] = 1;
   }
-  if (!(std::isfinite(s.time) && s.time >= 0)) fail("time " + format_real(s.time) + " is not finite and >= 0");
+  if (!(std::isfinite(s.time) && s.time >= 0))
+    fail("time " + format_real(s.time) + " is not finite and >= 0");
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const BodyState& b = s.bodies[i];
     if (b.name != bodies_[i]->name())
-      fail("body " + std::to_string(i) + " is '" + b.name + "', the world's is '" + bodies_[i]->name() + "'");
-    if (!finite(b.position.data(), 3) || !finite(b.quaternion.data(), 4) || !finite(b.rotation.data(), 12) ||
-        !finite(b.linear_velocity.data(), 3) || !finite(b.angular_velocity.data(), 3))
+      fail("body " + std::to_string(i) + " is '" + b.name + "', the world's is '" +
+           bodies_[i]->name() + "'");
+    if (!finite(b.position.data(), 3) || !finite(b.quaternion.data(), 4) ||
+        !finite(b.rotation.data(), 12) || !finite(b.linear_velocity.data(), 3) ||
+        !finite(b.angular_velocity.data(), 3))
       fail("body '" + b.name + "' has a value that is not finite");
     const double qq = b.quaternion[0] * b.quaternion[0] + b.quaternion[1] * b.quaternion[1] +
                       b.quaternion[2] * b.quaternion[2] + b.quaternion[3] * b.quaternion[3];
-    if (std::abs(qq - 1) > 1e-6) fail("body '" + b.name + "' has a quaternion that is not of unit length");
+    if (std::abs(qq - 1) > 1e-6)
+      fail("body '" + b.name + "' has a quaternion that is not of unit length");
   }
   for (double t : s.servo_targets)
     if (!(t >= -1 && t <= 1)) fail("servo target " + format_real(t) + " is not in [-1, 1]");

@@ -40,8 +40,8 @@ Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
   if (dot(s, s) < 1e-12) s = cross(f, Vec3{1, 0, 0});
   s = normalised(s);
   Vec3 u = cross(s, f);
-  return {s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0,
-          -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+  return {s[0], u[0], -f[0], 0, s[1],         u[1],         -f[1],       0,
+          s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
 }
 
 Mat4 perspective(double fov_deg, double aspect, double near_m, double far_m) {

@@ -91,7 +91,8 @@ void CameraConfig::bind(ParamTable& t, const std::string& p) {
   for (int i = 0; i < 3; ++i)
     t.real(p + ".target" + axes[i], target[i], -1000, 1000, "m",
            "fixed and top modes: point looked at");
-  t.real(p + ".distance", distance, 0.1, 1000, "m", "follow mode: horizontal distance to the focus");
+  t.real(p + ".distance", distance, 0.1, 1000, "m",
+         "follow mode: horizontal distance to the focus");
   t.real(p + ".height", height, -100, 1000, "m", "follow mode: eye height above the focus");
   t.real(p + ".azimuth_deg", azimuth_deg, -360, 360, "deg",
          "follow mode: compass angle of the eye seen from the focus, from +x towards +y");

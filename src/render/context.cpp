@@ -36,11 +36,12 @@ namespace detail {
 
 void GlApi::load(Context& context) {
   // look each name up; a missing one means the GL is too old (needs 2.1 + framebuffer objects)
-#define PLAYFUL_GL_LOAD(type, name)                                                          \
-  name = reinterpret_cast<type>(context.proc_address("gl" #name));                          \
-  if (!name)                                                                                 \
-    throw std::runtime_error("render: the GL of the " + to_string(context.backend()) +       \
-                             " backend lacks gl" #name " (needs OpenGL 2.1 + framebuffer objects)");
+#define PLAYFUL_GL_LOAD(type, name)                                                    \
+  name = reinterpret_cast<type>(context.proc_address("gl" #name));                     \
+  if (!name)                                                                           \
+    throw std::runtime_error("render: the GL of the " + to_string(context.backend()) + \
+                             " backend lacks gl" #name                                 \
+                             " (needs OpenGL 2.1 + framebuffer objects)");
   PLAYFUL_GL_FUNCTIONS(PLAYFUL_GL_LOAD)
 #undef PLAYFUL_GL_LOAD
 }

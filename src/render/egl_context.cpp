@@ -37,7 +37,9 @@ const EglApi& egl() {
   static const EglApi api = [] {
     const std::string what = "EGL";
     void* lib = open_library({"libEGL.so.1", "libEGL.so"}, what);
-    const auto load = [&](auto& function, const char* symbol) { load_function(function, lib, symbol, what); };
+    const auto load = [&](auto& function, const char* symbol) {
+      load_function(function, lib, symbol, what);
+    };
     EglApi a{};
     load(a.BindAPI, "eglBindAPI");
     load(a.ChooseConfig, "eglChooseConfig");
@@ -59,17 +61,28 @@ const EglApi& egl() {
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
     default: {
       char buf[16];
       std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(e));
@@ -80,8 +93,7 @@ std::string egl_error_name(EGLint e) {
 
 [[noreturn]] void fail(const std::string& what) {
   throw std::runtime_error("EGL surfaceless backend unavailable: " + what + " (" +
-                           egl_error_name(egl().GetError()) +
-                           "); use render.backend=osmesa");
+                           egl_error_name(egl().GetError()) + "); use render.backend=osmesa");
 }
 
 // the surfaceless display, initialised once per process while any context uses it: eglTerminate
@@ -129,10 +141,21 @@ class EglContext final : public Context {
     EGLDisplay d = display_->handle();
     // desktop OpenGL, an RGBA8 + depth24 pbuffer config
     if (!egl().BindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
-    const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,  8,
-                                        EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE, 8,
-                                        EGL_ALPHA_SIZE,   8,               EGL_DEPTH_SIZE, 24,
-                                        EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
+                                        EGL_PBUFFER_BIT,
+                                        EGL_RED_SIZE,
+                                        8,
+                                        EGL_GREEN_SIZE,
+                                        8,
+                                        EGL_BLUE_SIZE,
+                                        8,
+                                        EGL_ALPHA_SIZE,
+                                        8,
+                                        EGL_DEPTH_SIZE,
+                                        24,
+                                        EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT,
+                                        EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!egl().ChooseConfig(d, config_attributes, &config, 1, &count) || count < 1)

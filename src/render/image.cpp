@@ -48,8 +48,8 @@ bool encode(png_structp png, png_infop info, std::FILE* file, const Image& image
 }
 
 // read the header and set the transforms to 8-bit RGB; false on a libpng error
-bool decode_header(png_structp png, png_infop info, std::FILE* file, png_uint_32* w,
-                   png_uint_32* h, std::size_t* row_bytes) {
+bool decode_header(png_structp png, png_infop info, std::FILE* file, png_uint_32* w, png_uint_32* h,
+                   std::size_t* row_bytes) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);

@@ -25,7 +25,9 @@ const OsmesaApi& osmesa() {
   static const OsmesaApi api = [] {
     const std::string what = "OSMesa";
     void* lib = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what);
-    const auto load = [&](auto& function, const char* symbol) { load_function(function, lib, symbol, what); };
+    const auto load = [&](auto& function, const char* symbol) {
+      load_function(function, lib, symbol, what);
+    };
     OsmesaApi a{};
     load(a.create_context_attribs, "OSMesaCreateContextAttribs");
     load(a.create_context_ext, "OSMesaCreateContextExt");
@@ -38,19 +40,25 @@ const OsmesaApi& osmesa() {
 }
 
 struct OsmesaDeleter {
-  void operator()(osmesa_context* c) const {
-    osmesa().destroy_context(c);
-  }
+  void operator()(osmesa_context* c) const { osmesa().destroy_context(c); }
 };
 
 class OsmesaContext final : public Context {
  public:
   OsmesaContext(int width, int height)
-      : width_(width), height_(height),
+      : width_(width),
+        height_(height),
         buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
     // a compatibility-profile context with a 24-bit depth buffer, RGBA bytes
-    const int attributes[] = {OSMESA_FORMAT,  OSMESA_RGBA,           OSMESA_DEPTH_BITS, 24,
-                              OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              0};
     context_.reset(osmesa().create_context_attribs(attributes, nullptr));
     if (!context_) context_.reset(osmesa().create_context_ext(OSMESA_RGBA, 24, 0, 0, nullptr));
     if (!context_) throw std::runtime_error("OSMesa: cannot create a context");

@@ -169,8 +169,8 @@ struct Meshes {
   }
   GLushort next() const { return static_cast<GLushort>(vertices.size() / kFloats); }
   void triangle(int a, int b, int c) {
-    indices.insert(indices.end(), {static_cast<GLushort>(a), static_cast<GLushort>(b),
-                                   static_cast<GLushort>(c)});
+    indices.insert(indices.end(),
+                   {static_cast<GLushort>(a), static_cast<GLushort>(b), static_cast<GLushort>(c)});
   }
   GLsizei mark() const { return static_cast<GLsizei>(indices.size()); }
   Range since(GLsizei first) const { return {first, mark() - first}; }
@@ -290,7 +290,8 @@ struct Uniforms {
 // column-major double matrix to GL floats
 std::array<float, 16> to_float(const Mat4& m) {
   std::array<float, 16> f{};
-  for (int i = 0; i < 16; ++i) f[static_cast<std::size_t>(i)] = static_cast<float>(m[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 16; ++i)
+    f[static_cast<std::size_t>(i)] = static_cast<float>(m[static_cast<std::size_t>(i)]);
   return f;
 }
 
@@ -399,10 +400,10 @@ struct Renderer::Impl {
       throw std::runtime_error(std::string("render: shaders do not link: ") + log);
     }
     auto at = [&](const char* name) { return gl.GetUniformLocation(p, name); };
-    u = {at("u_view_proj"), at("u_light_matrix"), at("u_rot"),      at("u_pos"),
-         at("u_scale"),     at("u_stretch"),       at("u_colour"),   at("u_shadows"),
-         at("u_light_dir"), at("u_eye"),          at("u_sky"),      at("u_fog"),
-         at("u_inv_tile"),  at("u_sun"),          at("u_ambient"),  at("u_shadow_map"),
+    u = {at("u_view_proj"),  at("u_light_matrix"), at("u_rot"),     at("u_pos"),
+         at("u_scale"),      at("u_stretch"),      at("u_colour"),  at("u_shadows"),
+         at("u_light_dir"),  at("u_eye"),          at("u_sky"),     at("u_fog"),
+         at("u_inv_tile"),   at("u_sun"),          at("u_ambient"), at("u_shadow_map"),
          at("u_shadow_bias")};
     return p;
   }
@@ -445,7 +446,8 @@ struct Renderer::Impl {
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
       gl.GenFramebuffers(1, &shadow_framebuffer);
       gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer);
-      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture, 0);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture,
+                              0);
       gl.DrawBuffer(GL_NONE);
       gl.ReadBuffer(GL_NONE);
       GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -469,8 +471,10 @@ struct Renderer::Impl {
       gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
       gl.GenFramebuffers(1, &msaa_framebuffer);
       gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_buffers[0]);
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_buffers[1]);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 msaa_buffers[0]);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                 msaa_buffers[1]);
       GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
       if (status != GL_FRAMEBUFFER_COMPLETE)
@@ -526,14 +530,16 @@ struct Renderer::Impl {
     Mat4 view = look_at({l[0] * kDistance, l[1] * kDistance, l[2] * kDistance}, {0, 0, 0}, up);
     double c[3];
     for (int r = 0; r < 3; ++r)
-      c[r] = view[static_cast<std::size_t>(r)] * centre[0] + view[static_cast<std::size_t>(4 + r)] * centre[1] +
+      c[r] = view[static_cast<std::size_t>(r)] * centre[0] +
+             view[static_cast<std::size_t>(4 + r)] * centre[1] +
              view[static_cast<std::size_t>(12 + r)];
     double texel = 2 * e / config.shadow_map_size;
     double cx = std::round(c[0] / texel) * texel;
     double cy = std::round(c[1] / texel) * texel;
     double centre_depth = -c[2];
-    Mat4 projection = orthographic(cx - e, cx + e, cy - e, cy + e, centre_depth - kShadowDepthRange / 2,
-                                   centre_depth + kShadowDepthRange / 2);
+    Mat4 projection =
+        orthographic(cx - e, cx + e, cy - e, cy + e, centre_depth - kShadowDepthRange / 2,
+                     centre_depth + kShadowDepthRange / 2);
     return multiply(projection, view);
   }
 
@@ -600,7 +606,8 @@ struct Renderer::Impl {
     bool two_sided = s.kind == ShapeKind::plane;
     if (two_sided) gl.Disable(GL_CULL_FACE);
     gl.DrawElements(GL_TRIANGLES, part.range.count, GL_UNSIGNED_SHORT,
-                    reinterpret_cast<const void*>(static_cast<std::size_t>(part.range.first) * sizeof(GLushort)));
+                    reinterpret_cast<const void*>(static_cast<std::size_t>(part.range.first) *
+                                                  sizeof(GLushort)));
     if (two_sided) gl.Enable(GL_CULL_FACE);
   }
 
@@ -624,18 +631,21 @@ struct Renderer::Impl {
     context->make_current();
     const CameraPose& pose = camera.update(scene, sim_time_s);
     // pixels per metre at unit distance, for choosing mesh detail
-    focal_pixels = 0.5 * context->height() / std::tan(camera.config().fov_deg * std::numbers::pi / 360);
+    focal_pixels =
+        0.5 * context->height() / std::tan(camera.config().fov_deg * std::numbers::pi / 360);
     Vec3 ground_centre{pose.target[0], pose.target[1], 0};
     // shadows cover the configured region, or all the ground a top-down view sees
     double extent = config.shadow_extent;
     if (camera.config().mode == CameraMode::top) {
-      double half_height = camera.config().top_height * std::tan(camera.config().fov_deg * std::numbers::pi / 360);
+      double half_height =
+          camera.config().top_height * std::tan(camera.config().fov_deg * std::numbers::pi / 360);
       double aspect = static_cast<double>(config.width) / config.height;
       extent = std::max(extent, 1.05 * half_height * std::max(aspect, 1.0));
     }
     Mat4 light_vp = light_view_projection(ground_centre, extent);
     // receivers compare a texel and a half nearer the sun: no acne where shapes touch the ground
-    auto bias_depth = static_cast<float>(1.5 * 2 * extent / config.shadow_map_size / kShadowDepthRange);
+    auto bias_depth =
+        static_cast<float>(1.5 * 2 * extent / config.shadow_map_size / kShadowDepthRange);
     // pass 1: depth from the sun
     if (config.shadows) shadow_pass(scene, light_vp, pose.eye);
     // pass 2: the view, sky first
@@ -665,7 +675,8 @@ struct Renderer::Impl {
       gl.Uniform1f(u.shadow_bias, bias_depth);
     }
     gl.Enable(GL_CULL_FACE);
-    // opaque shapes, then the ground (hidden parts fail the depth test early), then translucent ones
+    // opaque shapes, then the ground (hidden parts fail the depth test early), then translucent
+    // ones
     translucent.clear();
     for (const auto& s : scene.shapes) {
       if (s.colour.a >= 0.999f)
@@ -696,21 +707,24 @@ struct Renderer::Impl {
 
   void draw_ground(const CameraPose& pose) {
     // a square around the point looked at, reaching past the fog distance
-    double half = std::max(1.5 * config.fog_distance,
-                           std::abs(pose.eye[2]) * 4.0 + config.fog_distance);
+    double half =
+        std::max(1.5 * config.fog_distance, std::abs(pose.eye[2]) * 4.0 + config.fog_distance);
     gl.UseProgram(ground_program);
     float rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     gl.UniformMatrix3fv(ground.rot, 1, GL_TRUE, rot);
-    gl.Uniform3f(ground.pos, static_cast<float>(pose.target[0]), static_cast<float>(pose.target[1]), 0);
+    gl.Uniform3f(ground.pos, static_cast<float>(pose.target[0]), static_cast<float>(pose.target[1]),
+                 0);
     gl.Uniform3f(ground.scale, static_cast<float>(2 * half), static_cast<float>(2 * half), 1);
     gl.Uniform1f(ground.stretch, 0);
     gl.Disable(GL_CULL_FACE);
     gl.DrawElements(GL_TRIANGLES, meshes.quad.count, GL_UNSIGNED_SHORT,
-                    reinterpret_cast<const void*>(static_cast<std::size_t>(meshes.quad.first) * sizeof(GLushort)));
+                    reinterpret_cast<const void*>(static_cast<std::size_t>(meshes.quad.first) *
+                                                  sizeof(GLushort)));
     gl.Enable(GL_CULL_FACE);
   }
 
-  // box filter k x k blocks of the RGBA framebuffer (bottom row first) into the RGB image (top first)
+  // box filter k x k blocks of the RGBA framebuffer (bottom row first) into the RGB image (top
+  // first)
   void downsample(std::span<const std::uint8_t> rgba, int w) {
     const int k = config.antialias;
     const int out_w = image.width;
@@ -747,7 +761,8 @@ struct Renderer::Impl {
       }
       std::uint8_t* dst = image.pixel(0, y);
       for (int i = 0; i < out_w * 3; ++i)
-        dst[i] = static_cast<std::uint8_t>((row_sums[static_cast<std::size_t>(i)] + area / 2) / area);
+        dst[i] =
+            static_cast<std::uint8_t>((row_sums[static_cast<std::size_t>(i)] + area / 2) / area);
     }
   }
 };

@@ -144,25 +144,29 @@ std::filesystem::path FrameWriter::write(const Image& image) {
 }
 
 void VideoConfig::validate() const {
-  if (crf < 0 || crf > 51) throw InputError("video.crf = " + std::to_string(crf) + " is out of range [0, 51]");
-  const char* presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
-                           "slower", "veryslow"};
+  if (crf < 0 || crf > 51)
+    throw InputError("video.crf = " + std::to_string(crf) + " is out of range [0, 51]");
+  const char* presets[] = {"ultrafast", "superfast", "veryfast", "faster",  "fast",
+                           "medium",    "slow",      "slower",   "veryslow"};
   bool known = false;
   for (const char* p : presets) known = known || preset == p;
   if (!known)
-    throw InputError("video.preset: '" + preset +
-                     "' is not one of ultrafast|superfast|veryfast|faster|fast|medium|slow|slower|veryslow");
+    throw InputError(
+        "video.preset: '" + preset +
+        "' is not one of ultrafast|superfast|veryfast|faster|fast|medium|slow|slower|veryslow");
   if (program.empty()) throw InputError("video.program: empty");
 }
 
 void VideoConfig::bind(ParamTable& table, const std::string& prefix) {
-  table.integer(prefix + ".crf", crf, 0, 51, "-", "x264 constant rate factor: lower is better quality");
+  table.integer(prefix + ".crf", crf, 0, 51, "-",
+                "x264 constant rate factor: lower is better quality");
   // the preset is a word from x264's list; the program path is not a parameter
   std::vector<std::pair<std::string, std::string>> presets;
   for (const char* w : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
                         "slower", "veryslow"})
     presets.emplace_back(w, w);
-  table.choice(prefix + ".preset", preset, presets, "x264 speed preset: faster encodes give larger files");
+  table.choice(prefix + ".preset", preset, presets,
+               "x264 speed preset: faster encodes give larger files");
 }
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps,
@@ -184,7 +188,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   }
   // ffmpeg's error output goes to an anonymous temporary file, read back if it fails
   std::FILE* log = std::tmpfile();
-  if (!log) throw std::runtime_error("VideoWriter: cannot create a temporary file: " + errno_text(errno));
+  if (!log)
+    throw std::runtime_error("VideoWriter: cannot create a temporary file: " + errno_text(errno));
   Fd log_fd(::dup(fileno(log)));
   std::fclose(log);
   if (log_fd.get() < 0) throw std::runtime_error("VideoWriter: dup failed: " + errno_text(errno));
@@ -199,11 +204,34 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   std::string size = std::to_string(width) + "x" + std::to_string(height);
   std::string rate = format_fps(fps);
   std::string output = "file:" + path.string();
-  std::vector<std::string> args = {program->string(), "-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-video_size", size,
-                                   "-framerate", rate, "-i", "pipe:0", "-an", "-c:v", "libx264",
-                                   "-preset", config.preset, "-crf", std::to_string(config.crf),
-                                   "-pix_fmt", "yuv420p", "-r", rate, "-movflags", "+faststart",
+  std::vector<std::string> args = {program->string(),
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-video_size",
+                                   size,
+                                   "-framerate",
+                                   rate,
+                                   "-i",
+                                   "pipe:0",
+                                   "-an",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   config.preset,
+                                   "-crf",
+                                   std::to_string(config.crf),
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-r",
+                                   rate,
+                                   "-movflags",
+                                   "+faststart",
                                    output};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -224,7 +252,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   pid_t pid = -1;
   int rc = ::posix_spawn(&pid, argv[0], &setup.actions, &setup.attributes, argv.data(), environ);
   if (rc != 0)
-    throw std::runtime_error("VideoWriter: cannot start '" + program->string() + "': " + errno_text(rc));
+    throw std::runtime_error("VideoWriter: cannot start '" + program->string() +
+                             "': " + errno_text(rc));
   pid_ = pid;
   pipe_fd_ = write_end.release();
   log_fd_ = log_fd.release();
@@ -254,12 +283,14 @@ std::string VideoWriter::error_output() const {
 }
 
 void VideoWriter::write(const Image& image) {
-  if (pipe_fd_ < 0) throw std::runtime_error("VideoWriter '" + path_.string() + "': already closed");
+  if (pipe_fd_ < 0)
+    throw std::runtime_error("VideoWriter '" + path_.string() + "': already closed");
   if (image.width != width_ || image.height != height_ ||
       image.rgb.size() != static_cast<std::size_t>(width_) * height_ * 3)
     throw std::runtime_error("VideoWriter '" + path_.string() + "': frame is " +
                              std::to_string(image.width) + "x" + std::to_string(image.height) +
-                             ", the video is " + std::to_string(width_) + "x" + std::to_string(height_));
+                             ", the video is " + std::to_string(width_) + "x" +
+                             std::to_string(height_));
   SigpipeBlock no_sigpipe;
   const std::uint8_t* p = image.rgb.data();
   std::size_t left = image.rgb.size();
@@ -269,8 +300,8 @@ void VideoWriter::write(const Image& image) {
       if (errno == EINTR) continue;
       int e = errno;
       std::string detail = error_output();
-      throw std::runtime_error("ffmpeg stopped accepting frames for '" + path_.string() +
-                               "' (" + errno_text(e) + ")" + (detail.empty() ? "" : ": " + detail));
+      throw std::runtime_error("ffmpeg stopped accepting frames for '" + path_.string() + "' (" +
+                               errno_text(e) + ")" + (detail.empty() ? "" : ": " + detail));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -291,7 +322,8 @@ void VideoWriter::close() {
     r = ::waitpid(pid_, &status, 0);
   } while (r < 0 && errno == EINTR);
   pid_ = -1;
-  if (r < 0) throw std::runtime_error("VideoWriter: waiting for ffmpeg failed: " + errno_text(errno));
+  if (r < 0)
+    throw std::runtime_error("VideoWriter: waiting for ffmpeg failed: " + errno_text(errno));
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
   std::string how = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
                                       : "signal " + std::to_string(WTERMSIG(status));

@@ -11,14 +11,18 @@ void BrainConfig::validate() const {
 
 void BrainConfig::bind(ParamTable& t) {
   t.choice("controller.kind", kind,
-           {{"homeokinesis", BrainKind::homeokinesis}, {"sine", BrainKind::sine}, {"constant", BrainKind::constant}},
+           {{"homeokinesis", BrainKind::homeokinesis},
+            {"sine", BrainKind::sine},
+            {"constant", BrainKind::constant}},
            "which controller drives the robot");
   homeokinesis.bind(t, "controller");
   sine.bind(t, "sine");
-  t.real("constant.value", constant, -1, 1, "-", "every motor's value when controller.kind=constant");
+  t.real("constant.value", constant, -1, 1, "-",
+         "every motor's value when controller.kind=constant");
 }
 
-std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m, const BrainConfig& config) {
+std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,
+                                                const BrainConfig& config) {
   config.validate();
   switch (config.kind) {
     case BrainKind::sine:

@@ -3,9 +3,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace playful::sim {
 
@@ -19,12 +18,14 @@ constexpr int kVersion = 1;
 // reads members of one JSON object, with errors naming the file and the member's path
 class Reader {
  public:
-  Reader(const json& j, std::string source, std::string path) : j_(j), source_(std::move(source)), path_(std::move(path)) {
+  Reader(const json& j, std::string source, std::string path)
+      : j_(j), source_(std::move(source)), path_(std::move(path)) {
     if (!j_.is_object()) fail("is not an object");
   }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError("--resume '" + source_ + "': " + (path_.empty() ? "the file" : "'" + path_ + "'") + " " + what);
+    throw InputError("--resume '" + source_ +
+                     "': " + (path_.empty() ? "the file" : "'" + path_ + "'") + " " + what);
   }
 
   const json& member(const std::string& key) const {
@@ -96,9 +97,11 @@ class Reader {
   Reader at(const std::string& key) const { return Reader(json::object(), source_, join(key)); }
 
   double real_of(const json& v, const std::string& path) const {
-    if (!v.is_number()) Reader(json::object(), source_, path).fail("has an entry that is not a number");
+    if (!v.is_number())
+      Reader(json::object(), source_, path).fail("has an entry that is not a number");
     const double d = v.get<double>();
-    if (!std::isfinite(d)) Reader(json::object(), source_, path).fail("has an entry that is not finite");
+    if (!std::isfinite(d))
+      Reader(json::object(), source_, path).fail("has an entry that is not finite");
     return d;
   }
 
@@ -118,7 +121,8 @@ json body_json(const physics::BodyState& b) {
 }  // namespace
 
 Checkpoint capture_checkpoint(const Experiment& e, const std::string& program, std::uint64_t seed,
-                              const ParamTable& params, double next_record, bool row_at_checkpoint) {
+                              const ParamTable& params, double next_record,
+                              bool row_at_checkpoint) {
   Checkpoint c;
   c.program = program;
   c.seed = seed;
@@ -168,10 +172,12 @@ std::string checkpoint_json(const Checkpoint& c) {
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
   json root = json::parse(text, nullptr, false);
-  if (root.is_discarded()) throw InputError("--resume '" + source + "': not a checkpoint (not valid JSON, or truncated)");
+  if (root.is_discarded())
+    throw InputError("--resume '" + source + "': not a checkpoint (not valid JSON, or truncated)");
   Reader r(root, source, "");
   if (r.text("format") != kFormat) r.fail("is not a playful checkpoint (format)");
-  if (r.count("version") != static_cast<std::uint64_t>(kVersion)) r.fail("has an unsupported version");
+  if (r.count("version") != static_cast<std::uint64_t>(kVersion))
+    r.fail("has an unsupported version");
 
   // the run
   Checkpoint c;
@@ -206,7 +212,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.world.servo_targets = world.reals("servo_targets");
   for (const auto& g : world.array("geom_order")) {
     if (!g.is_number_unsigned() || g.get<std::uint64_t>() > 1000000)
-      Reader(json::object(), source, world.join("geom_order")).fail("has an entry that is not a geom index");
+      Reader(json::object(), source, world.join("geom_order"))
+          .fail("has an entry that is not a geom index");
     c.world.geom_order.push_back(static_cast<int>(g.get<std::uint64_t>()));
   }
 
@@ -220,7 +227,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.experiment.x_noisy = ex.reals("x_noisy");
   c.experiment.y = ex.reals("y");
   const json& controller = r.member("controller");
-  if (!controller.is_object()) Reader(json::object(), source, "controller").fail("is not an object");
+  if (!controller.is_object())
+    Reader(json::object(), source, "controller").fail("is not an object");
   c.controller = controller.dump();
   const Reader recorder = r.object("recorder");
   c.next_record = recorder.real("next_time");
@@ -230,8 +238,10 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw InputError("--resume '" + file.string() + "': no such file");
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError("--resume '" + file.string() + "': is not a file");
+  if (!std::filesystem::exists(file, ec))
+    throw InputError("--resume '" + file.string() + "': no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError("--resume '" + file.string() + "': is not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("--resume '" + file.string() + "': cannot be read");
   std::ostringstream text;
@@ -243,12 +253,15 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
 void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::uint64_t seed,
                           const ParamTable& params, const std::string& source) {
   const std::string head = "--resume '" + source + "': ";
-  if (c.program != program) throw InputError(head + "written by '" + c.program + "', not by '" + program + "'");
+  if (c.program != program)
+    throw InputError(head + "written by '" + c.program + "', not by '" + program + "'");
   if (c.seed != seed)
-    throw InputError(head + "written with --seed " + std::to_string(c.seed) + ", this run has " + std::to_string(seed));
+    throw InputError(head + "written with --seed " + std::to_string(c.seed) + ", this run has " +
+                     std::to_string(seed));
   // every parameter, by name, with its exact text
   for (const auto& [name, value] : c.parameters) {
-    if (!params.has(name)) throw InputError(head + "has parameter '" + name + "', which this program does not know");
+    if (!params.has(name))
+      throw InputError(head + "has parameter '" + name + "', which this program does not know");
     const std::string here = params.get(name);
     if (here != value)
       throw InputError(head + "parameter " + name + " is " + value + " there but " + here +
@@ -264,9 +277,12 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
 void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& source) {
   const std::string head = "--resume '" + source + "': ";
   const auto& robot = e.robot();
-  if (c.robot != robot.name()) throw InputError(head + "the robot is '" + c.robot + "', here '" + robot.name() + "'");
-  if (c.sensors != robot.sensor_names()) throw InputError(head + "the robot's sensors differ from this run's");
-  if (c.motors != robot.motor_names()) throw InputError(head + "the robot's motors differ from this run's");
+  if (c.robot != robot.name())
+    throw InputError(head + "the robot is '" + c.robot + "', here '" + robot.name() + "'");
+  if (c.sensors != robot.sensor_names())
+    throw InputError(head + "the robot's sensors differ from this run's");
+  if (c.motors != robot.motor_names())
+    throw InputError(head + "the robot's motors differ from this run's");
   // each part checks its own sizes and values
   try {
     e.world().restore(c.world);

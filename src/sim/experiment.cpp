@@ -7,21 +7,26 @@ namespace playful::sim {
 
 void ExperimentConfig::validate() const {
   if (control_interval < 1 || control_interval > 100)
-    throw InputError("experiment.control_interval: " + std::to_string(control_interval) + " is out of range [1, 100]");
+    throw InputError("experiment.control_interval: " + std::to_string(control_interval) +
+                     " is out of range [1, 100]");
   if (!(hold_time >= 0 && hold_time <= 1e6))
-    throw InputError("experiment.hold_time: " + format_real(hold_time) + " is out of range [0, 1e6]");
+    throw InputError("experiment.hold_time: " + format_real(hold_time) +
+                     " is out of range [0, 1e6]");
   noise.validate();
 }
 
 void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
-  t.integer(p + ".control_interval", control_interval, 1, 100, "physics steps", "physics steps per control step");
-  t.real(p + ".hold_time", hold_time, 0, 1e6, "s", "the robot's main body is held fixed this long at the start");
+  t.integer(p + ".control_interval", control_interval, 1, 100, "physics steps",
+            "physics steps per control step");
+  t.real(p + ".hold_time", hold_time, 0, 1e6, "s",
+         "the robot's main body is held fixed this long at the start");
   t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
   noise.bind(t, "noise");
 }
 
-Experiment::Experiment(physics::World& world, physics::Robot& robot, control::Controller& controller,
-                       const physics::Arena* arena, const ExperimentConfig& config, std::uint64_t seed)
+Experiment::Experiment(physics::World& world, physics::Robot& robot,
+                       control::Controller& controller, const physics::Arena* arena,
+                       const ExperimentConfig& config, std::uint64_t seed)
     : world_(world),
       robot_(robot),
       controller_(controller),
@@ -33,11 +38,12 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot, control::Co
       y_(robot.motor_count(), 0.0),
       inspect_(controller.inspectable_names().size(), 0.0) {
   cfg_.validate();
-  if (controller.sensor_count() != robot.sensor_count() || controller.motor_count() != robot.motor_count())
-    throw std::invalid_argument("experiment: the controller has " + std::to_string(controller.sensor_count()) +
-                                " sensors and " + std::to_string(controller.motor_count()) +
-                                " motors, the robot " + std::to_string(robot.sensor_count()) + " and " +
-                                std::to_string(robot.motor_count()));
+  if (controller.sensor_count() != robot.sensor_count() ||
+      controller.motor_count() != robot.motor_count())
+    throw std::invalid_argument(
+        "experiment: the controller has " + std::to_string(controller.sensor_count()) +
+        " sensors and " + std::to_string(controller.motor_count()) + " motors, the robot " +
+        std::to_string(robot.sensor_count()) + " and " + std::to_string(robot.motor_count()));
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);
@@ -76,15 +82,17 @@ ExperimentState Experiment::state() const {
 void Experiment::restore(const ExperimentState& s) {
   auto check = [](const std::vector<double>& v, std::size_t size, const std::string& what) {
     if (v.size() != size)
-      throw InputError("experiment state: " + what + " has " + std::to_string(v.size()) + " values, expected " +
-                       std::to_string(size));
+      throw InputError("experiment state: " + what + " has " + std::to_string(v.size()) +
+                       " values, expected " + std::to_string(size));
     for (double d : v)
-      if (!std::isfinite(d)) throw InputError("experiment state: " + what + " has a value that is not finite");
+      if (!std::isfinite(d))
+        throw InputError("experiment state: " + what + " has a value that is not finite");
   };
   check(s.x, x_.size(), "x");
   check(s.x_noisy, x_noisy_.size(), "x_noisy");
   check(s.y, y_.size(), "y");
-  if (s.holding && !holding_) throw InputError("experiment state: the body is held, but this run holds it not");
+  if (s.holding && !holding_)
+    throw InputError("experiment state: the body is held, but this run holds it not");
   noise_.restore(s.noise_rng, s.noise_means);
   // release the hold as the saved run had
   if (holding_ && !s.holding) {
@@ -108,7 +116,8 @@ std::span<const double> Experiment::inspectables() const {
 }
 
 double Experiment::inspectable(std::size_t index) const {
-  return inspect_fresh_ && index < inspect_.size() ? inspect_[index] : controller_.inspectable(index);
+  return inspect_fresh_ && index < inspect_.size() ? inspect_[index]
+                                                   : controller_.inspectable(index);
 }
 
 }  // namespace playful::sim

@@ -7,20 +7,28 @@ namespace playful::sim {
 
 void MetricsConfig::validate() const {
   if (!(rest_window >= 0.1 && rest_window <= 600))
-    throw InputError("metrics.rest_window: " + format_real(rest_window) + " is out of range [0.1, 600]");
+    throw InputError("metrics.rest_window: " + format_real(rest_window) +
+                     " is out of range [0.1, 600]");
   if (!(rest_threshold > 0 && rest_threshold <= 10))
-    throw InputError("metrics.rest_threshold: " + format_real(rest_threshold) + " is out of range (0, 10]");
+    throw InputError("metrics.rest_threshold: " + format_real(rest_threshold) +
+                     " is out of range (0, 10]");
   if (!(rest_settle >= 0 && rest_settle <= 600))
-    throw InputError("metrics.rest_settle: " + format_real(rest_settle) + " is out of range [0, 600]");
+    throw InputError("metrics.rest_settle: " + format_real(rest_settle) +
+                     " is out of range [0, 600]");
   if (!(last_window >= 1 && last_window <= 1e6))
-    throw InputError("metrics.last_window: " + format_real(last_window) + " is out of range [1, 1e6]");
+    throw InputError("metrics.last_window: " + format_real(last_window) +
+                     " is out of range [1, 1e6]");
 }
 
 void MetricsConfig::bind(ParamTable& t, const std::string& p) {
-  t.real(p + ".rest_window", rest_window, 0.1, 600, "s", "window of the activity measure (sensor RMS about the window mean)");
-  t.real(p + ".rest_threshold", rest_threshold, 1e-6, 10, "-", "left_rest_s is the first time the activity exceeds this");
-  t.real(p + ".rest_settle", rest_settle, 0, 600, "s", "the activity is measured from this long after the hold ends");
-  t.real(p + ".last_window", last_window, 1, 1e6, "s", "the 'last minute' averages cover this much simulated time");
+  t.real(p + ".rest_window", rest_window, 0.1, 600, "s",
+         "window of the activity measure (sensor RMS about the window mean)");
+  t.real(p + ".rest_threshold", rest_threshold, 1e-6, 10, "-",
+         "left_rest_s is the first time the activity exceeds this");
+  t.real(p + ".rest_settle", rest_settle, 0, 600, "s",
+         "the activity is measured from this long after the hold ends");
+  t.real(p + ".last_window", last_window, 1, 1e6, "s",
+         "the 'last minute' averages cover this much simulated time");
 }
 
 StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& config)
@@ -83,7 +91,8 @@ void StandardMetrics::observe_learning(const Experiment& e) {
   // learning measures over the last window, read one by one (the others may be costly)
   if (has_inspectables_) {
     last_e_[last_head_] = index_e_ >= 0 ? e.inspectable(static_cast<std::size_t>(index_e_)) : 0.0;
-    last_xi_[last_head_] = index_xi_ >= 0 ? e.inspectable(static_cast<std::size_t>(index_xi_)) : 0.0;
+    last_xi_[last_head_] =
+        index_xi_ >= 0 ? e.inspectable(static_cast<std::size_t>(index_xi_)) : 0.0;
     last_head_ = (last_head_ + 1) % last_n_;
     last_filled_ = std::min(last_filled_ + 1, last_n_);
   }
@@ -112,8 +121,10 @@ void StandardMetrics::report(MetricsSink& sink) const {
     return s / static_cast<double>(last_filled_);
   };
   sink.number("left_rest_s", left_rest_);
-  sink.number("mean_activity", activity_steps_ ? std::optional<double>(activity_sum_ / static_cast<double>(activity_steps_))
-                                               : std::nullopt);
+  sink.number("mean_activity",
+              activity_steps_
+                  ? std::optional<double>(activity_sum_ / static_cast<double>(activity_steps_))
+                  : std::nullopt);
   sink.number("mean_tle_last_min", mean_of(last_e_, index_e_));
   sink.number("mean_model_error_last_min", mean_of(last_xi_, index_xi_));
   sink.number("distance_m", distance_);
@@ -138,11 +149,13 @@ void BarrierMetrics::report(MetricsSink& sink) const {
   sink.numbers("barrier_crossed_s", std::span<const std::optional<double>>(crossed_, 3));
   sink.number("final_ring", final_ring_);
   sink.number("max_ring", max_ring_);
-  const std::optional<double> rings[4] = {ring_time_[0], ring_time_[1], ring_time_[2], ring_time_[3]};
+  const std::optional<double> rings[4] = {ring_time_[0], ring_time_[1], ring_time_[2],
+                                          ring_time_[3]};
   sink.numbers("time_in_ring_s", std::span<const std::optional<double>>(rings, 4));
 }
 
-FallMetrics::FallMetrics(double fall_up_z, double stand_up_z) : fall_(fall_up_z), stand_(stand_up_z) {}
+FallMetrics::FallMetrics(double fall_up_z, double stand_up_z)
+    : fall_(fall_up_z), stand_(stand_up_z) {}
 
 void FallMetrics::observe(const Experiment& e) {
   // hysteresis between the fall and the stand thresholds on the up axis
@@ -167,7 +180,8 @@ void FallMetrics::observe(const Experiment& e) {
 void FallMetrics::report(MetricsSink& sink) const {
   sink.number("falls", falls_);
   sink.number("recoveries", recoveries_);
-  sink.number("fallen_fraction", total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
+  sink.number("fallen_fraction",
+              total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
   sink.number("longest_fall_s", longest_);
 }
 

@@ -18,7 +18,8 @@ std::filesystem::path find_program(const std::string& name) {
   while (std::getline(ss, dir, ':')) {
     if (dir.empty()) continue;
     const auto candidate = std::filesystem::path(dir) / name;
-    if (access(candidate.c_str(), X_OK) == 0 && std::filesystem::is_regular_file(candidate)) return candidate;
+    if (access(candidate.c_str(), X_OK) == 0 && std::filesystem::is_regular_file(candidate))
+      return candidate;
   }
   return {};
 }
@@ -57,8 +58,8 @@ std::string col(std::size_t index0) { return std::to_string(index0 + 1); }
 
 }  // namespace
 
-bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns, std::size_t n,
-                 std::size_t m, const physics::Arena* arena) {
+bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns,
+                 std::size_t n, std::size_t m, const physics::Arena* arena) {
   // where each group of columns is
   const std::size_t first_x = 1, first_y = 1 + n, first_inspect = 1 + n + m;
   const std::size_t body_x = columns.size() - 5;
@@ -85,23 +86,31 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
   // learning: feedback strength, time loop error, model error
   const long e = index_of("E"), xi = index_of("xi_norm"), fb = index_of("feedback");
   if (e >= 0 || xi >= 0 || fb >= 0) {
-    gp << "set output 'learning.png'\nset title 'feedback strength, time loop error E and model error |xi|'\n"
-       << "set ylabel 'feedback strength'\nset y2label 'E, |xi|'\nset y2tics\nset logscale y2\nplot ";
+    gp << "set output 'learning.png'\nset title 'feedback strength, time loop error E and model "
+          "error |xi|'\n"
+       << "set ylabel 'feedback strength'\nset y2label 'E, |xi|'\nset y2tics\nset logscale "
+          "y2\nplot ";
     std::string sep;
     if (fb >= 0) {
-      gp << "'series.csv' using 1:" << col(static_cast<std::size_t>(fb)) << " axes x1y1 with lines lw 2 title 'feedback'";
+      gp << "'series.csv' using 1:" << col(static_cast<std::size_t>(fb))
+         << " axes x1y1 with lines lw 2 title 'feedback'";
       sep = ", ";
     }
     if (e >= 0) {
-      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(e)) << ") > 0 ? column(" << col(static_cast<std::size_t>(e)) << ") : NaN) axes x1y2 with lines title 'E'";
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(e))
+         << ") > 0 ? column(" << col(static_cast<std::size_t>(e))
+         << ") : NaN) axes x1y2 with lines title 'E'";
       sep = ", ";
     }
     if (xi >= 0)
-      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(xi)) << ") > 0 ? column(" << col(static_cast<std::size_t>(xi)) << ") : NaN) axes x1y2 with lines title '|xi|'";
+      gp << sep << "'series.csv' using 1:(column(" << col(static_cast<std::size_t>(xi))
+         << ") > 0 ? column(" << col(static_cast<std::size_t>(xi))
+         << ") : NaN) axes x1y2 with lines title '|xi|'";
     gp << "\nunset logscale y2\nunset y2tics\nunset y2label\n";
   }
   // the track from above, over the arena's rings
-  gp << "set output 'track.png'\nset terminal pngcairo size 800,800 noenhanced\nset title 'track of the main body seen from above'\n"
+  gp << "set output 'track.png'\nset terminal pngcairo size 800,800 noenhanced\nset title 'track "
+        "of the main body seen from above'\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nunset key\n";
   double extent = 3;
   if (const auto* b = dynamic_cast<const physics::BarrierArena*>(arena)) {
@@ -113,7 +122,8 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
          << " fillstyle empty border lc rgb '#b05030' lw 2\n";
       extent = std::max(extent, r + 0.5);
     }
-    gp << "set xrange [" << -extent << ":" << extent << "]\nset yrange [" << -extent << ":" << extent << "]\n";
+    gp << "set xrange [" << -extent << ":" << extent << "]\nset yrange [" << -extent << ":"
+       << extent << "]\n";
   } else {
     // a square window around the track, at least 1 m wide
     gp << "stats 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " nooutput\n"
@@ -122,7 +132,8 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
        << "cx = 0.5 * (STATS_max_x + STATS_min_x)\ncy = 0.5 * (STATS_max_y + STATS_min_y)\n"
        << "set xrange [cx - half : cx + half]\nset yrange [cy - half : cy + half]\n";
   }
-  gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1) << " with lines lc rgb '#2060c0' title 'track'\n";
+  gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1)
+     << " with lines lc rgb '#2060c0' title 'track'\n";
 
   write_file_atomically(dir / "plot.gp", gp.str());
   const auto gnuplot = find_program("gnuplot");

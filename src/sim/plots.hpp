@@ -13,8 +13,8 @@ namespace playful::sim {
 /// inspectables, body_x, body_y, body_z, body_up_z, ring) and, when the gnuplot program is on the
 /// PATH, runs it in `dir` to make sensors.png, motors.png, learning.png and track.png.
 /// Returns false when gnuplot is missing or failed (the script is written anyway).
-bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns, std::size_t n,
-                 std::size_t m, const physics::Arena* arena);
+bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns,
+                 std::size_t n, std::size_t m, const physics::Arena* arena);
 
 /// Finds a program on the PATH; empty when missing.
 std::filesystem::path find_program(const std::string& name);

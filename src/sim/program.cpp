@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "frames.hpp"
-#include "plots.hpp"
 #include "playful/sim/recorder.hpp"
+#include "plots.hpp"
 
 namespace playful::sim {
 
@@ -44,7 +44,8 @@ class SignalGuard {
   SignalGuard& operator=(const SignalGuard&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // writes metric values into a JSON object
@@ -56,7 +57,8 @@ class JsonSink : public MetricsSink {
   }
   void numbers(const std::string& name, std::span<const std::optional<double>> vs) override {
     auto a = nlohmann::json::array();
-    for (const auto& v : vs) a.push_back(v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr));
+    for (const auto& v : vs)
+      a.push_back(v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr));
     j_[name] = a;
   }
 
@@ -87,14 +89,17 @@ void check_output_folder(const std::filesystem::path& out) {
   std::error_code ec;
   if (out.empty()) throw InputError("--out: empty path");
   if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec)) throw InputError("--out '" + out.string() + "': exists and is not a folder");
-    if (access(out.c_str(), W_OK) != 0) throw InputError("--out '" + out.string() + "': folder is not writable");
+    if (!fs::is_directory(out, ec))
+      throw InputError("--out '" + out.string() + "': exists and is not a folder");
+    if (access(out.c_str(), W_OK) != 0)
+      throw InputError("--out '" + out.string() + "': folder is not writable");
     return;
   }
   auto parent = fs::absolute(out, ec).parent_path();
   while (!parent.empty() && !fs::exists(parent, ec)) parent = parent.parent_path();
   if (parent.empty() || !fs::is_directory(parent, ec))
-    throw InputError("--out '" + out.string() + "': '" + parent.string() + "' is in the way and is not a folder");
+    throw InputError("--out '" + out.string() + "': '" + parent.string() +
+                     "' is in the way and is not a folder");
   if (access(parent.c_str(), W_OK) != 0)
     throw InputError("--out '" + out.string() + "': '" + parent.string() + "' is not writable");
 }
@@ -137,8 +142,10 @@ double parse_duration(const std::string& text, double control_period, const std:
   else if (unit == "steps")
     seconds = v * control_period;
   else
-    throw InputError(what + ": '" + text + "' has an unknown unit '" + unit + "' (use s, m, h or steps)");
-  if (!std::isfinite(seconds) || seconds > 1e8) throw InputError(what + ": '" + text + "' is too long");
+    throw InputError(what + ": '" + text + "' has an unknown unit '" + unit +
+                     "' (use s, m, h or steps)");
+  if (!std::isfinite(seconds) || seconds > 1e8)
+    throw InputError(what + ": '" + text + "' is too long");
   return seconds;
 }
 
@@ -158,7 +165,9 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 Program::Program(std::string name, std::string description, std::string default_simtime)
-    : name_(std::move(name)), description_(std::move(description)), default_simtime_(std::move(default_simtime)) {}
+    : name_(std::move(name)),
+      description_(std::move(description)),
+      default_simtime_(std::move(default_simtime)) {}
 
 int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
   // the renderer's and the metrics' parameters are bound last so that a program can change their
@@ -179,19 +188,32 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
 
   // the shared command line
   CLI::App app(description_, name_);
-  app.add_option("--simtime", opts.simtime, "simulated duration: 90s, 10m, 1h or 5000steps")->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  app.add_option("--seed", seed_text, "random seed (0 .. 2^64-1)")->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  app.add_option("--out", out_text, "output folder")->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--simtime", opts.simtime, "simulated duration: 90s, 10m, 1h or 5000steps")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--seed", seed_text, "random seed (0 .. 2^64-1)")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--out", out_text, "output folder")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--set", sets, "KEY=VALUE: set a parameter (repeatable; see --params)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_flag("--params", list_params, "list every parameter with default, range, unit, description");
+  app.add_flag("--params", list_params,
+               "list every parameter with default, range, unit, description");
   app.add_flag("--frames", opts.frames, "write frames/frame_%06d.png");
   app.add_flag("--video", opts.video, "write video.mp4 (needs the ffmpeg program)");
-  app.add_option("--fps", opts.fps, "frames per simulated second")->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  app.add_option("--size", size_text, "frame size WxH")->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  app.add_option("--record-interval", opts.record_interval, "simulated seconds between rows of series.csv (0: every control step)")
-      ->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--fps", opts.fps, "frames per simulated second")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--size", size_text, "frame size WxH")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--record-interval", opts.record_interval,
+                 "simulated seconds between rows of series.csv (0: every control step)")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_flag("--quiet", opts.quiet, "no progress line and no closing line");
   bool no_plots = false;
   app.add_flag("--no-plots", no_plots, "do not write plot.gp nor run gnuplot");
@@ -200,7 +222,8 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   std::string resume_text;
   app.add_option("--resume", resume_text,
-                 "continue the run saved in this checkpoint.json to --simtime (same program, --seed and --set)")
+                 "continue the run saved in this checkpoint.json to --simtime (same program, "
+                 "--seed and --set)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   try {
@@ -213,13 +236,18 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
 
   try {
     // validate the shared options
-    if (!seed_text.empty() && seed_text[0] == '-') throw InputError("--seed: '" + seed_text + "' is negative");
-    auto [seed_end, seed_ec] = std::from_chars(seed_text.data(), seed_text.data() + seed_text.size(), opts.seed);
-    if (seed_text.empty() || seed_ec != std::errc() || seed_end != seed_text.data() + seed_text.size())
+    if (!seed_text.empty() && seed_text[0] == '-')
+      throw InputError("--seed: '" + seed_text + "' is negative");
+    auto [seed_end, seed_ec] =
+        std::from_chars(seed_text.data(), seed_text.data() + seed_text.size(), opts.seed);
+    if (seed_text.empty() || seed_ec != std::errc() ||
+        seed_end != seed_text.data() + seed_text.size())
       throw InputError("--seed: '" + seed_text + "' is not an integer in 0 .. 2^64-1");
-    if (!(opts.fps > 0 && opts.fps <= 1000)) throw InputError("--fps: " + format_real(opts.fps) + " is out of range (0, 1000]");
+    if (!(opts.fps > 0 && opts.fps <= 1000))
+      throw InputError("--fps: " + format_real(opts.fps) + " is out of range (0, 1000]");
     if (!(opts.record_interval >= 0 && opts.record_interval <= 1e6))
-      throw InputError("--record-interval: " + format_real(opts.record_interval) + " is out of range [0, 1e6]");
+      throw InputError("--record-interval: " + format_real(opts.record_interval) +
+                       " is out of range [0, 1e6]");
     opts.out = out_text;
     opts.plots = !no_plots;
     for (const auto& s : sets) params_.set_assignment(s);
@@ -232,8 +260,10 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
       return exit_code::ok;
     }
     parse_duration(opts.simtime, 0.01);
-    if (app.count("--checkpoint-every") > 0 && !(parse_duration(opts.checkpoint_every, 0.01, "--checkpoint-every") > 0))
-      throw InputError("--checkpoint-every: '" + opts.checkpoint_every + "' is not a positive duration");
+    if (app.count("--checkpoint-every") > 0 &&
+        !(parse_duration(opts.checkpoint_every, 0.01, "--checkpoint-every") > 0))
+      throw InputError("--checkpoint-every: '" + opts.checkpoint_every +
+                       "' is not a positive duration");
     if (opts.video && (opts.width % 2 || opts.height % 2))
       throw InputError("--size: " + std::to_string(opts.width) + "x" + std::to_string(opts.height) +
                        " must be even in both directions for --video");
@@ -263,11 +293,15 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
   }
 }
 
-double Run::simtime(double control_period) const { return parse_duration(opts_.simtime, control_period); }
+double Run::simtime(double control_period) const {
+  return parse_duration(opts_.simtime, control_period);
+}
 
-int Run::write_outputs(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
-                       double simulated_s, std::uint64_t steps, double wall_s,
-                       const std::function<void(MetricsSink&)>& metrics, const std::string& plot_script) {
+int Run::write_outputs(const std::vector<std::string>& columns,
+                       const std::vector<std::vector<double>>& rows, double simulated_s,
+                       std::uint64_t steps, double wall_s,
+                       const std::function<void(MetricsSink&)>& metrics,
+                       const std::string& plot_script) {
   namespace fs = std::filesystem;
   fs::create_directories(opts_.out);
   // the table
@@ -319,7 +353,9 @@ int Run::execute(Experiment& e) {
   namespace fs = std::filesystem;
   const double simtime = parse_duration(opts_.simtime, e.control_period());
   const double checkpoint_every =
-      opts_.checkpoint_every.empty() ? 0.0 : parse_duration(opts_.checkpoint_every, e.control_period(), "--checkpoint-every");
+      opts_.checkpoint_every.empty()
+          ? 0.0
+          : parse_duration(opts_.checkpoint_every, e.control_period(), "--checkpoint-every");
   // a resumed run restores everything before it writes anything
   if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
   fs::create_directories(opts_.out);
@@ -347,7 +383,8 @@ int Run::execute(Experiment& e) {
   // the first row; a resumed run writes it only where the saved run wrote one
   if (!resume_ || resume_->row_at_checkpoint) series.record(e);
   // checkpoints at whole multiples of the interval, counted so that no rounding accumulates
-  double checkpoint_index = checkpoint_every > 0 ? std::floor(e.time() / checkpoint_every + 1e-9) + 1 : 0;
+  double checkpoint_index =
+      checkpoint_every > 0 ? std::floor(e.time() / checkpoint_every + 1e-9) + 1 : 0;
   auto write_checkpoint = [&] {
     const auto c = capture_checkpoint(e, program_, opts_.seed, params_, series.next_time(),
                                       series.last_row_time() == e.time());
@@ -357,7 +394,8 @@ int Run::execute(Experiment& e) {
     while (e.time() + 1e-9 < simtime) {
       if (g_stop_signal) {
         status = "interrupted";
-        message = std::string("stopped by signal ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+        message =
+            std::string("stopped by signal ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
         code = exit_code::interrupted;
         // a run that checkpoints saves where it stopped, so that it can be resumed from there
         if (checkpoint_every > 0) write_checkpoint();
@@ -394,7 +432,8 @@ int Run::execute(Experiment& e) {
     code = exit_code::failed;
   }
   if (progress) std::fprintf(stderr, "\r%80s\r", "");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   e.clear_observers();
 
   // close the outputs: series, frames, summary, plots
@@ -429,11 +468,15 @@ int Run::execute(Experiment& e) {
                       {"dof", e.robot().dof()}};
   summary["arena"] = e.arena() ? e.arena()->name() : "none";
   if (resume_)
-    summary["resumed"] = {{"checkpoint", opts_.resume.string()}, {"from_s", resume_->world.time},
+    summary["resumed"] = {{"checkpoint", opts_.resume.string()},
+                          {"from_s", resume_->world.time},
                           {"note", "metrics cover the resumed part only"}};
-  summary["options"] = {{"simtime", opts_.simtime}, {"record_interval", opts_.record_interval},
-                        {"frames", opts_.frames},   {"video", opts_.video},
-                        {"fps", opts_.fps},         {"size", std::to_string(opts_.width) + "x" + std::to_string(opts_.height)},
+  summary["options"] = {{"simtime", opts_.simtime},
+                        {"record_interval", opts_.record_interval},
+                        {"frames", opts_.frames},
+                        {"video", opts_.video},
+                        {"fps", opts_.fps},
+                        {"size", std::to_string(opts_.width) + "x" + std::to_string(opts_.height)},
                         {"checkpoint_every", opts_.checkpoint_every}};
   summary["parameters"] = params_json(params_);
   nlohmann::json metrics = nlohmann::json::object();
@@ -443,12 +486,14 @@ int Run::execute(Experiment& e) {
   for (auto& f : metric_functions_) f(sink);
   summary["metrics"] = metrics;
   write_file_atomically(opts_.out / "summary.json", summary.dump(2) + "\n");
-  if (opts_.plots) write_plots(opts_.out, series.columns(), e.robot().sensor_count(), e.robot().motor_count(), e.arena());
+  if (opts_.plots)
+    write_plots(opts_.out, series.columns(), e.robot().sensor_count(), e.robot().motor_count(),
+                e.arena());
 
   if (!opts_.quiet) {
-    std::printf("%s: %s simulated in %.2f s (%.0fx real time), status %s, outputs in %s\n", program_.c_str(),
-                format_seconds(e.time()).c_str(), wall, wall > 0 ? e.time() / wall : 0.0, status.c_str(),
-                opts_.out.string().c_str());
+    std::printf("%s: %s simulated in %.2f s (%.0fx real time), status %s, outputs in %s\n",
+                program_.c_str(), format_seconds(e.time()).c_str(), wall,
+                wall > 0 ? e.time() / wall : 0.0, status.c_str(), opts_.out.string().c_str());
   }
   if (code != exit_code::ok) std::fprintf(stderr, "error: %s\n", message.c_str());
   return code;

@@ -14,8 +14,9 @@ namespace {
 constexpr std::size_t kBlock = 1 << 16;  // bytes written to the file at once
 
 // the powers of ten that are exact doubles, and the digit pairs "00" to "99"
-constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                               1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 constexpr char kPairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
@@ -104,8 +105,12 @@ char* format_number(char* out, double v) {
   return out + 4;
 }
 
-SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path, double interval)
-    : path_(path), part_(path.string() + ".part"), interval_(interval), next_time_(e.time() + interval) {
+SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path,
+                               double interval)
+    : path_(path),
+      part_(path.string() + ".part"),
+      interval_(interval),
+      next_time_(e.time() + interval) {
   if (!(interval >= 0)) throw std::invalid_argument("recorder: negative interval");
   // the columns: time, sensors, motors, inspectables, body pose, ring
   columns_.push_back("t");
@@ -119,7 +124,8 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
   buffer_.assign(kBlock + 32 * columns_.size() + 64, '\0');
 
   file_ = std::fopen(part_.c_str(), "wb");
-  if (!file_) throw std::runtime_error("cannot write " + part_.string() + ": " + std::strerror(errno));
+  if (!file_)
+    throw std::runtime_error("cannot write " + part_.string() + ": " + std::strerror(errno));
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
   header += '\n';

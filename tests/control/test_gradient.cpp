@@ -10,12 +10,14 @@ namespace pc = playful::control;
 namespace {
 
 // E_lambda = xi^T (L L^T + lambda I)^{-1} xi, written out independently of the controller's code
-double e_lambda(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
-                const Eigen::VectorXd& x, const Eigen::VectorXd& xi, double lambda) {
+double e_lambda(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
+                const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
+                double lambda) {
   const Eigen::VectorXd y = (C * x + h).array().tanh();
   const Eigen::VectorXd gp = 1.0 - y.array().square();
   const Eigen::MatrixXd L = A * gp.asDiagonal() * C + S;
-  const Eigen::MatrixXd M = L * L.transpose() + lambda * Eigen::MatrixXd::Identity(L.rows(), L.rows());
+  const Eigen::MatrixXd M =
+      L * L.transpose() + lambda * Eigen::MatrixXd::Identity(L.rows(), L.rows());
   return xi.dot(M.fullPivLu().solve(xi));
 }
 
@@ -47,7 +49,8 @@ Point random_point(std::uint64_t seed, Eigen::Index n, Eigen::Index m) {
 void check_gradient(Eigen::Index n, Eigen::Index m, double lambda, std::uint64_t seed) {
   Point p = random_point(seed, n, m);
   const pc::TleGradient g = pc::tle_gradient(p.C, p.h, p.A, p.S, p.x, p.xi, lambda);
-  EXPECT_NEAR(g.E_lambda, e_lambda(p.C, p.h, p.A, p.S, p.x, p.xi, lambda), 1e-12 * std::max(1.0, g.E_lambda));
+  EXPECT_NEAR(g.E_lambda, e_lambda(p.C, p.h, p.A, p.S, p.x, p.xi, lambda),
+              1e-12 * std::max(1.0, g.E_lambda));
   EXPECT_LE(g.E, g.E_lambda * (1 + 1e-12));
 
   // central differences of E_lambda in every entry of C and h
@@ -58,7 +61,8 @@ void check_gradient(Eigen::Index n, Eigen::Index m, double lambda, std::uint64_t
       Eigen::MatrixXd Cp = p.C, Cm = p.C;
       Cp(i, j) += step;
       Cm(i, j) -= step;
-      fdC(i, j) = (e_lambda(Cp, p.h, p.A, p.S, p.x, p.xi, lambda) - e_lambda(Cm, p.h, p.A, p.S, p.x, p.xi, lambda)) /
+      fdC(i, j) = (e_lambda(Cp, p.h, p.A, p.S, p.x, p.xi, lambda) -
+                   e_lambda(Cm, p.h, p.A, p.S, p.x, p.xi, lambda)) /
                   (2 * step);
     }
   Eigen::VectorXd fdh(m);
@@ -66,7 +70,8 @@ void check_gradient(Eigen::Index n, Eigen::Index m, double lambda, std::uint64_t
     Eigen::VectorXd hp = p.h, hm = p.h;
     hp(i) += step;
     hm(i) -= step;
-    fdh(i) = (e_lambda(p.C, hp, p.A, p.S, p.x, p.xi, lambda) - e_lambda(p.C, hm, p.A, p.S, p.x, p.xi, lambda)) /
+    fdh(i) = (e_lambda(p.C, hp, p.A, p.S, p.x, p.xi, lambda) -
+              e_lambda(p.C, hm, p.A, p.S, p.x, p.xi, lambda)) /
              (2 * step);
   }
 
@@ -75,8 +80,12 @@ void check_gradient(Eigen::Index n, Eigen::Index m, double lambda, std::uint64_t
   const double scaleh = fdh.cwiseAbs().maxCoeff();
   ASSERT_GT(scaleC, 1e-6);
   ASSERT_GT(scaleh, 1e-6);
-  EXPECT_LE((g.dE_dC - fdC).cwiseAbs().maxCoeff(), 1e-6 * scaleC) << "analytic\n" << g.dE_dC << "\nfd\n" << fdC;
-  EXPECT_LE((g.dE_dh - fdh).cwiseAbs().maxCoeff(), 1e-6 * scaleh) << "analytic\n" << g.dE_dh << "\nfd\n" << fdh;
+  EXPECT_LE((g.dE_dC - fdC).cwiseAbs().maxCoeff(), 1e-6 * scaleC) << "analytic\n"
+                                                                  << g.dE_dC << "\nfd\n"
+                                                                  << fdC;
+  EXPECT_LE((g.dE_dh - fdh).cwiseAbs().maxCoeff(), 1e-6 * scaleh) << "analytic\n"
+                                                                  << g.dE_dh << "\nfd\n"
+                                                                  << fdh;
 }
 
 }  // namespace
@@ -122,5 +131,6 @@ TEST(Gradient, DocumentedUpdateDescendsE) {
 
 TEST(Gradient, RejectsInconsistentShapes) {
   Point p = random_point(61, 3, 2);
-  EXPECT_THROW(pc::tle_gradient(p.C.transpose(), p.h, p.A, p.S, p.x, p.xi, 1e-3), std::invalid_argument);
+  EXPECT_THROW(pc::tle_gradient(p.C.transpose(), p.h, p.A, p.S, p.x, p.xi, 1e-3),
+               std::invalid_argument);
 }

@@ -61,7 +61,8 @@ struct Plant {
   std::mt19937_64 rng;
   Eigen::VectorXd next(const std::vector<double>& y) {
     std::uniform_real_distribution<double> u(-noise, noise);
-    Eigen::VectorXd x = Astar * Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+    Eigen::VectorXd x =
+        Astar * Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
     for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += u(rng);
     return x;
   }
@@ -120,16 +121,30 @@ TEST(HomeokinesisConfig, ValidateNamesMemberAndValue) {
   EXPECT_THROW(c.validate(), playful::InputError);
   c = {};
   c.epsA = 1;
-  EXPECT_THROW(pc::Homeokinesis(2, 2, [] { pc::HomeokinesisConfig b; b.amax = 0; return b; }()), playful::InputError);
+  EXPECT_THROW(pc::Homeokinesis(2, 2,
+                                [] {
+                                  pc::HomeokinesisConfig b;
+                                  b.amax = 0;
+                                  return b;
+                                }()),
+               playful::InputError);
 }
 
 TEST(HomeokinesisConfig, BindsEveryMember) {
   pc::HomeokinesisConfig c;
   playful::ParamTable t;
   c.bind(t);
-  const char* members[] = {"epsC", "c0", "lambda", "cmax", "hmax", "ctrl_norm", "creativity", "v_avg_rate",
-                           "harmony", "epsA", "amax", "damping", "factorS", "factorb", "model_norm", "root_scale",
-                           "log_scale", "norm_eps", "steps4Delay", "steps4Averaging", "learning", "feedback_every",
+  const char* members[] = {"epsC",        "c0",
+                           "lambda",      "cmax",
+                           "hmax",        "ctrl_norm",
+                           "creativity",  "v_avg_rate",
+                           "harmony",     "epsA",
+                           "amax",        "damping",
+                           "factorS",     "factorb",
+                           "model_norm",  "root_scale",
+                           "log_scale",   "norm_eps",
+                           "steps4Delay", "steps4Averaging",
+                           "learning",    "feedback_every",
                            "inspect_all", "inspect_block"};
   for (const char* name : members) EXPECT_TRUE(t.has(std::string("controller.") + name)) << name;
   EXPECT_EQ(t.params().size(), std::size(members));
@@ -172,7 +187,9 @@ TEST(Homeokinesis, InspectablesByName) {
   EXPECT_EQ(names[0], "E");
   EXPECT_EQ(names[1], "xi_norm");
   EXPECT_EQ(names[2], "feedback");
-  auto index = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  auto index = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) - names.begin();
+  };
   for (const char* n : {"C[0][1]", "C[1][0]", "h[1]", "A[1][1]", "S[0][1]", "b[0]"})
     EXPECT_LT(index(n), static_cast<long>(names.size())) << n;
   for (const auto& n : names) EXPECT_EQ(n.find(','), std::string::npos) << n;
@@ -188,7 +205,8 @@ TEST(Homeokinesis, InspectablesByName) {
   EXPECT_EQ(values[2], small.feedback());
   EXPECT_EQ(values[static_cast<std::size_t>(index("C[0][1]"))], small.C()(0, 1));
   EXPECT_EQ(values[static_cast<std::size_t>(index("b[1]"))], small.b()(1));
-  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(small.inspectable(i), values[i]) << names[i];
+  for (std::size_t i = 0; i < names.size(); ++i)
+    EXPECT_EQ(small.inspectable(i), values[i]) << names[i];
   EXPECT_THROW((void)small.inspectable(names.size()), std::out_of_range);
 
   // a big brain shows diagonals and leading blocks, or everything on request
@@ -230,7 +248,8 @@ TEST(Homeokinesis, WrongSizesThrow) {
   std::vector<double> x(3), y(2), x4(4), y3(3);
   EXPECT_THROW(brain.step(x4, y), std::invalid_argument);
   EXPECT_THROW(brain.step(x, y3), std::invalid_argument);
-  EXPECT_THROW(brain.set_controller(Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  EXPECT_THROW(brain.set_controller(Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(2)),
+               std::invalid_argument);
 }
 
 TEST(Homeokinesis, SingularLoopStaysFinite) {
@@ -240,7 +259,8 @@ TEST(Homeokinesis, SingularLoopStaysFinite) {
     cfg.lambda = lambda;
     cfg.epsA = 0;
     pc::Homeokinesis brain(4, 3, cfg);
-    brain.set_model(Eigen::MatrixXd::Zero(4, 3), Eigen::MatrixXd::Zero(4, 4), Eigen::VectorXd::Zero(4));
+    brain.set_model(Eigen::MatrixXd::Zero(4, 3), Eigen::MatrixXd::Zero(4, 4),
+                    Eigen::VectorXd::Zero(4));
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<double> x(4), y(3);
@@ -261,7 +281,8 @@ TEST(Homeokinesis, NearlySingularLoopAndHugeSensorsStayFinite) {
   pc::HomeokinesisConfig cfg;
   cfg.lambda = 1e-12;
   pc::Homeokinesis brain(3, 3, cfg);
-  brain.set_model(1e-9 * Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3));
+  brain.set_model(1e-9 * Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Zero(3, 3),
+                  Eigen::VectorXd::Zero(3));
   std::vector<double> y(3);
   const double xs[3][3] = {{1e6, -1e6, 3}, {0, 0, 0}, {1e-300, 1e300, -1e300}};
   for (int t = 0; t < 30; ++t) {

@@ -10,7 +10,8 @@ namespace pc = playful::control;
 
 namespace {
 
-std::vector<double> samples(const pc::NoiseConfig& cfg, std::uint64_t seed, std::size_t channels, std::size_t steps) {
+std::vector<double> samples(const pc::NoiseConfig& cfg, std::uint64_t seed, std::size_t channels,
+                            std::size_t steps) {
   pc::Noise noise(channels, cfg, seed);
   std::vector<double> out;
   std::vector<double> x(channels);

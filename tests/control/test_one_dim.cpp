@@ -67,7 +67,8 @@ TEST(OneDim, DeterministicPerSeed) {
 }
 
 TEST(OneDim, RejectsBadInput) {
-  EXPECT_THROW(pc::run_one_dim(loop(10), pc::one_dim_controller_config(), 1, 0), playful::InputError);
+  EXPECT_THROW(pc::run_one_dim(loop(10), pc::one_dim_controller_config(), 1, 0),
+               playful::InputError);
   auto cfg = pc::one_dim_controller_config();
   cfg.epsC = -1;
   EXPECT_THROW(pc::run_one_dim(loop(10), cfg, 1, 1), playful::InputError);

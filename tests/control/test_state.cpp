@@ -134,11 +134,13 @@ TEST(State, BadFilesThrowInputError) {
   const std::string good = brain.state_json();
 
   // truncated, garbage, empty
-  EXPECT_NE(expect_input_error(good.substr(0, good.size() / 2)).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(expect_input_error(good.substr(0, good.size() / 2)).find("not valid JSON"),
+            std::string::npos);
   EXPECT_NE(expect_input_error("hello world").find("not valid JSON"), std::string::npos);
   EXPECT_FALSE(expect_input_error("").empty());
   EXPECT_NE(expect_input_error("[1, 2, 3]").find("not a JSON object"), std::string::npos);
-  EXPECT_NE(expect_input_error("{\"format\": \"something else\"}").find("format"), std::string::npos);
+  EXPECT_NE(expect_input_error("{\"format\": \"something else\"}").find("format"),
+            std::string::npos);
 
   // wrong shapes and values, by editing the text
   auto replaced = [&](const std::string& from, const std::string& to) {
@@ -147,16 +149,20 @@ TEST(State, BadFilesThrowInputError) {
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? t : t.replace(at, from.size(), to);
   };
-  EXPECT_NE(expect_input_error(replaced("\"n\": 2", "\"n\": 3")).find("'C' is not 2 x 3"), std::string::npos);
+  EXPECT_NE(expect_input_error(replaced("\"n\": 2", "\"n\": 3")).find("'C' is not 2 x 3"),
+            std::string::npos);
   EXPECT_NE(expect_input_error(replaced("\"m\": 2", "\"m\": -2")).find("'m'"), std::string::npos);
   EXPECT_NE(expect_input_error(replaced("\"h\": [", "\"h\": [7,")).find("'h'"), std::string::npos);
-  EXPECT_NE(expect_input_error(replaced("\"t\": 0", "\"t\": \"zero\"")).find("'t'"), std::string::npos);
-  EXPECT_NE(expect_input_error(replaced("\"controller.epsC\": \"0.1\"", "\"controller.epsC\": \"-1\""))
-                .find("controller.epsC"),
+  EXPECT_NE(expect_input_error(replaced("\"t\": 0", "\"t\": \"zero\"")).find("'t'"),
             std::string::npos);
+  EXPECT_NE(
+      expect_input_error(replaced("\"controller.epsC\": \"0.1\"", "\"controller.epsC\": \"-1\""))
+          .find("controller.epsC"),
+      std::string::npos);
   EXPECT_NE(expect_input_error(replaced("\"controller.epsC\"", "\"controller.epsX\"")).find("epsC"),
             std::string::npos);
-  EXPECT_NE(expect_input_error(replaced("\"b\":", "\"bb\":")).find("missing 'b'"), std::string::npos);
+  EXPECT_NE(expect_input_error(replaced("\"b\":", "\"bb\":")).find("missing 'b'"),
+            std::string::npos);
 
   // files: missing, and a truncated one on disk
   const auto missing = temp_file("does_not_exist");
@@ -171,8 +177,9 @@ TEST(State, BadFilesThrowInputError) {
     EXPECT_NE(std::string(e.what()).find(truncated.string()), std::string::npos) << e.what();
   }
   std::filesystem::remove(truncated);
-  EXPECT_THROW(brain.save_state(std::filesystem::path(PLAYFUL_BINARY_DIR) / "no_such_dir" / "x.json"),
-               playful::InputError);
+  EXPECT_THROW(
+      brain.save_state(std::filesystem::path(PLAYFUL_BINARY_DIR) / "no_such_dir" / "x.json"),
+      playful::InputError);
 }
 
 TEST(State, SavedFileIsReadableText) {

@@ -63,7 +63,8 @@ TEST(BarrierArena, RingCountsBarriersInsideTheMaxNorm) {
   EXPECT_EQ(a.ring({1.9, 1.9, 0}), 0);
   EXPECT_EQ(a.ring({-1.9, 1.9, 0.5}), 0);
   // beyond each barrier's centre line, along both axes and the diagonals
-  for (const auto& [r, expected] : {std::pair{2.15, 1}, std::pair{4.15, 2}, std::pair{6.15, 3}, std::pair{7.5, 3}}) {
+  for (const auto& [r, expected] :
+       {std::pair{2.15, 1}, std::pair{4.15, 2}, std::pair{6.15, 3}, std::pair{7.5, 3}}) {
     EXPECT_EQ(a.ring({r, 0, 0}), expected) << r;
     EXPECT_EQ(a.ring({-r, 0, 0}), expected) << r;
     EXPECT_EQ(a.ring({0, r, 0}), expected) << r;

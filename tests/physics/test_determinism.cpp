@@ -46,9 +46,9 @@ TEST_P(DeterminismTest, SameSeedSameHash) {
   for (int i = 0; i < kSteps; ++i) b.step();
   EXPECT_EQ(a.world.state_hash(), b.world.state_hash());
   // the robot actually moved, so the hash says something
-  EXPECT_GT(std::abs(a.robot.main_body().position()[0]) +
-                std::abs(a.robot.main_body().position()[1]),
-            1e-3);
+  EXPECT_GT(
+      std::abs(a.robot.main_body().position()[0]) + std::abs(a.robot.main_body().position()[1]),
+      1e-3);
 }
 
 TEST_P(DeterminismTest, InterleavedEqualsSequential) {

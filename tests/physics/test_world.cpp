@@ -1,6 +1,5 @@
 // test_world.cpp: contacts, friction, collision filtering, scene export, validation.
 #include <gtest/gtest.h>
-
 #include <ode/ode.h>
 
 #include <cmath>

@@ -43,7 +43,8 @@ TEST(Camera, FieldOfViewEdgeMapsToTheTopOfTheImage) {
   Camera camera(c);
   camera.update(Scene{}, 0);
   // a point 10 m ahead at height 10 tan(30 deg) is on the top edge; world x is image right
-  auto top = to_ndc(multiply(camera.projection(2.0), camera.view()), {0, 0, 10 * std::tan(std::numbers::pi / 6)});
+  auto top = to_ndc(multiply(camera.projection(2.0), camera.view()),
+                    {0, 0, 10 * std::tan(std::numbers::pi / 6)});
   EXPECT_NEAR(top[1], 1, 1e-9);
   auto right = to_ndc(multiply(camera.projection(2.0), camera.view()), {1, 0, 0});
   EXPECT_GT(right[0], 0);

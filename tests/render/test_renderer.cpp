@@ -44,7 +44,9 @@ Centroid red_centroid(const Image& image) {
 // (z up) with vertical field of view fov_deg sees point p; computed here from first principles
 std::array<double, 2> project(const Vec3& eye, const Vec3& target, double fov_deg, int w, int h,
                               const Vec3& p) {
-  auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto sub = [](const Vec3& a, const Vec3& b) {
+    return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  };
   auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   auto unit = [&](const Vec3& a) {
     double n = std::sqrt(dot(a, a));
@@ -52,7 +54,8 @@ std::array<double, 2> project(const Vec3& eye, const Vec3& target, double fov_de
   };
   Vec3 forward = unit(sub(target, eye));
   Vec3 right = unit({forward[1], -forward[0], 0});  // forward x up, up = z
-  Vec3 up{right[1] * forward[2] - right[2] * forward[1], right[2] * forward[0] - right[0] * forward[2],
+  Vec3 up{right[1] * forward[2] - right[2] * forward[1],
+          right[2] * forward[0] - right[0] * forward[2],
           right[0] * forward[1] - right[1] * forward[0]};
   Vec3 d = sub(p, eye);
   double depth = dot(d, forward);
@@ -125,7 +128,8 @@ TEST(Renderer, AntiAliasingKeepsTheCentroid) {
 }
 
 TEST(Renderer, EglBackendRendersTheSameCentroid) {
-  if (!egl_available_in_build()) GTEST_SKIP() << "this build has no EGL backend (PLAYFUL_HAVE_EGL unset)";
+  if (!egl_available_in_build())
+    GTEST_SKIP() << "this build has no EGL backend (PLAYFUL_HAVE_EGL unset)";
   try {
     auto context = make_context(Backend::egl, 64, 64);
   } catch (const std::runtime_error& e) {
@@ -135,7 +139,8 @@ TEST(Renderer, EglBackendRendersTheSameCentroid) {
 }
 
 TEST(Renderer, OsmesaAndEglRenderersCanTakeTurns) {
-  if (!egl_available_in_build()) GTEST_SKIP() << "this build has no EGL backend (PLAYFUL_HAVE_EGL unset)";
+  if (!egl_available_in_build())
+    GTEST_SKIP() << "this build has no EGL backend (PLAYFUL_HAVE_EGL unset)";
   RenderConfig config;
   config.width = 160;
   config.height = 120;
@@ -194,8 +199,10 @@ TEST(Renderer, ImageHasTheAskedSize) {
 // mean of r + g + b over the square of ground points around (x, y), as pixels of the fixed camera
 double ground_patch_brightness(const Image& image, const CameraConfig& camera, double x, double y,
                                double half) {
-  auto a = project(camera.eye, camera.target, camera.fov_deg, image.width, image.height, {x - half, y - half, 0});
-  auto b = project(camera.eye, camera.target, camera.fov_deg, image.width, image.height, {x + half, y + half, 0});
+  auto a = project(camera.eye, camera.target, camera.fov_deg, image.width, image.height,
+                   {x - half, y - half, 0});
+  auto b = project(camera.eye, camera.target, camera.fov_deg, image.width, image.height,
+                   {x + half, y + half, 0});
   int x0 = static_cast<int>(std::min(a[0], b[0])), x1 = static_cast<int>(std::max(a[0], b[0]));
   int y0 = static_cast<int>(std::min(a[1], b[1])), y1 = static_cast<int>(std::max(a[1], b[1]));
   double sum = 0;

@@ -1,7 +1,7 @@
 // test_video.cpp: numbered PNG frames, and H.264 video through ffmpeg (skipped without ffmpeg):
 // ffprobe accepts the file, odd paths work, a missing or dying ffmpeg gives a clear error.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -76,9 +76,9 @@ Image test_frame(int w, int h, int i) {
 
 // what ffprobe says of the first video stream: "codec,width,height,frames"
 std::string probe(const fs::path& file) {
-  auto out = run({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-                  "stream=codec_name,width,height,pix_fmt,nb_read_frames", "-of", "csv=p=0",
-                  "file:" + file.string()});
+  auto out = run({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                  "-show_entries", "stream=codec_name,width,height,pix_fmt,nb_read_frames", "-of",
+                  "csv=p=0", "file:" + file.string()});
   if (!out) return "ffprobe failed";
   while (!out->empty() && (out->back() == '\n' || out->back() == '\r')) out->pop_back();
   return *out;
@@ -171,7 +171,8 @@ TEST(Video, DyingEncoderIsAnErrorNotACrash) {
     for (int i = 0; i < 50; ++i) video.write(frame);
   } catch (const std::runtime_error& e) {
     threw = true;
-    EXPECT_NE(std::string(e.what()).find("stopped accepting frames"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stopped accepting frames"), std::string::npos)
+        << e.what();
   }
   EXPECT_TRUE(threw);
   try {

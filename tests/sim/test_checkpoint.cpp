@@ -29,13 +29,15 @@ struct Rig {
     arena = std::make_unique<physics::WalledSquare>(*world, physics::WalledSquareConfig{});
     robot = std::make_unique<physics::ThreeSegmentRobot>(*world, physics::ThreeSegmentConfig{});
     controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), brain);
-    experiment = std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
+    experiment =
+        std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
   }
   void run(int steps) {
     for (int i = 0; i < steps; ++i) experiment->step();
   }
   std::string checkpoint() const {
-    return sim::checkpoint_json(sim::capture_checkpoint(*experiment, "test", 5, params, 0.0, false));
+    return sim::checkpoint_json(
+        sim::capture_checkpoint(*experiment, "test", 5, params, 0.0, false));
   }
   physics::WorldConfig world_cfg;
   sim::BrainConfig brain;
@@ -50,7 +52,8 @@ struct Rig {
 
 // runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
 // runs `after` steps; both hashes and the controllers' states must agree exactly
-void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before, int after) {
+void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before,
+                          int after) {
   Rig a(stepper, kind, hold);
   a.run(before);
   const std::string text = a.checkpoint();

@@ -16,7 +16,8 @@ using namespace playful;
 namespace {
 
 struct Rig {
-  explicit Rig(std::uint64_t seed, sim::BrainKind kind = sim::BrainKind::homeokinesis, double hold = 0)
+  explicit Rig(std::uint64_t seed, sim::BrainKind kind = sim::BrainKind::homeokinesis,
+               double hold = 0)
       : world(physics::WorldConfig{}, seed), floor(world), robot(world) {
     brain.kind = kind;
     controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
@@ -127,7 +128,11 @@ TEST(Recorder, WritesHeaderAndRowsAtTheInterval) {
   std::ifstream is(path);
   std::string header, line;
   std::getline(is, header);
-  EXPECT_EQ(header.rfind("t,x_three.hinge0,x_three.hinge1,y_three.hinge0,y_three.hinge1,E,xi_norm,feedback", 0), 0u) << header;
+  EXPECT_EQ(
+      header.rfind(
+          "t,x_three.hinge0,x_three.hinge1,y_three.hinge0,y_three.hinge1,E,xi_norm,feedback", 0),
+      0u)
+      << header;
   EXPECT_NE(header.find("C[0][0]"), std::string::npos);
   EXPECT_NE(header.find(",body_x,body_y,body_z,body_up_z,ring"), std::string::npos);
   const auto columns = std::count(header.begin(), header.end(), ',') + 1;

@@ -55,9 +55,9 @@ class Controller {
 
 /// Parameters of the sine controller.
 struct SineConfig {
-  double amplitude = 0.8;   ///< motor amplitude, -, [0, 1]
-  double period = 100;      ///< period in control steps, [2, 1e9]
-  double phase_shift = 0.5; ///< phase between neighbouring motors, rad, [-pi, pi]
+  double amplitude = 0.8;    ///< motor amplitude, -, [0, 1]
+  double period = 100;       ///< period in control steps, [2, 1e9]
+  double phase_shift = 0.5;  ///< phase between neighbouring motors, rad, [-pi, pi]
   /// throws InputError naming the bad member
   void validate() const;
   /// binds every member under "<prefix>.<member>"

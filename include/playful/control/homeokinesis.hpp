@@ -6,6 +6,9 @@
 // one-dimensional test loop x' = y + noise shared by the one_dim program and the tests.
 #pragma once
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -13,17 +16,14 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-
 #include "playful/control/controller.hpp"
 #include "playful/control/noise.hpp"
 #include "playful/params.hpp"
 
 namespace playful::control {
 
-/// How a learning step is scaled by the size of its error (docs/controller.md, "Controller learning": ctrl_norm).
+/// How a learning step is scaled by the size of its error (docs/controller.md, "Controller
+/// learning": ctrl_norm).
 enum class ErrorNorm {
   plain,  ///< descend E itself: the step grows with the error
   root,   ///< descend sqrt(E): step times root_scale / sqrt(e^2 + norm_eps)
@@ -35,37 +35,52 @@ enum class ErrorNorm {
 struct HomeokinesisConfig {
   // controller learning
   double epsC = 0.1;  ///< controller learning rate, 1/step, [0, 10]; 0 freezes C and h
-  double c0 = 0.2;    ///< initial feedback strength: C = c0 I (m x n), -, [-10, 10]; subcritical (< 1): the body rests at start
-  double lambda = 1e-4;  ///< regulariser of (L L^T + lambda I)^{-1}, -, [1e-12, 10]; keeps a singular L finite
-  double cmax = 0.05;    ///< elementwise clip of one update of C, -, (0, 10]
-  double hmax = 0.05;    ///< elementwise clip of one update of h, -, (0, 10]
-  ErrorNorm ctrl_norm = ErrorNorm::plain;  ///< normalisation of the controller step by |v|: plain|root|log
-  double creativity = 0;  ///< Sox creativity: controller acts and learns at x + creativity v_avg, -, [-1, 2]; 0 is the plain rule
+  double c0 = 0.2;    ///< initial feedback strength: C = c0 I (m x n), -, [-10, 10]; subcritical (<
+                      ///< 1): the body rests at start
+  double lambda =
+      1e-4;  ///< regulariser of (L L^T + lambda I)^{-1}, -, [1e-12, 10]; keeps a singular L finite
+  double cmax = 0.05;  ///< elementwise clip of one update of C, -, (0, 10]
+  double hmax = 0.05;  ///< elementwise clip of one update of h, -, (0, 10]
+  ErrorNorm ctrl_norm =
+      ErrorNorm::plain;     ///< normalisation of the controller step by |v|: plain|root|log
+  double creativity = 0;    ///< Sox creativity: controller acts and learns at x + creativity v_avg,
+                            ///< -, [-1, 2]; 0 is the plain rule
   double v_avg_rate = 0.1;  ///< v_avg += v_avg_rate (v - v_avg) every learning step, 1/step, (0, 1]
-  double harmony = 0;  ///< weight of the harmony term: C, h also descend |xi|^2 / 2 through y, -, [0, 10]; 0 is the plain rule
+  double harmony = 0;  ///< weight of the harmony term: C, h also descend |xi|^2 / 2 through y, -,
+                       ///< [0, 10]; 0 is the plain rule
 
   // model learning
-  double epsA = 0.1;     ///< model learning rate, 1/step, [0, 10]; 0 freezes A, S, b
-  double amax = 0.05;    ///< elementwise clip of one update of A, S and b, -, (0, 10]
-  double damping = 1e-5;  ///< model damping: A, S, b relax towards their initial values at this rate, 1/step, [0, 1]
-  double factorS = 1;  ///< learning-rate factor of S (x' = A y + S x + b), -, [0, 10]; 0 keeps S = 0 (plain model)
+  double epsA = 0.1;      ///< model learning rate, 1/step, [0, 10]; 0 freezes A, S, b
+  double amax = 0.05;     ///< elementwise clip of one update of A, S and b, -, (0, 10]
+  double damping = 1e-5;  ///< model damping: A, S, b relax towards their initial values at this
+                          ///< rate, 1/step, [0, 1]
+  double factorS = 1;  ///< learning-rate factor of S (x' = A y + S x + b), -, [0, 10]; 0 keeps S =
+                       ///< 0 (plain model)
   double factorb = 1;  ///< learning-rate factor of the bias b, -, [0, 10]; 0 keeps b = 0
-  ErrorNorm model_norm = ErrorNorm::plain;  ///< normalisation of the model step by |xi|: plain|root|log
+  ErrorNorm model_norm =
+      ErrorNorm::plain;  ///< normalisation of the model step by |xi|: plain|root|log
 
   // normalisation constants
-  double root_scale = 0.1;  ///< "root" normalisation: step times root_scale / sqrt(e^2 + norm_eps), -, (0, 100]
-  double log_scale = 0.01;  ///< "log" normalisation: step times log_scale / (e^2 + norm_eps), -, (0, 100]
-  double norm_eps = 1e-6;   ///< floor under e^2 in the root and log normalisations, -, [1e-12, 1]
+  double root_scale =
+      0.1;  ///< "root" normalisation: step times root_scale / sqrt(e^2 + norm_eps), -, (0, 100]
+  double log_scale =
+      0.01;  ///< "log" normalisation: step times log_scale / (e^2 + norm_eps), -, (0, 100]
+  double norm_eps = 1e-6;  ///< floor under e^2 in the root and log normalisations, -, [1e-12, 1]
 
   // timing
-  int steps4Delay = 1;      ///< d: the model predicts x_t from x_{t-d}, y_{t-d}; the controller learns at x_{t-d}, steps, [1, 100]
-  int steps4Averaging = 1;  ///< the controller acts on the mean of the last steps4Averaging sensor vectors, steps, [1, 100]
+  int steps4Delay = 1;  ///< d: the model predicts x_t from x_{t-d}, y_{t-d}; the controller learns
+                        ///< at x_{t-d}, steps, [1, 100]
+  int steps4Averaging = 1;  ///< the controller acts on the mean of the last steps4Averaging sensor
+                            ///< vectors, steps, [1, 100]
 
   // switches and monitoring
-  bool learning = true;  ///< false: step() behaves like step_no_learning() (frozen)
-  int feedback_every = 50;  ///< the "feedback" inspectable (spectral radius of L) is sampled every this many steps and computed when read, steps, [1, 1000000]
-  bool inspect_all = false;  ///< inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
-  int inspect_block = 2;  ///< size of the leading block of each matrix that is inspected besides the diagonal, -, [0, 1000]
+  bool learning = true;     ///< false: step() behaves like step_no_learning() (frozen)
+  int feedback_every = 50;  ///< the "feedback" inspectable (spectral radius of L) is sampled every
+                            ///< this many steps and computed when read, steps, [1, 1000000]
+  bool inspect_all =
+      false;  ///< inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
+  int inspect_block = 2;  ///< size of the leading block of each matrix that is inspected besides
+                          ///< the diagonal, -, [0, 1000]
 
   /// throws InputError naming the first bad member and its value
   void validate() const;
@@ -75,7 +90,8 @@ struct HomeokinesisConfig {
 
 /// The time loop error and its gradient with respect to C and h at one point, computed without
 /// allocation once constructed. With L = A G' C + S (n x n), G' = diag(1 - tanh(z)^2), z = C x + h:
-/// chi = (L L^T + lambda I)^{-1} xi, v = L^T chi, E = v^T v, E_lambda = xi^T (L L^T + lambda I)^{-1} xi
+/// chi = (L L^T + lambda I)^{-1} xi, v = L^T chi, E = v^T v, E_lambda = xi^T (L L^T + lambda
+/// I)^{-1} xi
 /// (= E + lambda chi^T chi), mu = G' A^T chi, rho = mu * y * (C v) (elementwise), and exactly for
 /// E_lambda with xi held fixed: dE/dC = -2 mu v^T + 4 rho x^T, dE/dh = 4 rho.
 struct TleWorkspace {
@@ -86,22 +102,22 @@ struct TleWorkspace {
                 const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
                 double lambda);
 
-  Eigen::VectorXd z;      ///< C x + h (m)
-  Eigen::VectorXd y;      ///< tanh(z) (m)
-  Eigen::VectorXd gp;     ///< g'(z) = 1 - y^2 (m)
-  Eigen::MatrixXd AG;     ///< A G' (n x m)
-  Eigen::MatrixXd L;      ///< the loop Jacobian A G' C + S (n x n)
-  Eigen::MatrixXd M;      ///< L L^T + lambda I (n x n)
+  Eigen::VectorXd z;                ///< C x + h (m)
+  Eigen::VectorXd y;                ///< tanh(z) (m)
+  Eigen::VectorXd gp;               ///< g'(z) = 1 - y^2 (m)
+  Eigen::MatrixXd AG;               ///< A G' (n x m)
+  Eigen::MatrixXd L;                ///< the loop Jacobian A G' C + S (n x n)
+  Eigen::MatrixXd M;                ///< L L^T + lambda I (n x n)
   Eigen::LLT<Eigen::MatrixXd> llt;  ///< Cholesky factor of M
-  Eigen::VectorXd chi;    ///< M^{-1} xi (n)
-  Eigen::VectorXd v;      ///< L^T chi (n): the virtual sensor shift
-  Eigen::VectorXd mu;     ///< G' A^T chi (m)
-  Eigen::VectorXd Cv;     ///< C v (m)
-  Eigen::VectorXd rho;    ///< mu * y * C v (m)
-  Eigen::MatrixXd dE_dC;  ///< dE_lambda/dC (m x n)
-  Eigen::VectorXd dE_dh;  ///< dE_lambda/dh (m)
-  double E = 0;           ///< v^T v
-  double E_lambda = 0;    ///< xi^T M^{-1} xi
+  Eigen::VectorXd chi;              ///< M^{-1} xi (n)
+  Eigen::VectorXd v;                ///< L^T chi (n): the virtual sensor shift
+  Eigen::VectorXd mu;               ///< G' A^T chi (m)
+  Eigen::VectorXd Cv;               ///< C v (m)
+  Eigen::VectorXd rho;              ///< mu * y * C v (m)
+  Eigen::MatrixXd dE_dC;            ///< dE_lambda/dC (m x n)
+  Eigen::VectorXd dE_dh;            ///< dE_lambda/dh (m)
+  double E = 0;                     ///< v^T v
+  double E_lambda = 0;              ///< xi^T M^{-1} xi
 };
 
 /// The gradient of the time loop error, as a value (allocates; for tests and tools).
@@ -114,9 +130,9 @@ struct TleGradient {
 };
 
 /// dE_lambda/dC and dE_lambda/dh at one point (xi held fixed); the same code the controller runs.
-TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h, const Eigen::MatrixXd& A,
-                         const Eigen::MatrixXd& S, const Eigen::VectorXd& x, const Eigen::VectorXd& xi,
-                         double lambda);
+TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h,
+                         const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                         const Eigen::VectorXd& x, const Eigen::VectorXd& xi, double lambda);
 
 /// The homeokinetic controller (n sensors, m motors, n != m allowed). One step on receiving x_t:
 /// model error xi = x_t - (A y_{t-d} + S x_{t-d} + b); controller learning at x_{t-d} by the TLE
@@ -128,7 +144,8 @@ class Homeokinesis : public Controller {
   /// a "juvenile" brain: C = c0 I, h = 0, A = I, S = 0, b = 0; validates the config (InputError)
   Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfig& config = {});
 
-  /// one step with learning (unless config.learning is false); a non-finite x throws std::domain_error
+  /// one step with learning (unless config.learning is false); a non-finite x throws
+  /// std::domain_error
   void step(std::span<const double> x, std::span<double> y) override;
   /// the same step with C, h, A, S, b held fixed (E and xi are still evaluated)
   void step_no_learning(std::span<const double> x, std::span<double> y) override;
@@ -173,16 +190,19 @@ class Homeokinesis : public Controller {
   /// learning steps skipped because an update came out non-finite (never expected)
   std::uint64_t skipped_updates() const { return skipped_; }
 
-  /// the learned state, buffers, step count and parameters as JSON text (doubles round-trip exactly)
+  /// the learned state, buffers, step count and parameters as JSON text (doubles round-trip
+  /// exactly)
   std::string state_json() const override;
   /// continues from state_json() text of a brain with the same n and m (config included);
   /// throws InputError on malformed text or other sizes
   void restore_state_json(const std::string& text) override;
   /// writes state_json() to a file; throws InputError when it cannot be written
   void save_state(const std::filesystem::path& file) const;
-  /// rebuilds a controller from state_json() text; throws InputError on malformed or wrong-shape input
+  /// rebuilds a controller from state_json() text; throws InputError on malformed or wrong-shape
+  /// input
   static Homeokinesis from_state_json(const std::string& text, const std::string& source = "state");
-  /// reads a file written by save_state(); throws InputError on an unreadable, truncated or bad file
+  /// reads a file written by save_state(); throws InputError on an unreadable, truncated or bad
+  /// file
   static Homeokinesis load_state(const std::filesystem::path& file);
 
  private:
@@ -215,8 +235,9 @@ class Homeokinesis : public Controller {
   Eigen::VectorXd xi_, x_learn_, x_act_, z_act_, Atxi_;
   Eigen::MatrixXd dC_, dA_, dS_;
   Eigen::VectorXd dh_, db_;
-  Eigen::MatrixXd feedback_L_;     // L at the last feedback sample
-  mutable Eigen::EigenSolver<Eigen::MatrixXd> eig_;  // the solve, run by feedback() when the sample is new
+  Eigen::MatrixXd feedback_L_;  // L at the last feedback sample
+  mutable Eigen::EigenSolver<Eigen::MatrixXd>
+      eig_;  // the solve, run by feedback() when the sample is new
 
   // monitoring
   double E_ = 0;
@@ -235,7 +256,8 @@ class Homeokinesis : public Controller {
 /// The one-dimensional loop x_{t+1} = y_t + noise with a 1 x 1 homeokinetic controller.
 struct OneDimConfig {
   std::uint64_t steps = 10000;  ///< control steps to run, steps, [1, 1e9]
-  NoiseConfig noise{NoiseKind::white, 0.05, 0.05};  ///< sensor noise (white: uniform in [-strength, strength])
+  /// sensor noise (white: uniform in [-strength, strength])
+  NoiseConfig noise{NoiseKind::white, 0.05, 0.05};
   /// throws InputError naming the bad member
   void validate() const;
   /// binds every member under "<prefix>.<member>" (the noise under "<prefix>.noise")
@@ -244,13 +266,13 @@ struct OneDimConfig {
 
 /// One record of the one-dimensional loop.
 struct OneDimSample {
-  std::uint64_t step = 0;     ///< steps taken when recorded
-  double c = 0;               ///< C[0][0]
-  double h = 0;               ///< h[0]
-  double amplitude_rms = 0;   ///< RMS of x over the steps since the previous record
-  double noise_rms = 0;       ///< RMS of the noise over the same steps
-  double E = 0;               ///< time loop error at the record
-  double xi = 0;              ///< |xi| at the record
+  std::uint64_t step = 0;    ///< steps taken when recorded
+  double c = 0;              ///< C[0][0]
+  double h = 0;              ///< h[0]
+  double amplitude_rms = 0;  ///< RMS of x over the steps since the previous record
+  double noise_rms = 0;      ///< RMS of the noise over the same steps
+  double E = 0;              ///< time loop error at the record
+  double xi = 0;             ///< |xi| at the record
 };
 
 /// The controller settings of the one_dim program's check (docs/controller.md): c0 = 0.1,
@@ -259,7 +281,8 @@ HomeokinesisConfig one_dim_controller_config();
 
 /// Runs the one-dimensional loop from x_0 = noise, recording every `record_every` steps (> 0);
 /// deterministic for a seed. Throws InputError on bad configs.
-std::vector<OneDimSample> run_one_dim(const OneDimConfig& config, const HomeokinesisConfig& controller,
-                                      std::uint64_t seed, std::uint64_t record_every);
+std::vector<OneDimSample> run_one_dim(const OneDimConfig& config,
+                                      const HomeokinesisConfig& controller, std::uint64_t seed,
+                                      std::uint64_t record_every);
 
 }  // namespace playful::control

@@ -29,15 +29,16 @@ enum class Stepper { step, quick };
 
 /// Parameters of the world. All SI units.
 struct WorldConfig {
-  double gravity = 9.81;        ///< downward acceleration, m/s^2, [0, 100]
-  double step = 0.01;           ///< physics step, s, [1e-4, 0.1]
-  double erp = 0.3;             ///< global error reduction parameter, -, [0, 1]
-  double cfm = 1e-5;            ///< global constraint force mixing, -, [0, 1]
+  double gravity = 9.81;             ///< downward acceleration, m/s^2, [0, 100]
+  double step = 0.01;                ///< physics step, s, [1e-4, 0.1]
+  double erp = 0.3;                  ///< global error reduction parameter, -, [0, 1]
+  double cfm = 1e-5;                 ///< global constraint force mixing, -, [0, 1]
   Stepper stepper = Stepper::quick;  ///< which ODE stepper advances the world
-  int quick_iterations = 30;    ///< QuickStep sweeps per step, [1, 1000]
-  double quick_relaxation = 1.3;  ///< QuickStep's successive over-relaxation factor (ODE's default; 1 is plain Gauss-Seidel), -, [0.001, 1.999]
-  int max_contacts = 8;         ///< contact points per colliding pair, [1, 64]
-  double max_speed = 200;       ///< divergence bound on any body's linear speed, m/s
+  int quick_iterations = 30;         ///< QuickStep sweeps per step, [1, 1000]
+  double quick_relaxation = 1.3;  ///< QuickStep's successive over-relaxation factor (ODE's default;
+                                  ///< 1 is plain Gauss-Seidel), -, [0.001, 1.999]
+  int max_contacts = 8;           ///< contact points per colliding pair, [1, 64]
+  double max_speed = 200;         ///< divergence bound on any body's linear speed, m/s
   double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
   /// throws InputError naming the first bad member
   void validate() const;
@@ -47,11 +48,11 @@ struct WorldConfig {
 
 /// Surface properties of a shape. Two touching shapes combine theirs per contact (see World).
 struct Material {
-  double friction = 0.8;    ///< Coulomb friction coefficient, -, [0, 100]
-  double stiffness = 2e4;   ///< contact spring stiffness, N/m, (0, 1e9]
-  double damping = 200;     ///< contact damping, N s/m, [0, 1e9]
-  double bounce = 0.0;      ///< restitution, -, [0, 1]
-  double slip = 0.0;        ///< force-dependent slip (ODE slip1/slip2), m/(N s), [0, 1]
+  double friction = 0.8;   ///< Coulomb friction coefficient, -, [0, 100]
+  double stiffness = 2e4;  ///< contact spring stiffness, N/m, (0, 1e9]
+  double damping = 200;    ///< contact damping, N s/m, [0, 1e9]
+  double bounce = 0.0;     ///< restitution, -, [0, 1]
+  double slip = 0.0;       ///< force-dependent slip (ODE slip1/slip2), m/(N s), [0, 1]
   /// throws InputError naming the first bad member
   void validate() const;
   /// binds every member to `table` under "<prefix>.<member>"
@@ -65,7 +66,8 @@ Material combine(const Material& a, const Material& b);
 /// A shape's geometry. Capsules and cylinders lie along their local z axis.
 struct Shape {
   ShapeKind kind = ShapeKind::box;  ///< box, sphere, capsule or cylinder
-  Vec3 size{1, 1, 1};  ///< as SceneShape::size: box sides; sphere radius; capsule/cylinder (radius, length)
+  /// as SceneShape::size: box sides; sphere radius; capsule/cylinder (radius, length)
+  Vec3 size{1, 1, 1};
   /// a box with full side lengths x, y, z (m)
   static Shape box(double x, double y, double z) { return {ShapeKind::box, {x, y, z}}; }
   /// a sphere of radius r (m)
@@ -76,41 +78,42 @@ struct Shape {
   static Shape cylinder(double r, double l) { return {ShapeKind::cylinder, {r, l, 0}}; }
 };
 
-/// Collision categories: a geom collides with another when each one's mask has the other's category.
+/// Collision categories: a geom collides with another when each one's mask has the other's
+/// category.
 namespace category {
-inline constexpr std::uint32_t ground = 1u << 0;     ///< the floor
-inline constexpr std::uint32_t obstacle = 1u << 1;   ///< walls, barriers, static obstacles
-inline constexpr std::uint32_t robot = 1u << 2;      ///< robot parts
-inline constexpr std::uint32_t support = 1u << 3;    ///< helpers that must touch only the ground
-inline constexpr std::uint32_t all = 0xffffffffu;    ///< collide with everything
+inline constexpr std::uint32_t ground = 1u << 0;    ///< the floor
+inline constexpr std::uint32_t obstacle = 1u << 1;  ///< walls, barriers, static obstacles
+inline constexpr std::uint32_t robot = 1u << 2;     ///< robot parts
+inline constexpr std::uint32_t support = 1u << 3;   ///< helpers that must touch only the ground
+inline constexpr std::uint32_t all = 0xffffffffu;   ///< collide with everything
 }  // namespace category
 
 /// How a geometry shape behaves: surface, looks and collision filtering.
 struct GeomSpec {
-  Shape shape;              ///< geometry
-  Pose offset;              ///< pose relative to its body (or in the world for static geoms)
-  Material material;        ///< surface
-  Colour colour;            ///< drawn colour
-  bool visible = true;      ///< drawn by the renderer
-  bool collides = true;     ///< takes part in collision at all
+  Shape shape;           ///< geometry
+  Pose offset;           ///< pose relative to its body (or in the world for static geoms)
+  Material material;     ///< surface
+  Colour colour;         ///< drawn colour
+  bool visible = true;   ///< drawn by the renderer
+  bool collides = true;  ///< takes part in collision at all
   std::uint32_t category = category::robot;  ///< what this geom is
   std::uint32_t mask = category::all;        ///< what it may touch
-  int group = 0;            ///< scene tag (0 environment, > 0 a robot)
+  int group = 0;                             ///< scene tag (0 environment, > 0 a robot)
 };
 
 /// A rigid body made of one main shape (which gives its mass distribution).
 struct BodySpec {
-  std::string name;         ///< for messages and the scene, e.g. "dog.trunk"
-  Shape shape;              ///< main shape, centred on the body
-  double mass = 1.0;        ///< kg, > 0
-  Pose pose;                ///< initial pose in the world
-  Material material;        ///< surface of the main shape
-  Colour colour;            ///< drawn colour of the main shape
-  bool visible = true;      ///< draw the main shape
-  bool collides = true;     ///< the main shape collides
+  std::string name;                          ///< for messages and the scene, e.g. "dog.trunk"
+  Shape shape;                               ///< main shape, centred on the body
+  double mass = 1.0;                         ///< kg, > 0
+  Pose pose;                                 ///< initial pose in the world
+  Material material;                         ///< surface of the main shape
+  Colour colour;                             ///< drawn colour of the main shape
+  bool visible = true;                       ///< draw the main shape
+  bool collides = true;                      ///< the main shape collides
   std::uint32_t category = category::robot;  ///< collision category of the main shape
   std::uint32_t mask = category::all;        ///< collision mask of the main shape
-  int group = 0;            ///< scene tag
+  int group = 0;                             ///< scene tag
 };
 
 class World;
@@ -190,7 +193,8 @@ class Joint {
 
 /// How a servo produces its effort.
 enum class ServoMode {
-  velocity,  ///< ODE joint motor: velocity target gain*(target-pos), effort capped at power (one solver row)
+  velocity,  ///< ODE joint motor: velocity target gain*(target-pos), effort capped at power (one
+             ///< solver row)
   pid        ///< a torque stiffness*(target-pos) - damping*rate, capped at power (no solver row);
              ///< the damping is taken implicitly, so that it cannot overshoot on a light link
 };
@@ -199,14 +203,15 @@ enum class ServoMode {
 /// Motor value y in [-1,1] maps linearly onto [min, max] (each half separately when the range is
 /// asymmetric about 0); the sensor is the true position mapped back the same way.
 struct ServoConfig {
-  double min = -1.0;          ///< lower end of the range, rad or m
-  double max = 1.0;           ///< upper end of the range, rad or m
-  double power = 1.0;         ///< maximal torque (N m) or force (N), > 0
-  double damping = 0.1;       ///< viscous damping, N m s/rad (or N s/m), >= 0
-  double max_velocity = 10;   ///< fastest commanded rate, rad/s or m/s, > 0
-  double gain = 20;           ///< velocity mode: 1/s from position error to rate; pid: stiffness = gain*power/range
+  double min = -1.0;         ///< lower end of the range, rad or m
+  double max = 1.0;          ///< upper end of the range, rad or m
+  double power = 1.0;        ///< maximal torque (N m) or force (N), > 0
+  double damping = 0.1;      ///< viscous damping, N m s/rad (or N s/m), >= 0
+  double max_velocity = 10;  ///< fastest commanded rate, rad/s or m/s, > 0
+  double gain =
+      20;  ///< velocity mode: 1/s from position error to rate; pid: stiffness = gain*power/range
   ServoMode mode = ServoMode::velocity;  ///< how effort is produced
-  double stop_margin = 0.1;   ///< joint stops sit this fraction of the range beyond [min, max]
+  double stop_margin = 0.1;  ///< joint stops sit this fraction of the range beyond [min, max]
   /// throws InputError naming the first bad member
   void validate() const;
 };
@@ -241,8 +246,8 @@ class Servo {
   int axis_;
   ServoConfig cfg_;
   double target_ = 0;
-  double step_;     // physics step, s
-  double inertia_;  // the axis' inertia in the pose the servo was made in
+  double step_;      // physics step, s
+  double inertia_;   // the axis' inertia in the pose the servo was made in
   double implicit_;  // the pid damper's implicit factor 1 + damping x step / inertia
 };
 
@@ -265,23 +270,24 @@ class DivergenceError : public std::runtime_error {
 /// One body's dynamic state, bit for bit: ODE integrates the quaternion and derives the rotation
 /// matrix from it, so both are kept exactly as ODE holds them.
 struct BodyState {
-  std::string name;                   ///< the body's name (checked on restore)
-  Vec3 position{};                    ///< centre of mass, m
+  std::string name;                    ///< the body's name (checked on restore)
+  Vec3 position{};                     ///< centre of mass, m
   std::array<double, 4> quaternion{};  ///< orientation (w, x, y, z), as dBodyGetQuaternion
   std::array<double, 12> rotation{};   ///< ODE's 3 x 4 rotation matrix, as dBodyGetRotation
-  Vec3 linear_velocity{};             ///< m/s
-  Vec3 angular_velocity{};            ///< rad/s, world frame
+  Vec3 linear_velocity{};              ///< m/s
+  Vec3 angular_velocity{};             ///< rad/s, world frame
 };
 
 /// Everything in a World that changes while it runs (for checkpoints). Joints carry no state of
 /// their own between steps; contact joints live for one step only.
 struct WorldState {
-  double time = 0;                  ///< simulated time, s
-  std::uint64_t steps = 0;          ///< physics steps taken
-  std::uint64_t rand_state = 0;     ///< ODE's random state for this world
-  std::vector<BodyState> bodies;    ///< every body, in creation order
+  double time = 0;                    ///< simulated time, s
+  std::uint64_t steps = 0;            ///< physics steps taken
+  std::uint64_t rand_state = 0;       ///< ODE's random state for this world
+  std::vector<BodyState> bodies;      ///< every body, in creation order
   std::vector<double> servo_targets;  ///< every servo's motor value, in creation order
-  std::vector<int> geom_order;      ///< the collision spaces' geom order (dynamic, then static), as indices in creation order
+  std::vector<int> geom_order;  ///< the collision spaces' geom order (dynamic, then static), as
+                                ///< indices in creation order
 };
 
 /// The world: RAII over ODE's init, world, collision space and contact group. Non-copyable.

@@ -14,7 +14,8 @@ using Mat4 = std::array<double, 16>;
 /// The product a * b.
 Mat4 multiply(const Mat4& a, const Mat4& b);
 
-/// A view matrix: world to eye coordinates for an eye at `eye` looking at `target`, `up` roughly up.
+/// A view matrix: world to eye coordinates for an eye at `eye` looking at `target`, `up` roughly
+/// up.
 Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up);
 
 /// A perspective projection (GL clip space) with vertical field of view `fov_deg` (deg), aspect

@@ -28,12 +28,13 @@ struct RenderConfig {
   /// wide views; 0 or 1 = off (the default: on llvmpipe 4 samples about double the frame time);
   /// more than the GL offers (llvmpipe: 4) is reduced to its maximum
   int msaa_samples = 0;
-  bool shadows = true;        ///< cast shadows from a shadow map of the sun light
+  bool shadows = true;         ///< cast shadows from a shadow map of the sun light
   int shadow_map_size = 1024;  ///< side of the square shadow depth map, texels, [256, 8192]
   /// half side of the square ground region around the camera target that receives shadows, m,
   /// [1, 100]; smaller gives sharper shadows
   double shadow_extent = 8.0;
-  double light_azimuth_deg = -30.0;    ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
+  double light_azimuth_deg =
+      -30.0;  ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
   double light_elevation_deg = 60.0;  ///< height of the sun above the horizon, deg, [10, 90]
   double tile_size = 1.0;             ///< side of one ground checker tile, m, [0.01, 100]
   /// distance from the camera at which the ground fades fully into the sky colour, m, [1, 10000]
@@ -56,11 +57,12 @@ enum class CameraMode {
 /// Where the camera looks from.
 struct CameraConfig {
   CameraMode mode = CameraMode::follow;  ///< viewpoint rule
-  Vec3 eye{4.0, -6.0, 3.0};             ///< fixed mode: camera position, m, each in [-1000, 1000]
-  Vec3 target{0.0, 0.0, 0.3};           ///< fixed and top modes: point looked at, m, each in [-1000, 1000]
-  double distance = 3.5;  ///< follow mode: horizontal distance from the focus, m, [0.1, 1000]
-  double height = 1.8;    ///< follow mode: eye height above the focus, m, [-100, 1000]
-  /// follow mode: compass angle of the eye seen from the focus, from +x towards +y, deg, [-360, 360]
+  Vec3 eye{4.0, -6.0, 3.0};              ///< fixed mode: camera position, m, each in [-1000, 1000]
+  Vec3 target{0.0, 0.0, 0.3};  ///< fixed and top modes: point looked at, m, each in [-1000, 1000]
+  double distance = 3.5;       ///< follow mode: horizontal distance from the focus, m, [0.1, 1000]
+  double height = 1.8;         ///< follow mode: eye height above the focus, m, [-100, 1000]
+  /// follow mode: compass angle of the eye seen from the focus, from +x towards +y, deg, [-360,
+  /// 360]
   double azimuth_deg = -60.0;
   /// follow mode: time constant of the exponential smoothing of the focus, s of simulated time,
   /// [0, 100]; 0 = no smoothing

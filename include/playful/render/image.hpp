@@ -9,9 +9,9 @@ namespace playful::render {
 
 /// An 8-bit RGB image, rows top first, 3 bytes per pixel, no padding.
 struct Image {
-  int width = 0;                   ///< pixels
-  int height = 0;                  ///< pixels
-  std::vector<std::uint8_t> rgb;   ///< width * height * 3 bytes
+  int width = 0;                  ///< pixels
+  int height = 0;                 ///< pixels
+  std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes
 
   /// Resizes to width x height (contents unspecified); no allocation if the size is unchanged.
   void resize(int w, int h) {

@@ -40,6 +40,7 @@ class Renderer {
 
 /// One frame of `scene` with a fresh renderer (the camera jumps straight to its target): for users'
 /// own programs and quick looks. Slow for many frames; keep a Renderer for those.
-Image snapshot(const Scene& scene, const CameraConfig& camera = {}, const RenderConfig& config = {});
+Image snapshot(const Scene& scene, const CameraConfig& camera = {},
+               const RenderConfig& config = {});
 
 }  // namespace playful::render

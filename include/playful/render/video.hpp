@@ -1,10 +1,11 @@
 // video.hpp: frames as numbered PNG files, and H.264 video through the ffmpeg program.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 
 #include "playful/params.hpp"
 #include "playful/render/image.hpp"
@@ -34,8 +35,9 @@ class FrameWriter {
 
 /// Encoder settings of VideoWriter.
 struct VideoConfig {
-  int crf = 20;                     ///< x264 constant rate factor, -, [0, 51]: lower is better
-  std::string preset = "veryfast";  ///< x264 speed preset, -, ultrafast|superfast|veryfast|faster|fast|medium|slow
+  int crf = 20;  ///< x264 constant rate factor, -, [0, 51]: lower is better
+  std::string preset =
+      "veryfast";  ///< x264 speed preset, -, ultrafast|superfast|veryfast|faster|fast|medium|slow
   /// the encoder program, a name searched in PATH or a path (not bound as a parameter)
   std::string program = "ffmpeg";
 
@@ -51,7 +53,8 @@ class VideoWriter {
  public:
   /// Starts ffmpeg writing `path` at `fps` frames per second of width x height pixels (both even).
   /// Throws std::runtime_error("ffmpeg not found: install ffmpeg or run without --video") when the
-  /// program is not in PATH, InputError for a bad size or fps, std::runtime_error if spawning fails.
+  /// program is not in PATH, InputError for a bad size or fps, std::runtime_error if spawning
+  /// fails.
   VideoWriter(const std::filesystem::path& path, int width, int height, double fps,
               const VideoConfig& config = {});
   /// Closes the pipe and waits for ffmpeg; a failure here is not reported (call close()).

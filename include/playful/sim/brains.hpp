@@ -29,6 +29,7 @@ struct BrainConfig {
 };
 
 /// Makes the chosen controller for n sensors and m motors.
-std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m, const BrainConfig& config);
+std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,
+                                                const BrainConfig& config);
 
 }  // namespace playful::sim

@@ -21,7 +21,8 @@ namespace playful::sim {
 struct Checkpoint {
   std::string program;     ///< the program that wrote it
   std::uint64_t seed = 0;  ///< its --seed
-  std::vector<std::pair<std::string, std::string>> parameters;  ///< every parameter as exact text, in table order
+  std::vector<std::pair<std::string, std::string>>
+      parameters;                    ///< every parameter as exact text, in table order
   std::string robot;                 ///< the robot's name
   std::vector<std::string> sensors;  ///< the robot's sensor names
   std::vector<std::string> motors;   ///< the robot's motor names
@@ -33,8 +34,9 @@ struct Checkpoint {
 };
 
 /// The current state of a run.
-Checkpoint capture_checkpoint(const Experiment& experiment, const std::string& program, std::uint64_t seed,
-                              const ParamTable& params, double next_record, bool row_at_checkpoint);
+Checkpoint capture_checkpoint(const Experiment& experiment, const std::string& program,
+                              std::uint64_t seed, const ParamTable& params, double next_record,
+                              bool row_at_checkpoint);
 
 /// The checkpoint as JSON text (doubles in shortest round-trip form).
 std::string checkpoint_json(const Checkpoint& checkpoint);
@@ -48,12 +50,13 @@ Checkpoint read_checkpoint(const std::filesystem::path& file);
 
 /// Throws InputError naming the first difference between the checkpoint and this run: the
 /// program, the seed or a parameter's value.
-void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& program, std::uint64_t seed,
-                          const ParamTable& params, const std::string& source);
+void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& program,
+                          std::uint64_t seed, const ParamTable& params, const std::string& source);
 
 /// Checks the robot's name, sensors and motors against the checkpoint, then restores the world,
 /// the controller and the loop. Throws InputError on a mismatch (before changing anything when
 /// the robot differs).
-void restore_checkpoint(const Checkpoint& checkpoint, Experiment& experiment, const std::string& source);
+void restore_checkpoint(const Checkpoint& checkpoint, Experiment& experiment,
+                        const std::string& source);
 
 }  // namespace playful::sim

@@ -32,10 +32,12 @@ class Metric : public StepObserver {
 
 /// Parameters of the standard metrics.
 struct MetricsConfig {
-  double rest_window = 2.0;      ///< window of the activity measure, s, [0.1, 600]
-  double rest_threshold = 0.1;   ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
-  double rest_settle = 3.0;      ///< the activity is measured from this long after the hold ends, s, [0, 600]
-  double last_window = 60.0;     ///< "last minute" averages over this much simulated time, s, [1, 1e6]
+  double rest_window = 2.0;  ///< window of the activity measure, s, [0.1, 600]
+  double rest_threshold =
+      0.1;  ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
+  double rest_settle =
+      3.0;  ///< the activity is measured from this long after the hold ends, s, [0, 600]
+  double last_window = 60.0;  ///< "last minute" averages over this much simulated time, s, [1, 1e6]
   /// throws InputError naming the bad member
   void validate() const;
   /// binds every member under "<prefix>.<member>"
@@ -45,10 +47,11 @@ struct MetricsConfig {
 /// Activity and learning: left_rest_s (the first time the activity, the RMS over the sensors of
 /// each sensor's deviation from its mean over the last rest_window seconds, exceeded
 /// rest_threshold; measured from rest_settle seconds after the hold ends, when a body let go has
-/// settled on its legs), mean_activity (over the same span), mean_tle_last_min and mean_model_error_last_min (averages of
-/// the controller's inspectables "E" and "xi_norm" over the last last_window seconds; null when the
-/// controller has none), distance_m (path length of the main body in the ground plane, sampled
-/// every control step), net_displacement_m and mean_speed_mps.
+/// settled on its legs), mean_activity (over the same span), mean_tle_last_min and
+/// mean_model_error_last_min (averages of the controller's inspectables "E" and "xi_norm" over the
+/// last last_window seconds; null when the controller has none), distance_m (path length of the
+/// main body in the ground plane, sampled every control step), net_displacement_m and
+/// mean_speed_mps.
 class StandardMetrics : public Metric {
  public:
   /// sized for the experiment's robot and control period

@@ -12,6 +12,7 @@ namespace playful::sim {
 /// with epsC = epsA = 0.1, steps4Delay 2, steps4Averaging 2 and the "root" normalisation on both
 /// learning steps, and the body held for 1 s before it is released; QuickStep with 10 sweeps (the
 /// dog's torque servos add no solver rows). Overwrites those members only.
-void dog_reference_setup(physics::WorldConfig& world, BrainConfig& brain, ExperimentConfig& experiment);
+void dog_reference_setup(physics::WorldConfig& world, BrainConfig& brain,
+                         ExperimentConfig& experiment);
 
 }  // namespace playful::sim

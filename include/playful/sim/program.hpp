@@ -26,36 +26,39 @@ namespace playful::sim {
 
 /// Exit codes of the experiment programs.
 namespace exit_code {
-inline constexpr int ok = 0;           ///< the run finished
-inline constexpr int bad_input = 2;    ///< a flag, --set value or file was wrong; nothing written
-inline constexpr int diverged = 3;     ///< the simulation blew up; summary and series written up to it
-inline constexpr int failed = 4;       ///< an output could not be written, or another runtime error
-inline constexpr int interrupted = 130;  ///< SIGINT or SIGTERM; outputs flushed, status "interrupted"
+inline constexpr int ok = 0;         ///< the run finished
+inline constexpr int bad_input = 2;  ///< a flag, --set value or file was wrong; nothing written
+inline constexpr int diverged = 3;  ///< the simulation blew up; summary and series written up to it
+inline constexpr int failed = 4;    ///< an output could not be written, or another runtime error
+inline constexpr int interrupted =
+    130;  ///< SIGINT or SIGTERM; outputs flushed, status "interrupted"
 }  // namespace exit_code
 
 /// Parses a duration: a number with unit s, m or h ("90s", "10m", "1.5h"; a bare number is
 /// seconds), or a number of control steps ("5000steps"), which needs `control_period` (s).
 /// Throws InputError naming the option `what` and the text.
-double parse_duration(const std::string& text, double control_period, const std::string& what = "--simtime");
+double parse_duration(const std::string& text, double control_period,
+                      const std::string& what = "--simtime");
 
 /// Parses "WxH" (each 16..8192); throws InputError naming the text.
 std::pair<int, int> parse_size(const std::string& text);
 
 /// The shared options of every program, as parsed.
 struct RunOptions {
-  std::string simtime = "60s";       ///< --simtime, as given (resolved by Run::execute)
-  std::uint64_t seed = 1;            ///< --seed
-  std::filesystem::path out;         ///< --out, default out/<program>
-  bool frames = false;               ///< --frames: write frames/frame_%06d.png
-  bool video = false;                ///< --video: write video.mp4 through ffmpeg
-  double fps = 25;                   ///< --fps, frames per simulated second
-  int width = 640;                   ///< --size W
-  int height = 480;                  ///< --size H
-  bool quiet = false;                ///< --quiet: no progress line, no closing line
-  double record_interval = 0.05;     ///< --record-interval, s of simulated time between rows of series.csv
-  bool plots = true;                 ///< write plot.gp and, with gnuplot, the PNG plots
-  std::string checkpoint_every;      ///< --checkpoint-every, a duration as given; empty: no checkpoints
-  std::filesystem::path resume;      ///< --resume FILE; empty: a fresh run
+  std::string simtime = "60s";  ///< --simtime, as given (resolved by Run::execute)
+  std::uint64_t seed = 1;       ///< --seed
+  std::filesystem::path out;    ///< --out, default out/<program>
+  bool frames = false;          ///< --frames: write frames/frame_%06d.png
+  bool video = false;           ///< --video: write video.mp4 through ffmpeg
+  double fps = 25;              ///< --fps, frames per simulated second
+  int width = 640;              ///< --size W
+  int height = 480;             ///< --size H
+  bool quiet = false;           ///< --quiet: no progress line, no closing line
+  double record_interval =
+      0.05;           ///< --record-interval, s of simulated time between rows of series.csv
+  bool plots = true;  ///< write plot.gp and, with gnuplot, the PNG plots
+  std::string checkpoint_every;  ///< --checkpoint-every, a duration as given; empty: no checkpoints
+  std::filesystem::path resume;  ///< --resume FILE; empty: a fresh run
 };
 
 /// One run of a program: what the body function gets.
@@ -70,7 +73,9 @@ class Run {
   /// adds a metric reported in summary.json (not owned; must live until execute returns)
   void add_metric(Metric& metric) { metrics_.push_back(&metric); }
   /// adds an extra entry to summary.json's "metrics" computed at the end
-  void add_metric_function(std::function<void(MetricsSink&)> f) { metric_functions_.push_back(std::move(f)); }
+  void add_metric_function(std::function<void(MetricsSink&)> f) {
+    metric_functions_.push_back(std::move(f));
+  }
   /// runs the experiment for --simtime with recording, metrics, frames, video, progress and
   /// summary. Catches divergence (exit status 3) and interruption (130); returns the status.
   /// With --checkpoint-every it writes checkpoint.json (atomically) every so much simulated time;
@@ -80,18 +85,26 @@ class Run {
   /// for programs without a physics world (e.g. one_dim): writes `columns` and `rows` as
   /// series.csv, summary.json (with the metrics of `metrics`), and plot.gp with `plot_script`
   /// (gnuplot commands run in the output folder); returns the exit status (0)
-  int write_outputs(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
-                    double simulated_s, std::uint64_t steps, double wall_s,
-                    const std::function<void(MetricsSink&)>& metrics, const std::string& plot_script);
+  int write_outputs(const std::vector<std::string>& columns,
+                    const std::vector<std::vector<double>>& rows, double simulated_s,
+                    std::uint64_t steps, double wall_s,
+                    const std::function<void(MetricsSink&)>& metrics,
+                    const std::string& plot_script);
   /// the requested duration in seconds, with "steps" counted at `control_period` s each
   double simtime(double control_period) const;
 
  private:
   friend class Program;
-  Run(std::string program, RunOptions opts, const ParamTable& params, const render::RenderConfig& render,
-      const render::CameraConfig& camera, const render::VideoConfig& video, const MetricsConfig& metrics)
-      : program_(std::move(program)), opts_(std::move(opts)), params_(params), render_(render), camera_(camera),
-        video_(video), metrics_config_(metrics) {}
+  Run(std::string program, RunOptions opts, const ParamTable& params,
+      const render::RenderConfig& render, const render::CameraConfig& camera,
+      const render::VideoConfig& video, const MetricsConfig& metrics)
+      : program_(std::move(program)),
+        opts_(std::move(opts)),
+        params_(params),
+        render_(render),
+        camera_(camera),
+        video_(video),
+        metrics_config_(metrics) {}
   std::string program_;
   RunOptions opts_;
   const ParamTable& params_;

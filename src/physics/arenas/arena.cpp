@@ -45,13 +45,15 @@ FlatFloor::FlatFloor(World& world, const FloorConfig& config) {
 void WalledSquareConfig::validate() const {
   check(half_size >= 0.5 && half_size <= 1000, "arena.half_size", half_size, "[0.5, 1000]");
   check(wall_height >= 0.01 && wall_height <= 100, "arena.wall_height", wall_height, "[0.01, 100]");
-  check(wall_thickness >= 0.01 && wall_thickness <= 10, "arena.wall_thickness", wall_thickness, "[0.01, 10]");
+  check(wall_thickness >= 0.01 && wall_thickness <= 10, "arena.wall_thickness", wall_thickness,
+        "[0.01, 10]");
   ground.validate();
   wall.validate();
 }
 
 void WalledSquareConfig::bind(ParamTable& t, const std::string& p) {
-  t.real(p + ".half_size", half_size, 0.5, 1000, "m", "distance from the centre to the walls' centre line");
+  t.real(p + ".half_size", half_size, 0.5, 1000, "m",
+         "distance from the centre to the walls' centre line");
   t.real(p + ".wall_height", wall_height, 0.01, 100, "m", "wall height");
   t.real(p + ".wall_thickness", wall_thickness, 0.01, 10, "m", "wall thickness");
   ground.bind(t, p + ".ground");
@@ -65,15 +67,20 @@ WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) : cfg
                   Colour{0.55f, 0.45f, 0.35f, 1});
 }
 
-int WalledSquare::ring(const Vec3& point) const { return radius_of(point) > cfg_.half_size ? 1 : 0; }
+int WalledSquare::ring(const Vec3& point) const {
+  return radius_of(point) > cfg_.half_size ? 1 : 0;
+}
 
 void BarrierArenaConfig::validate() const {
   for (int i = 0; i < 3; ++i) {
     const std::string n = std::to_string(i + 1);
-    check(positions[i] > 0.1 && positions[i] <= 1000, "arena.barrier" + n + "_position", positions[i], "(0.1, 1000]");
-    check(heights[i] > 0 && heights[i] <= 100, "arena.barrier" + n + "_height", heights[i], "(0, 100]");
+    check(positions[i] > 0.1 && positions[i] <= 1000, "arena.barrier" + n + "_position",
+          positions[i], "(0.1, 1000]");
+    check(heights[i] > 0 && heights[i] <= 100, "arena.barrier" + n + "_height", heights[i],
+          "(0, 100]");
     if (i > 0 && !(positions[i] > positions[i - 1] + thickness))
-      check(false, "arena.barrier" + n + "_position", positions[i], "(beyond the barrier inside it)");
+      check(false, "arena.barrier" + n + "_position", positions[i],
+            "(beyond the barrier inside it)");
   }
   check(thickness >= 0.01 && thickness <= 10, "arena.thickness", thickness, "[0.01, 10]");
   if (outer_wall && !(outer_position > positions[2] + thickness))
@@ -89,14 +96,16 @@ void BarrierArenaConfig::bind(ParamTable& t, const std::string& p) {
     const std::string n = std::to_string(i + 1);
     t.real(p + ".barrier" + n + "_position", positions[i], 0.1, 1000, "m",
            "barrier " + n + " centre line, max(|x|,|y|)");
-    t.real(p + ".barrier" + n + "_height", heights[i], 1e-3, 100, "m", "barrier " + n + " height above the floor");
+    t.real(p + ".barrier" + n + "_height", heights[i], 1e-3, 100, "m",
+           "barrier " + n + " height above the floor");
   }
   t.real(p + ".thickness", thickness, 0.01, 10, "m", "barrier and wall thickness");
   t.flag(p + ".outer_wall", outer_wall, "build the outer boundary wall");
   t.real(p + ".outer_position", outer_position, 0.1, 1000, "m", "outer wall centre line");
   t.real(p + ".outer_height", outer_height, 1e-3, 100, "m", "outer wall height");
-  t.real(p + ".cross_margin", cross_margin, 0, 100, "m",
-         "a barrier counts as crossed when the main body's centre is this far beyond its outer face");
+  t.real(
+      p + ".cross_margin", cross_margin, 0, 100, "m",
+      "a barrier counts as crossed when the main body's centre is this far beyond its outer face");
   ground.bind(t, p + ".ground");
   wall.bind(t, p + ".wall");
 }
@@ -105,10 +114,12 @@ BarrierArena::BarrierArena(World& world, const BarrierArenaConfig& config) : cfg
   cfg_.validate();
   world.add_ground(cfg_.ground);
   // barriers in warm shades getting darker outwards, the outer wall grey
-  const std::array<Colour, 3> colours = {Colour{0.85f, 0.65f, 0.30f, 1}, Colour{0.80f, 0.45f, 0.25f, 1},
+  const std::array<Colour, 3> colours = {Colour{0.85f, 0.65f, 0.30f, 1},
+                                         Colour{0.80f, 0.45f, 0.25f, 1},
                                          Colour{0.65f, 0.30f, 0.25f, 1}};
   for (int i = 0; i < 3; ++i)
-    add_square_ring(world, cfg_.positions[i], cfg_.thickness, cfg_.heights[i], cfg_.wall, colours[i]);
+    add_square_ring(world, cfg_.positions[i], cfg_.thickness, cfg_.heights[i], cfg_.wall,
+                    colours[i]);
   if (cfg_.outer_wall)
     add_square_ring(world, cfg_.outer_position, cfg_.thickness, cfg_.outer_height, cfg_.wall,
                     Colour{0.5f, 0.5f, 0.55f, 1});

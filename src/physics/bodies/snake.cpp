@@ -48,10 +48,14 @@ namespace {
 
 const char* kind_name(SnakeKind k) {
   switch (k) {
-    case SnakeKind::planar: return "snake";
-    case SnakeKind::servo3d: return "snake3d";
-    case SnakeKind::flatfoot: return "flatsnake";
-    case SnakeKind::hurling: return "hurlingsnake";
+    case SnakeKind::planar:
+      return "snake";
+    case SnakeKind::servo3d:
+      return "snake3d";
+    case SnakeKind::flatfoot:
+      return "flatsnake";
+    case SnakeKind::hurling:
+      return "hurlingsnake";
   }
   return "snake";
 }
@@ -133,7 +137,9 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
         add_servo("pitch_" + k, j, 1, sc);
         break;
       }
-      case SnakeKind::hurling: add_ball(a, b, anchor); break;
+      case SnakeKind::hurling:
+        add_ball(a, b, anchor);
+        break;
     }
   }
 
