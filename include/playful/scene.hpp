@@ -1,5 +1,6 @@
 // scene.hpp: the plain description of what is to be drawn. physics writes it, render reads it,
-// neither depends on the other. Header-only, no dependencies beyond the standard library.
+// neither depends on the other. Header-only, no dependencies beyond the standard library; its
+// vectors and matrices are those of math.hpp.
 #pragma once
 
 #include <array>
@@ -7,16 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "playful/math.hpp"
+
 namespace playful {
-
-/// A point or direction in metres, world frame, z up.
-using Vec3 = std::array<double, 3>;
-
-/// A rotation as a row-major 3x3 matrix: column j is body axis j expressed in world coordinates.
-using Mat3 = std::array<double, 9>;
-
-/// The identity rotation.
-inline constexpr Mat3 kIdentity3 = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
 /// Position (m) and orientation of a shape's centre in the world frame.
 struct Pose {

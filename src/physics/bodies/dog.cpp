@@ -12,11 +12,6 @@ namespace playful::physics {
 
 namespace {
 
-using detail::add;
-using detail::rotate;
-using detail::scale;
-using detail::sub;
-
 constexpr double kPi = std::numbers::pi;
 
 // direction of a leg segment hanging at `angle` from the vertical, positive forward (+x)
@@ -164,10 +159,10 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
                      double mass, Colour colour) -> Body& {
     BodySpec s;
     s.name = n + part;
-    s.shape = Shape::capsule(radius, detail::norm(sub(b, a)));
+    s.shape = Shape::capsule(radius, norm(sub(b, a)));
     s.mass = mass;
     s.pose.position = scale(add(a, b), 0.5);
-    s.pose.rotation = detail::z_onto(sub(b, a));
+    s.pose.rotation = z_onto(sub(b, a));
     s.material = surface;
     s.colour = colour;
     return add_body(s);
@@ -222,10 +217,10 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
     GeomSpec head;
     head.shape = Shape::capsule(c.head_radius, c.head_length);
     const Pose np = neck.pose();
-    const Mat3 inv = detail::transpose(np.rotation);
+    const Mat3 inv = transpose(np.rotation);
     const Vec3 head_centre = add(neck_tip, {c.head_length / 2, 0, 0});
     head.offset.position = rotate(inv, sub(head_centre, np.position));
-    head.offset.rotation = detail::multiply(inv, detail::z_onto({1, 0, 0}));
+    head.offset.rotation = multiply(inv, z_onto({1, 0, 0}));
     head.material = surface;
     head.colour = {0.90f, 0.75f, 0.50f, 1};
     head.group = group;

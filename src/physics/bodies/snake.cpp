@@ -106,7 +106,7 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
     } else {
       s.shape = Shape::capsule(c.segment_radius, c.segment_length);
       s.mass = c.segment_mass;
-      s.pose.rotation = detail::z_onto({1, 0, 0});
+      s.pose.rotation = z_onto({1, 0, 0});
     }
     if (i == 0) s.colour = {0.85f, 0.30f, 0.20f, 1};
     parts.push_back(&add_body(s));

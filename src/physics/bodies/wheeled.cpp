@@ -72,7 +72,7 @@ Wheeled::Wheeled(World& world, const WheeledConfig& config, Vec3 position, int g
     w.shape = Shape::cylinder(c.wheel_radius, c.wheel_width);
     w.mass = c.wheel_mass;
     w.pose.position = centre;
-    w.pose.rotation = detail::z_onto({0, 1, 0});
+    w.pose.rotation = z_onto({0, 1, 0});
     w.material.friction = c.friction;
     w.colour = i == 0 ? Colour{0.2f, 0.3f, 0.8f, 1} : Colour{0.8f, 0.3f, 0.2f, 1};
     Body& wheel = add_body(w);
