@@ -13,12 +13,13 @@ struct InchwormConfig {
   double leg_length = 0.3;   ///< length of each leg, m
   double power = 1.0;        ///< servo torque limit, N m
   double range = 1.0;        ///< each leg swings within [-range, range], rad
-  /// registers every member with the program's parameter table
-  void bind(ParamTable& t) {
-    t.real("inchworm.body_length", body_length, 0.1, 5, "m", "length of the body box");
-    t.real("inchworm.leg_length", leg_length, 0.05, 2, "m", "length of each leg");
-    t.real("inchworm.power", power, 0.01, 100, "N m", "servo torque limit");
-    t.real("inchworm.range", range, 0.1, 2.5, "rad", "each leg swings within [-range, range]");
+  /// declares each member in one line: name, member, range, unit, description. --params,
+  /// --set and validate() all work from these lines
+  void bind(ParamTable& t, const std::string& p = "inchworm") {
+    t.real(p + ".body_length", body_length, {0.1, 5}, "m", "length of the body box");
+    t.real(p + ".leg_length", leg_length, {0.05, 2}, "m", "length of each leg");
+    t.real(p + ".power", power, Range::positive(100), "N m", "servo torque limit");
+    t.real(p + ".range", range, Range::open_closed(0, 2.5), "rad", "legs swing within +-range");
   }
 };
 
@@ -27,6 +28,7 @@ struct InchwormConfig {
 class Inchworm : public physics::ServoRobot {
  public:
   Inchworm(physics::World& world, const InchwormConfig& c) : ServoRobot(world, "inchworm") {
+    validate_bound(c, "inchworm");         // each member against its declared range (InputError)
     const double z = c.leg_length + 0.05;  // height of the box's centre above the floor
     // the first body added is the main body: its pose stands for the robot's
     auto& body = add_body({.name = "inchworm.body",

@@ -1,5 +1,12 @@
 // params.hpp: named, documented, range-checked parameters bound to the members of plain config
-// structs, so that every experiment program can list them (--params) and set them (--set K=V).
+// structs. A config's bind() is the one declaration of each of its parameters: its name, type,
+// default (the member's value when bound), range, unit and description, one line each:
+//
+//   t.real(p + ".neck_power", neck_power, Range::positive(1000), "N m", "neck servo torque");
+//
+// Everything else is derived from that line: --params lists it, --set K=V parses and checks it,
+// and validate() checks the member's current value against the same range. A check that
+// compares members (a barrier beyond the one inside it) is registered in bind() with check().
 // Header-only, no dependencies beyond the standard library.
 #pragma once
 
@@ -8,20 +15,15 @@
 #include <functional>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
-namespace playful {
+#include "playful/errors.hpp"
 
-/// Bad user input: an unknown name, a malformed or out-of-range value. Programs print what() and
-/// exit 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace playful {
 
 /// Parses a whole string as a finite double; throws InputError naming `what` on failure.
 inline double parse_real(const std::string& text, const std::string& what) {
@@ -61,55 +63,102 @@ inline std::string format_real(double v) {
   return std::string(buf, p);
 }
 
-/// One named parameter: how to read, write and describe it.
+/// An interval of real values, each end closed or open, written as in mathematics: "[0, 1]",
+/// "(0, 1000]". `{lo, hi}` is the closed interval; an end may be infinite.
+struct Range {
+  double lo;             ///< lower end
+  double hi;             ///< upper end
+  bool lo_open = false;  ///< lo itself is excluded
+  bool hi_open = false;  ///< hi itself is excluded
+  /// [lo, hi]
+  constexpr Range(double lo_end, double hi_end, bool lo_excluded = false, bool hi_excluded = false)
+      : lo(lo_end), hi(hi_end), lo_open(lo_excluded), hi_open(hi_excluded) {}
+  /// [lo, hi]
+  static constexpr Range closed(double lo, double hi) { return {lo, hi}; }
+  /// (lo, hi)
+  static constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
+  /// (lo, hi]
+  static constexpr Range open_closed(double lo, double hi) { return {lo, hi, true, false}; }
+  /// [lo, hi)
+  static constexpr Range closed_open(double lo, double hi) { return {lo, hi, false, true}; }
+  /// (0, hi]: greater than zero
+  static constexpr Range positive(double hi) { return open_closed(0, hi); }
+  /// true when v lies in the interval (never for NaN)
+  constexpr bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  /// the interval as text, e.g. "(0, 1000]"
+  std::string text() const {
+    // appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "[" + std::string
+    std::string s(lo_open ? "(" : "[");
+    s.append(format_real(lo)).append(", ").append(format_real(hi)).append(hi_open ? ")" : "]");
+    return s;
+  }
+};
+
+/// An inclusive interval of integers: "[1, 100]".
+struct Count {
+  long long lo;  ///< smallest allowed value
+  long long hi;  ///< largest allowed value
+  /// true when lo <= v <= hi
+  constexpr bool contains(long long v) const { return v >= lo && v <= hi; }
+  /// the interval as text, e.g. "[1, 100]"
+  std::string text() const {
+    std::string s("[");
+    s.append(std::to_string(lo)).append(", ").append(std::to_string(hi)).append("]");
+    return s;
+  }
+};
+
+/// One named parameter: how to read, write, check and describe it.
 struct Param {
   std::string name;           ///< dotted name, e.g. "dog.power_factor"
-  std::string type;           ///< "real", "int", "bool" or "choice"
+  std::string type;           ///< "real", "int", "bool", "choice" or "reals" (a list)
   std::string unit;           ///< SI unit or "-" for none
-  std::string range;          ///< human-readable range, e.g. "[0, 10]" or "step|quick"
+  std::string range;          ///< the range as text, e.g. "(0, 10]" or "step|quick"
   std::string description;    ///< one line
   std::string default_value;  ///< the value when bound, as text
   std::function<void(const std::string&)> set;  ///< parse, range-check and store; throws InputError
   std::function<std::string()> get;             ///< the current value as text
+  std::function<void()> check;  ///< checks the current value; throws InputError naming it
 };
 
 /// A table of parameters bound to config members. The bound structs must outlive the table.
 class ParamTable {
  public:
-  /// Binds a real member with its inclusive range [lo, hi].
-  void real(const std::string& name, double& member, double lo, double hi, const std::string& unit,
+  /// Binds a real member to `range`.
+  void real(const std::string& name, double& member, Range range, const std::string& unit,
             const std::string& description) {
     double* p = &member;
-    // std::string("[").append(...): gcc 12 warns falsely (-Wrestrict) on "[" + std::string
-    add({name, "real", unit,
-         std::string("[").append(format_real(lo)) + ", " + format_real(hi) + "]", description,
-         format_real(member),
-         [p, lo, hi, name](const std::string& t) {
-           double v = parse_real(t, name);
-           if (v < lo || v > hi)
-             throw InputError(name + ": " + t + " is out of range [" + format_real(lo) + ", " +
-                              format_real(hi) + "]");
+    add({name, "real", unit, range.text(), description, format_real(member),
+         [p, range, name](const std::string& t) {
+           const double v = parse_real(t, name);
+           if (!range.contains(v)) throw out_of_range(name, t, range.text());
            *p = v;
          },
-         [p] { return format_real(*p); }});
+         [p] { return format_real(*p); },
+         [p, range, name] {
+           if (!range.contains(*p)) throw out_of_range(name, format_real(*p), range.text());
+         }});
   }
 
-  /// Binds an integer member with its inclusive range [lo, hi].
+  /// Binds an integer member to `range`.
   template <class Int>
-  void integer(const std::string& name, Int& member, long long lo, long long hi,
-               const std::string& unit, const std::string& description) {
+  void integer(const std::string& name, Int& member, Count range, const std::string& unit,
+               const std::string& description) {
     Int* p = &member;
-    add({name, "int", unit,
-         std::string("[").append(std::to_string(lo)) + ", " + std::to_string(hi) + "]", description,
-         std::to_string(member),
-         [p, lo, hi, name](const std::string& t) {
-           long long v = parse_int(t, name);
-           if (v < lo || v > hi)
-             throw InputError(name + ": " + t + " is out of range [" + std::to_string(lo) + ", " +
-                              std::to_string(hi) + "]");
+    add({name, "int", unit, range.text(), description, std::to_string(member),
+         [p, range, name](const std::string& t) {
+           const long long v = parse_int(t, name);
+           if (!range.contains(v)) throw out_of_range(name, t, range.text());
            *p = static_cast<Int>(v);
          },
-         [p] { return std::to_string(*p); }});
+         [p] { return std::to_string(*p); },
+         [p, range, name] {
+           // compared as the member's own type, so that no large unsigned value wraps
+           if (!(*p >= static_cast<Int>(range.lo) && *p <= static_cast<Int>(range.hi)))
+             throw out_of_range(name, std::to_string(*p), range.text());
+         }});
   }
 
   /// Binds a boolean member.
@@ -117,10 +166,10 @@ class ParamTable {
     bool* p = &member;
     add({name, "bool", "-", "true|false", description, member ? "true" : "false",
          [p, name](const std::string& t) { *p = parse_bool(t, name); },
-         [p] { return std::string(*p ? "true" : "false"); }});
+         [p] { return std::string(*p ? "true" : "false"); }, [] {}});
   }
 
-  /// Binds an enum member to a list of (word, value) choices.
+  /// Binds a member to a list of (word, value) choices: an enum, or a string from a fixed set.
   template <class E>
   void choice(const std::string& name, E& member, std::vector<std::pair<std::string, E>> choices,
               const std::string& description) {
@@ -144,7 +193,66 @@ class ParamTable {
            for (const auto& [w, v] : choices)
              if (v == *p) return w;
            return std::string("?");
+         },
+         [p, choices, name, range] {
+           for (const auto& [w, v] : choices)
+             if (v == *p) return;
+           // a word can be shown as it is; an enum by its number
+           std::string value;
+           if constexpr (std::is_convertible_v<E, std::string>)
+             value = "'" + std::string(*p) + "'";
+           else
+             value = std::to_string(static_cast<long long>(*p));
+           throw InputError(name + ": " + value + " is not one of " + range);
          }});
+  }
+
+  /// Binds a list of reals, written "a,b,c": each value in `range`, `size` values.
+  void reals(const std::string& name, std::vector<double>& member, Range range, Count size,
+             const std::string& unit, const std::string& description) {
+    std::vector<double>* p = &member;
+    const std::string text =
+        std::to_string(size.lo) + ".." + std::to_string(size.hi) + " values in " + range.text();
+    auto check_list = [range, size, name](const std::vector<double>& v, const std::string& t) {
+      if (!size.contains(static_cast<long long>(v.size())))
+        throw InputError(name + ": '" + t + "' has " + std::to_string(v.size()) + " values, not " +
+                         size.text());
+      for (double x : v)
+        if (!range.contains(x))
+          throw InputError(name + ": " + format_real(x) + " in '" + t + "' is out of range " +
+                           range.text());
+    };
+    add({name, "reals", unit, text, description, join(member),
+         [p, name, check_list](const std::string& t) {
+           std::vector<double> v;
+           std::size_t start = 0;
+           while (true) {
+             const std::size_t comma = t.find(',', start);
+             v.push_back(parse_real(t.substr(start, comma - start), name));
+             if (comma == std::string::npos) break;
+             start = comma + 1;
+           }
+           check_list(v, t);
+           *p = std::move(v);
+         },
+         [p] { return join(*p); }, [p, check_list] { check_list(*p, join(*p)); }});
+  }
+
+  /// Registers a check that compares members (e.g. a barrier beyond the one inside it); it
+  /// throws InputError naming the full key of the member at fault. validate() runs it.
+  void check(std::function<void()> f) { checks_.push_back(std::move(f)); }
+
+  /// Records that a parameter was renamed: setting `old_name` fails with a message naming
+  /// `new_name`.
+  void renamed(const std::string& old_name, const std::string& new_name) {
+    renames_.emplace_back(old_name, new_name);
+  }
+
+  /// Checks every bound member's current value against its declaration, then runs the checks
+  /// registered with check(); throws InputError naming the first bad key and its value.
+  void validate() const {
+    for (const auto& p : params_) p.check();
+    for (const auto& f : checks_) f();
   }
 
   /// Sets a parameter by name from text; throws InputError on an unknown name or a bad value.
@@ -155,6 +263,8 @@ class ParamTable {
         p.set(value);
         return;
       }
+    for (const auto& [old_name, new_name] : renames_)
+      if (old_name == name) throw InputError(name + ": renamed to " + new_name);
     throw InputError("unknown parameter '" + name + "' (see --params)");
   }
 
@@ -167,17 +277,19 @@ class ParamTable {
   }
 
   /// True when a parameter of this name is bound.
-  bool has(const std::string& name) const {
-    for (const auto& p : params_)
-      if (p.name == name) return true;
-    return false;
-  }
+  bool has(const std::string& name) const { return find(name) != nullptr; }
 
   /// The current value of a parameter as text; throws InputError for an unknown name.
   std::string get(const std::string& name) const {
-    for (const auto& p : params_)
-      if (p.name == name) return p.get();
+    if (const Param* p = find(name)) return p->get();
     throw InputError("unknown parameter '" + name + "'");
+  }
+
+  /// The parameter of this name, or null.
+  const Param* find(const std::string& name) const {
+    for (const auto& p : params_)
+      if (p.name == name) return &p;
+    return nullptr;
   }
 
   /// All bound parameters, in binding order.
@@ -193,11 +305,36 @@ class ParamTable {
   }
 
  private:
+  static InputError out_of_range(const std::string& name, const std::string& value,
+                                 const std::string& range) {
+    return InputError(name + ": " + value + " is out of range " + range);
+  }
+  static std::string join(const std::vector<double>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i) s += ',';
+      s += format_real(v[i]);
+    }
+    return s;
+  }
   void add(Param p) {
     if (has(p.name)) throw std::logic_error("parameter bound twice: " + p.name);
     params_.push_back(std::move(p));
   }
   std::vector<Param> params_;
+  std::vector<std::function<void()>> checks_;
+  std::vector<std::pair<std::string, std::string>> renames_;
 };
+
+/// Checks a config against its own declaration: binds a copy under `prefix` (as many prefix
+/// arguments as its bind() takes) and validates that table, so that every message names the
+/// full key. The one implementation of every config's validate().
+template <class Config, class... Prefix>
+void validate_bound(const Config& config, const Prefix&... prefix) {
+  Config copy = config;
+  ParamTable table;
+  copy.bind(table, prefix...);
+  table.validate();
+}
 
 }  // namespace playful

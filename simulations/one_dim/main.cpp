@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   int record_every = 50;
   loop.bind(program.params(), "one_dim");
   brain.bind(program.params(), "controller");
-  program.params().integer("one_dim.record_every", record_every, 1, 1000000, "steps",
+  program.params().integer("one_dim.record_every", record_every, {1, 1000000}, "steps",
                            "steps between rows of series.csv");
 
   return program.main(argc, argv, [&](sim::Run& run) {

@@ -47,19 +47,12 @@ void Controller::check_sizes(std::span<const double> x, std::span<double> y) con
                                 " motor values, expected " + std::to_string(m_));
 }
 
-void SineConfig::validate() const {
-  if (!(amplitude >= 0 && amplitude <= 1))
-    throw InputError("sine.amplitude: " + format_real(amplitude) + " is not in [0, 1]");
-  if (!(period >= 2 && period <= 1e9))
-    throw InputError("sine.period: " + format_real(period) + " is not in [2, 1e9]");
-  if (!(std::abs(phase_shift) <= std::numbers::pi))
-    throw InputError("sine.phase_shift: " + format_real(phase_shift) + " is not in [-pi, pi]");
-}
+void SineConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void SineConfig::bind(ParamTable& t, const std::string& p) {
-  t.real(p + ".amplitude", amplitude, 0, 1, "-", "motor amplitude");
-  t.real(p + ".period", period, 2, 1e9, "control steps", "period of the sine");
-  t.real(p + ".phase_shift", phase_shift, -std::numbers::pi, std::numbers::pi, "rad",
+  t.real(p + ".amplitude", amplitude, {0, 1}, "-", "motor amplitude");
+  t.real(p + ".period", period, {2, 1e9}, "control steps", "period of the sine");
+  t.real(p + ".phase_shift", phase_shift, {-std::numbers::pi, std::numbers::pi}, "rad",
          "phase between neighbouring motors");
 }
 

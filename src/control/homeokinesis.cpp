@@ -8,20 +8,6 @@ namespace playful::control {
 
 namespace {
 
-// throws InputError unless lo <= v <= hi (or lo < v when open_low)
-void check_real(const std::string& name, double v, double lo, double hi, bool open_low = false) {
-  const bool ok = std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
-  if (!ok)
-    throw InputError("controller." + name + ": " + format_real(v) + " is not in " +
-                     (open_low ? "(" : "[") + format_real(lo) + ", " + format_real(hi) + "]");
-}
-
-void check_int(const std::string& name, long long v, long long lo, long long hi) {
-  if (v < lo || v > hi)
-    throw InputError("controller." + name + ": " + std::to_string(v) + " is not in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
-
 // elementwise clip of an update to [-limit, limit]
 template <class Derived>
 auto clipped(const Eigen::MatrixBase<Derived>& d, double limit) {
@@ -37,69 +23,49 @@ bool finite(const Eigen::MatrixBase<Derived>& d) {
 
 }  // namespace
 
-void HomeokinesisConfig::validate() const {
-  check_real("epsC", epsC, 0, 10);
-  check_real("c0", c0, -10, 10);
-  check_real("lambda", lambda, 1e-12, 10);
-  check_real("cmax", cmax, 0, 10, true);
-  check_real("hmax", hmax, 0, 10, true);
-  check_real("creativity", creativity, -1, 2);
-  check_real("v_avg_rate", v_avg_rate, 0, 1, true);
-  check_real("harmony", harmony, 0, 10);
-  check_real("epsA", epsA, 0, 10);
-  check_real("amax", amax, 0, 10, true);
-  check_real("damping", damping, 0, 1);
-  check_real("factorS", factorS, 0, 10);
-  check_real("factorb", factorb, 0, 10);
-  check_real("root_scale", root_scale, 0, 100, true);
-  check_real("log_scale", log_scale, 0, 100, true);
-  check_real("norm_eps", norm_eps, 1e-12, 1);
-  check_int("steps4Delay", steps4Delay, 1, 100);
-  check_int("steps4Averaging", steps4Averaging, 1, 100);
-  check_int("feedback_every", feedback_every, 1, 1000000);
-  check_int("inspect_block", inspect_block, 0, 1000);
+void HomeokinesisConfig::validate(const std::string& prefix) const {
+  validate_bound(*this, prefix);
 }
 
 void HomeokinesisConfig::bind(ParamTable& t, const std::string& p) {
   const std::vector<std::pair<std::string, ErrorNorm>> norms = {
       {"plain", ErrorNorm::plain}, {"root", ErrorNorm::root}, {"log", ErrorNorm::log}};
-  t.real(p + ".epsC", epsC, 0, 10, "1/step", "controller learning rate (0 freezes C, h)");
-  t.real(p + ".c0", c0, -10, 10, "-",
+  t.real(p + ".epsC", epsC, {0, 10}, "1/step", "controller learning rate (0 freezes C, h)");
+  t.real(p + ".c0", c0, {-10, 10}, "-",
          "initial feedback strength, C = c0 I; below 1 the body rests at start");
-  t.real(p + ".lambda", lambda, 1e-12, 10, "-", "regulariser of (L L^T + lambda I)^-1");
-  t.real(p + ".cmax", cmax, 1e-12, 10, "-", "elementwise clip of one update of C");
-  t.real(p + ".hmax", hmax, 1e-12, 10, "-", "elementwise clip of one update of h");
-  t.choice(p + ".ctrl_norm", ctrl_norm, norms,
-           "controller step normalisation by |v|: plain|root|log");
-  t.real(p + ".creativity", creativity, -1, 2, "-",
+  t.real(p + ".lambda", lambda, Range::positive(10), "-", "regulariser of (L L^T + lambda I)^-1");
+  t.real(p + ".cmax", cmax, Range::positive(10), "-", "elementwise clip of one update of C");
+  t.real(p + ".hmax", hmax, Range::positive(10), "-", "elementwise clip of one update of h");
+  t.choice(p + ".ctrl_norm", ctrl_norm, norms, "controller step normalisation by |v|");
+  t.real(p + ".creativity", creativity, {-1, 2}, "-",
          "act and learn at x + creativity v_avg (0: plain rule)");
-  t.real(p + ".v_avg_rate", v_avg_rate, 1e-12, 1, "1/step", "averaging rate of v_avg");
-  t.real(p + ".harmony", harmony, 0, 10, "-",
+  t.real(p + ".v_avg_rate", v_avg_rate, Range::positive(1), "1/step", "averaging rate of v_avg");
+  t.real(p + ".harmony", harmony, {0, 10}, "-",
          "weight of C, h descending |xi|^2/2 through y (0: plain rule)");
-  t.real(p + ".epsA", epsA, 0, 10, "1/step", "model learning rate (0 freezes A, S, b)");
-  t.real(p + ".amax", amax, 1e-12, 10, "-", "elementwise clip of one update of A, S, b");
-  t.real(p + ".damping", damping, 0, 1, "1/step",
+  t.real(p + ".epsA", epsA, {0, 10}, "1/step", "model learning rate (0 freezes A, S, b)");
+  t.real(p + ".amax", amax, Range::positive(10), "-", "elementwise clip of one update of A, S, b");
+  t.real(p + ".damping", damping, {0, 1}, "1/step",
          "relaxation of A, S, b towards their initial values");
-  t.real(p + ".factorS", factorS, 0, 10, "-",
+  t.real(p + ".factorS", factorS, {0, 10}, "-",
          "learning-rate factor of S (0: plain model without S)");
-  t.real(p + ".factorb", factorb, 0, 10, "-", "learning-rate factor of b (0: no model bias)");
-  t.choice(p + ".model_norm", model_norm, norms,
-           "model step normalisation by |xi|: plain|root|log");
-  t.real(p + ".root_scale", root_scale, 1e-12, 100, "-",
+  t.real(p + ".factorb", factorb, {0, 10}, "-", "learning-rate factor of b (0: no model bias)");
+  t.choice(p + ".model_norm", model_norm, norms, "model step normalisation by |xi|");
+  t.real(p + ".root_scale", root_scale, Range::positive(100), "-",
          "root normalisation: step times root_scale / sqrt(e^2 + norm_eps)");
-  t.real(p + ".log_scale", log_scale, 1e-12, 100, "-",
+  t.real(p + ".log_scale", log_scale, Range::positive(100), "-",
          "log normalisation: step times log_scale / (e^2 + norm_eps)");
-  t.real(p + ".norm_eps", norm_eps, 1e-12, 1, "-",
+  t.real(p + ".norm_eps", norm_eps, Range::positive(1), "-",
          "floor under e^2 in the root and log normalisations");
-  t.integer(p + ".steps4Delay", steps4Delay, 1, 100, "steps", "delay d: learn at x_{t-d}, y_{t-d}");
-  t.integer(p + ".steps4Averaging", steps4Averaging, 1, 100, "steps",
+  t.integer(p + ".steps4Delay", steps4Delay, {1, 100}, "steps",
+            "delay d: learn at x_{t-d}, y_{t-d}");
+  t.integer(p + ".steps4Averaging", steps4Averaging, {1, 100}, "steps",
             "act on the mean of this many sensor vectors");
   t.flag(p + ".learning", learning, "learn (false: frozen, step() does not change C, h, A, S, b)");
-  t.integer(p + ".feedback_every", feedback_every, 1, 1000000, "steps",
+  t.integer(p + ".feedback_every", feedback_every, {1, 1000000}, "steps",
             "compute the spectral radius of L every this many steps");
   t.flag(p + ".inspect_all", inspect_all,
          "inspect every matrix entry (else diagonals and a leading block)");
-  t.integer(p + ".inspect_block", inspect_block, 0, 1000, "-",
+  t.integer(p + ".inspect_block", inspect_block, {0, 1000}, "-",
             "size of the inspected leading block of each matrix");
 }
 
@@ -453,14 +419,10 @@ double Homeokinesis::feedback() const {
   return feedback_;
 }
 
-void OneDimConfig::validate() const {
-  if (steps < 1 || steps > 1000000000ULL)
-    throw InputError("one_dim.steps: " + std::to_string(steps) + " is not in [1, 1000000000]");
-  noise.validate();
-}
+void OneDimConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void OneDimConfig::bind(ParamTable& t, const std::string& p) {
-  t.integer(p + ".steps", steps, 1, 1000000000, "steps", "control steps to run");
+  t.integer(p + ".steps", steps, {1, 1000000000}, "steps", "control steps to run");
   noise.bind(t, p + ".noise");
 }
 

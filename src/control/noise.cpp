@@ -6,20 +6,15 @@
 
 namespace playful::control {
 
-void NoiseConfig::validate() const {
-  if (!(strength >= 0 && strength <= 10))
-    throw InputError("noise.strength: " + format_real(strength) + " is not in [0, 10]");
-  if (!(tau > 0 && tau <= 1))
-    throw InputError("noise.tau: " + format_real(tau) + " is not in (0, 1]");
-}
+void NoiseConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void NoiseConfig::bind(ParamTable& t, const std::string& p) {
   t.choice(
       p + ".kind", kind,
       {{"none", NoiseKind::none}, {"white", NoiseKind::white}, {"coloured", NoiseKind::coloured}},
       "sensor noise: none, white (uniform) or coloured (m += sqrt(tau) u - tau m)");
-  t.real(p + ".strength", strength, 0, 10, "-", "u is uniform in [-strength, strength]");
-  t.real(p + ".tau", tau, 1e-6, 1, "-",
+  t.real(p + ".strength", strength, {0, 10}, "-", "u is uniform in [-strength, strength]");
+  t.real(p + ".tau", tau, Range::positive(1), "-",
          "coloured noise: relaxation rate of the mean per control step");
 }
 

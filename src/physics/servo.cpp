@@ -2,6 +2,7 @@
 // torque) and the mapping between motor values in [-1, 1] and joint positions.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "playful/physics/world.hpp"
@@ -19,22 +20,29 @@ double position_to_motor(double p, double min, double max) {
   return 2.0 * (p - min) / (max - min) - 1.0;
 }
 
-void ServoConfig::validate() const {
-  auto fail = [](const std::string& what) { throw InputError(what); };
-  if (!std::isfinite(min) || !std::isfinite(max))
-    fail("servo.min/max: " + format_real(min) + ", " + format_real(max) + " are not finite");
-  if (!(min < max))
-    fail("servo.min: " + format_real(min) + " is not below servo.max " + format_real(max));
-  if (!(power > 0 && std::isfinite(power)))
-    fail("servo.power: " + format_real(power) + " is out of range (0, inf)");
-  if (!(damping >= 0 && std::isfinite(damping)))
-    fail("servo.damping: " + format_real(damping) + " is out of range [0, inf)");
-  if (!(max_velocity > 0 && std::isfinite(max_velocity)))
-    fail("servo.max_velocity: " + format_real(max_velocity) + " is out of range (0, inf)");
-  if (!(gain > 0 && std::isfinite(gain)))
-    fail("servo.gain: " + format_real(gain) + " is out of range (0, inf)");
-  if (!(stop_margin >= 0 && stop_margin <= 1))
-    fail("servo.stop_margin: " + format_real(stop_margin) + " is out of range [0, 1]");
+void ServoConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
+
+void ServoConfig::bind(ParamTable& t, const std::string& p) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  t.real(p + ".min", min, Range::open(-inf, inf), "rad or m", "lower end of the range");
+  t.real(p + ".max", max, Range::open(-inf, inf), "rad or m", "upper end of the range");
+  t.real(p + ".power", power, Range::open(0, inf), "N m or N", "maximal torque or force");
+  t.real(p + ".damping", damping, Range::closed_open(0, inf), "N m s/rad or N s/m",
+         "viscous damping");
+  t.real(p + ".max_velocity", max_velocity, Range::open(0, inf), "rad/s or m/s",
+         "fastest commanded rate");
+  t.real(p + ".gain", gain, Range::open(0, inf), "1/s",
+         "velocity mode: rate per position error; pid: stiffness = gain power / range");
+  t.choice(p + ".mode", mode, {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
+           "effort: joint motor (velocity) or torque PID (pid)");
+  t.real(p + ".stop_margin", stop_margin, {0, 1}, "-",
+         "joint stops sit this fraction of the range beyond [min, max]");
+  // the range must not be empty
+  t.check([this, p] {
+    if (!(min < max))
+      throw InputError(p + ".min: " + format_real(min) + " is not below " + p + ".max " +
+                       format_real(max));
+  });
 }
 
 Servo::Servo(Joint& j, int axis, const ServoConfig& cfg, double step)

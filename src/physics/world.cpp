@@ -34,13 +34,6 @@ void release_ode() {
   if (--ode_users == 0) dCloseODE();
 }
 
-// an inclusive range check with the project's message format
-void check_range(const std::string& name, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw InputError(name + ": " + format_real(v) + " is out of range [" + format_real(lo) + ", " +
-                     format_real(hi) + "]");
-}
-
 // a check that v > lo (open at the bottom) and v <= hi
 void check_open_range(const std::string& name, double v, double lo, double hi) {
   if (!(v > lo && v <= hi))
@@ -104,51 +97,37 @@ bool finite(const dReal* v, int n) {
 // ---------------------------------------------------------------------------------------------
 // configuration
 
-void WorldConfig::validate() const {
-  check_range("world.gravity", gravity, 0, 100);
-  check_range("world.step", step, 1e-4, 0.1);
-  check_range("world.erp", erp, 0, 1);
-  check_range("world.cfm", cfm, 0, 1);
-  check_range("world.quick_iterations", quick_iterations, 1, 1000);
-  check_range("world.quick_relaxation", quick_relaxation, 1e-3, 1.999);
-  check_range("world.max_contacts", max_contacts, 1, 64);
-  check_open_range("world.max_speed", max_speed, 0, 1e9);
-  check_open_range("world.max_angular_speed", max_angular_speed, 0, 1e9);
-}
+void WorldConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void WorldConfig::bind(ParamTable& table, const std::string& prefix) {
-  table.real(prefix + ".gravity", gravity, 0, 100, "m/s^2", "downward gravitational acceleration");
-  table.real(prefix + ".step", step, 1e-4, 0.1, "s", "physics step size");
-  table.real(prefix + ".erp", erp, 0, 1, "-", "global error reduction parameter of the joints");
-  table.real(prefix + ".cfm", cfm, 0, 1, "-", "global constraint force mixing (softness)");
+  table.real(prefix + ".gravity", gravity, {0, 100}, "m/s^2",
+             "downward gravitational acceleration");
+  table.real(prefix + ".step", step, {1e-4, 0.1}, "s", "physics step size");
+  table.real(prefix + ".erp", erp, {0, 1}, "-", "global error reduction parameter of the joints");
+  table.real(prefix + ".cfm", cfm, {0, 1}, "-", "global constraint force mixing (softness)");
   table.choice(prefix + ".stepper", stepper, {{"step", Stepper::step}, {"quick", Stepper::quick}},
                "ODE stepper: exact dense step or iterative quick step");
-  table.integer(prefix + ".quick_iterations", quick_iterations, 1, 1000, "-",
+  table.integer(prefix + ".quick_iterations", quick_iterations, {1, 1000}, "-",
                 "solver sweeps per quick step");
-  table.real(prefix + ".quick_relaxation", quick_relaxation, 1e-3, 1.999, "-",
-             "successive over-relaxation factor of the quick step's sweeps");
-  table.integer(prefix + ".max_contacts", max_contacts, 1, 64, "-",
+  table.real(prefix + ".quick_relaxation", quick_relaxation, Range::open(0, 2), "-",
+             "successive over-relaxation factor of the quick step's sweeps (1: Gauss-Seidel)");
+  table.integer(prefix + ".max_contacts", max_contacts, {1, 64}, "-",
                 "contact points per colliding pair of shapes");
-  table.real(prefix + ".max_speed", max_speed, 1e-3, 1e9, "m/s",
+  table.real(prefix + ".max_speed", max_speed, Range::positive(1e9), "m/s",
              "a body faster than this counts as diverged");
-  table.real(prefix + ".max_angular_speed", max_angular_speed, 1e-3, 1e9, "rad/s",
+  table.real(prefix + ".max_angular_speed", max_angular_speed, Range::positive(1e9), "rad/s",
              "a body spinning faster than this counts as diverged");
 }
 
-void Material::validate() const {
-  check_range("material.friction", friction, 0, 100);
-  check_open_range("material.stiffness", stiffness, 0, 1e9);
-  check_range("material.damping", damping, 0, 1e9);
-  check_range("material.bounce", bounce, 0, 1);
-  check_range("material.slip", slip, 0, 1);
-}
+void Material::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void Material::bind(ParamTable& table, const std::string& prefix) {
-  table.real(prefix + ".friction", friction, 0, 100, "-", "Coulomb friction coefficient");
-  table.real(prefix + ".stiffness", stiffness, 1e-6, 1e9, "N/m", "contact spring stiffness");
-  table.real(prefix + ".damping", damping, 0, 1e9, "N s/m", "contact damping");
-  table.real(prefix + ".bounce", bounce, 0, 1, "-", "restitution of contacts");
-  table.real(prefix + ".slip", slip, 0, 1, "m/(N s)", "force-dependent slip of contacts");
+  table.real(prefix + ".friction", friction, {0, 100}, "-", "Coulomb friction coefficient");
+  table.real(prefix + ".stiffness", stiffness, Range::positive(1e9), "N/m",
+             "contact spring stiffness");
+  table.real(prefix + ".damping", damping, {0, 1e9}, "N s/m", "contact damping");
+  table.real(prefix + ".bounce", bounce, {0, 1}, "-", "restitution of contacts");
+  table.real(prefix + ".slip", slip, {0, 1}, "m/(N s)", "force-dependent slip of contacts");
 }
 
 Material combine(const Material& a, const Material& b) {

@@ -143,41 +143,38 @@ std::filesystem::path FrameWriter::write(const Image& image) {
   return p;
 }
 
-void VideoConfig::validate() const {
-  if (crf < 0 || crf > 51)
-    throw InputError("video.crf = " + std::to_string(crf) + " is out of range [0, 51]");
-  const char* presets[] = {"ultrafast", "superfast", "veryfast", "faster",  "fast",
-                           "medium",    "slow",      "slower",   "veryslow"};
-  bool known = false;
-  for (const char* p : presets) known = known || preset == p;
-  if (!known)
-    throw InputError(
-        "video.preset: '" + preset +
-        "' is not one of ultrafast|superfast|veryfast|faster|fast|medium|slow|slower|veryslow");
-  if (program.empty()) throw InputError("video.program: empty");
-}
+void VideoConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void VideoConfig::bind(ParamTable& table, const std::string& prefix) {
-  table.integer(prefix + ".crf", crf, 0, 51, "-",
+  table.integer(prefix + ".crf", crf, {0, 51}, "-",
                 "x264 constant rate factor: lower is better quality");
-  // the preset is a word from x264's list; the program path is not a parameter
+  // the preset is a word from x264's list
   std::vector<std::pair<std::string, std::string>> presets;
   for (const char* w : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
                         "slower", "veryslow"})
     presets.emplace_back(w, w);
   table.choice(prefix + ".preset", preset, presets,
                "x264 speed preset: faster encodes give larger files");
+  // the program is not a parameter, but a config made in code must name one
+  table.check([this, prefix] {
+    if (program.empty()) throw InputError(prefix + ".program: empty (the encoder to run)");
+  });
+}
+
+void check_even_size(int width, int height, const std::string& what) {
+  if (width % 2 != 0 || height % 2 != 0)
+    throw InputError(what + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                     " must be even in both directions for a video (H.264 in yuv420p)");
 }
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps,
                          const VideoConfig& config)
     : path_(path), width_(width), height_(height) {
   config.validate();
-  if (width < 2 || height < 2 || width % 2 != 0 || height % 2 != 0)
-    throw InputError("video size " + std::to_string(width) + "x" + std::to_string(height) +
-                     ": H.264 in yuv420p needs an even width and height");
-  if (!std::isfinite(fps) || fps <= 0 || fps > 1000)
-    throw InputError("video fps = " + format_fps(fps) + " is out of range (0, 1000]");
+  if (width < 2 || height < 2) throw std::invalid_argument("VideoWriter: a frame of no size");
+  check_even_size(width, height, "video size");
+  if (!kFrameRate.contains(fps))
+    throw InputError("video fps: " + format_fps(fps) + " is out of range " + kFrameRate.text());
   // find the program before spawning, to fail early and clearly
   auto program = find_program(config.program);
   if (!program) {

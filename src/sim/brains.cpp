@@ -2,12 +2,7 @@
 
 namespace playful::sim {
 
-void BrainConfig::validate() const {
-  homeokinesis.validate();
-  sine.validate();
-  if (!(constant >= -1 && constant <= 1))
-    throw InputError("constant.value: " + format_real(constant) + " is out of range [-1, 1]");
-}
+void BrainConfig::validate() const { validate_bound(*this); }
 
 void BrainConfig::bind(ParamTable& t) {
   t.choice("controller.kind", kind,
@@ -17,7 +12,7 @@ void BrainConfig::bind(ParamTable& t) {
            "which controller drives the robot");
   homeokinesis.bind(t, "controller");
   sine.bind(t, "sine");
-  t.real("constant.value", constant, -1, 1, "-",
+  t.real("constant.value", constant, {-1, 1}, "-",
          "every motor's value when controller.kind=constant");
 }
 

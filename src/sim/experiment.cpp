@@ -5,20 +5,12 @@
 
 namespace playful::sim {
 
-void ExperimentConfig::validate() const {
-  if (control_interval < 1 || control_interval > 100)
-    throw InputError("experiment.control_interval: " + std::to_string(control_interval) +
-                     " is out of range [1, 100]");
-  if (!(hold_time >= 0 && hold_time <= 1e6))
-    throw InputError("experiment.hold_time: " + format_real(hold_time) +
-                     " is out of range [0, 1e6]");
-  noise.validate();
-}
+void ExperimentConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
-  t.integer(p + ".control_interval", control_interval, 1, 100, "physics steps",
+  t.integer(p + ".control_interval", control_interval, {1, 100}, "physics steps",
             "physics steps per control step");
-  t.real(p + ".hold_time", hold_time, 0, 1e6, "s",
+  t.real(p + ".hold_time", hold_time, {0, 1e6}, "s",
          "the robot's main body is held fixed this long at the start");
   t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
   noise.bind(t, "noise");

@@ -5,29 +5,16 @@
 
 namespace playful::sim {
 
-void MetricsConfig::validate() const {
-  if (!(rest_window >= 0.1 && rest_window <= 600))
-    throw InputError("metrics.rest_window: " + format_real(rest_window) +
-                     " is out of range [0.1, 600]");
-  if (!(rest_threshold > 0 && rest_threshold <= 10))
-    throw InputError("metrics.rest_threshold: " + format_real(rest_threshold) +
-                     " is out of range (0, 10]");
-  if (!(rest_settle >= 0 && rest_settle <= 600))
-    throw InputError("metrics.rest_settle: " + format_real(rest_settle) +
-                     " is out of range [0, 600]");
-  if (!(last_window >= 1 && last_window <= 1e6))
-    throw InputError("metrics.last_window: " + format_real(last_window) +
-                     " is out of range [1, 1e6]");
-}
+void MetricsConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void MetricsConfig::bind(ParamTable& t, const std::string& p) {
-  t.real(p + ".rest_window", rest_window, 0.1, 600, "s",
+  t.real(p + ".rest_window", rest_window, {0.1, 600}, "s",
          "window of the activity measure (sensor RMS about the window mean)");
-  t.real(p + ".rest_threshold", rest_threshold, 1e-6, 10, "-",
+  t.real(p + ".rest_threshold", rest_threshold, Range::positive(10), "-",
          "left_rest_s is the first time the activity exceeds this");
-  t.real(p + ".rest_settle", rest_settle, 0, 600, "s",
+  t.real(p + ".rest_settle", rest_settle, {0, 600}, "s",
          "the activity is measured from this long after the hold ends");
-  t.real(p + ".last_window", last_window, 1, 1e6, "s",
+  t.real(p + ".last_window", last_window, {1, 1e6}, "s",
          "the 'last minute' averages cover this much simulated time");
 }
 

@@ -277,10 +277,8 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
       check_checkpoint_run(*resume, name_, opts.seed, params_, resume_text);
     }
 
-    render_.validate();
-    camera_.validate();
-    video_.validate();
-    metrics_.validate();
+    // every parameter against its declaration and the checks across members
+    params_.validate();
     Run run(name_, opts, params_, render_, camera_, video_, metrics_);
     run.resume_ = std::move(resume);
     return body(run);

@@ -337,7 +337,7 @@ TEST(WorldConfig, ValidateNamesMemberAndValue) {
     r.validate();
     FAIL() << "no throw";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "world.quick_relaxation: 2 is out of range [0.001, 1.999]");
+    EXPECT_STREQ(e.what(), "world.quick_relaxation: 2 is out of range (0, 2)");
   }
   Material m;
   EXPECT_NO_THROW(m.validate());

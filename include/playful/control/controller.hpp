@@ -55,11 +55,11 @@ class Controller {
 
 /// Parameters of the sine controller.
 struct SineConfig {
-  double amplitude = 0.8;    ///< motor amplitude, -, [0, 1]
-  double period = 100;       ///< period in control steps, [2, 1e9]
-  double phase_shift = 0.5;  ///< phase between neighbouring motors, rad, [-pi, pi]
-  /// throws InputError naming the bad member
-  void validate() const;
+  double amplitude = 0.8;    ///< motor amplitude
+  double period = 100;       ///< period, control steps
+  double phase_shift = 0.5;  ///< phase between neighbouring motors, rad
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "sine") const;
   /// binds every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "sine");
 };

@@ -30,61 +30,71 @@ enum class ErrorNorm {
   log,    ///< descend log E: step times log_scale / (e^2 + norm_eps)
 };
 
-/// Parameters of the homeokinetic controller and its self-model. Every member is bound by bind().
-/// Shapes: n sensors, m motors. "step" means one control step.
+/// Parameters of the homeokinetic controller and its self-model. Shapes: n sensors, m motors;
+/// "step" means one control step. bind() declares each member's range and unit (--params).
 struct HomeokinesisConfig {
   // controller learning
-  double epsC = 0.1;  ///< controller learning rate, 1/step, [0, 10]; 0 freezes C and h
-  double c0 = 0.2;    ///< initial feedback strength: C = c0 I (m x n), -, [-10, 10]; subcritical (<
-                      ///< 1): the body rests at start
-  double lambda =
-      1e-4;  ///< regulariser of (L L^T + lambda I)^{-1}, -, [1e-12, 10]; keeps a singular L finite
-  double cmax = 0.05;  ///< elementwise clip of one update of C, -, (0, 10]
-  double hmax = 0.05;  ///< elementwise clip of one update of h, -, (0, 10]
-  ErrorNorm ctrl_norm =
-      ErrorNorm::plain;     ///< normalisation of the controller step by |v|: plain|root|log
-  double creativity = 0;    ///< Sox creativity: controller acts and learns at x + creativity v_avg,
-                            ///< -, [-1, 2]; 0 is the plain rule
-  double v_avg_rate = 0.1;  ///< v_avg += v_avg_rate (v - v_avg) every learning step, 1/step, (0, 1]
-  double harmony = 0;  ///< weight of the harmony term: C, h also descend |xi|^2 / 2 through y, -,
-                       ///< [0, 10]; 0 is the plain rule
+  /// controller learning rate, 1/step; 0 freezes C and h
+  double epsC = 0.1;
+  /// initial feedback strength: C = c0 I (m x n); subcritical (< 1): the body rests at start
+  double c0 = 0.2;
+  /// regulariser of (L L^T + lambda I)^{-1}; keeps a singular L finite
+  double lambda = 1e-4;
+  /// elementwise clip of one update of C
+  double cmax = 0.05;
+  /// elementwise clip of one update of h
+  double hmax = 0.05;
+  /// normalisation of the controller step by |v|
+  ErrorNorm ctrl_norm = ErrorNorm::plain;
+  /// Sox creativity: the controller acts and learns at x + creativity v_avg; 0 is the plain rule
+  double creativity = 0;
+  /// v_avg += v_avg_rate (v - v_avg) every learning step, 1/step
+  double v_avg_rate = 0.1;
+  /// weight of the harmony term: C, h also descend |xi|^2 / 2 through y; 0 is the plain rule
+  double harmony = 0;
 
   // model learning
-  double epsA = 0.1;      ///< model learning rate, 1/step, [0, 10]; 0 freezes A, S, b
-  double amax = 0.05;     ///< elementwise clip of one update of A, S and b, -, (0, 10]
-  double damping = 1e-5;  ///< model damping: A, S, b relax towards their initial values at this
-                          ///< rate, 1/step, [0, 1]
-  double factorS = 1;  ///< learning-rate factor of S (x' = A y + S x + b), -, [0, 10]; 0 keeps S =
-                       ///< 0 (plain model)
-  double factorb = 1;  ///< learning-rate factor of the bias b, -, [0, 10]; 0 keeps b = 0
-  ErrorNorm model_norm =
-      ErrorNorm::plain;  ///< normalisation of the model step by |xi|: plain|root|log
+  /// model learning rate, 1/step; 0 freezes A, S, b
+  double epsA = 0.1;
+  /// elementwise clip of one update of A, S and b
+  double amax = 0.05;
+  /// model damping: A, S, b relax towards their initial values at this rate, 1/step
+  double damping = 1e-5;
+  /// learning-rate factor of S (x' = A y + S x + b); 0 keeps S = 0 (plain model)
+  double factorS = 1;
+  /// learning-rate factor of the bias b; 0 keeps b = 0
+  double factorb = 1;
+  /// normalisation of the model step by |xi|
+  ErrorNorm model_norm = ErrorNorm::plain;
 
   // normalisation constants
-  double root_scale =
-      0.1;  ///< "root" normalisation: step times root_scale / sqrt(e^2 + norm_eps), -, (0, 100]
-  double log_scale =
-      0.01;  ///< "log" normalisation: step times log_scale / (e^2 + norm_eps), -, (0, 100]
-  double norm_eps = 1e-6;  ///< floor under e^2 in the root and log normalisations, -, [1e-12, 1]
+  /// "root" normalisation: step times root_scale / sqrt(e^2 + norm_eps)
+  double root_scale = 0.1;
+  /// "log" normalisation: step times log_scale / (e^2 + norm_eps)
+  double log_scale = 0.01;
+  /// floor under e^2 in the root and log normalisations
+  double norm_eps = 1e-6;
 
   // timing
-  int steps4Delay = 1;  ///< d: the model predicts x_t from x_{t-d}, y_{t-d}; the controller learns
-                        ///< at x_{t-d}, steps, [1, 100]
-  int steps4Averaging = 1;  ///< the controller acts on the mean of the last steps4Averaging sensor
-                            ///< vectors, steps, [1, 100]
+  /// d: the model predicts x_t from x_{t-d}, y_{t-d}; the controller learns at x_{t-d}, steps
+  int steps4Delay = 1;
+  /// the controller acts on the mean of the last steps4Averaging sensor vectors, steps
+  int steps4Averaging = 1;
 
   // switches and monitoring
-  bool learning = true;     ///< false: step() behaves like step_no_learning() (frozen)
-  int feedback_every = 50;  ///< the "feedback" inspectable (spectral radius of L) is sampled every
-                            ///< this many steps and computed when read, steps, [1, 1000000]
-  bool inspect_all =
-      false;  ///< inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
-  int inspect_block = 2;  ///< size of the leading block of each matrix that is inspected besides
-                          ///< the diagonal, -, [0, 1000]
+  /// false: step() behaves like step_no_learning() (frozen)
+  bool learning = true;
+  /// the "feedback" inspectable (spectral radius of L) is sampled every this many steps and
+  /// computed when read, steps
+  int feedback_every = 50;
+  /// inspect every entry of C, h, A, S, b (else the diagonals and a leading block)
+  bool inspect_all = false;
+  /// size of the leading block of each matrix that is inspected besides the diagonal
+  int inspect_block = 2;
 
-  /// throws InputError naming the first bad member and its value
-  void validate() const;
-  /// binds every member under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "controller") const;
+  /// declares every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "controller");
 };
 
@@ -255,11 +265,11 @@ class Homeokinesis : public Controller {
 
 /// The one-dimensional loop x_{t+1} = y_t + noise with a 1 x 1 homeokinetic controller.
 struct OneDimConfig {
-  std::uint64_t steps = 10000;  ///< control steps to run, steps, [1, 1e9]
+  std::uint64_t steps = 10000;  ///< control steps to run
   /// sensor noise (white: uniform in [-strength, strength])
   NoiseConfig noise{NoiseKind::white, 0.05, 0.05};
-  /// throws InputError naming the bad member
-  void validate() const;
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "one_dim") const;
   /// binds every member under "<prefix>.<member>" (the noise under "<prefix>.noise")
   void bind(ParamTable& table, const std::string& prefix = "one_dim");
 };

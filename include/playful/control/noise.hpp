@@ -17,10 +17,10 @@ enum class NoiseKind { none, white, coloured };
 /// Parameters of the sensor noise.
 struct NoiseConfig {
   NoiseKind kind = NoiseKind::coloured;  ///< none, white (uniform) or coloured
-  double strength = 0.1;                 ///< u is uniform in [-strength, strength], -, [0, 10]
-  double tau = 0.05;                     ///< coloured: m += sqrt(tau) u - tau m, -, (0, 1]
-  /// throws InputError naming the bad member
-  void validate() const;
+  double strength = 0.1;                 ///< u is uniform in [-strength, strength]
+  double tau = 0.05;                     ///< coloured: m += sqrt(tau) u - tau m
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "noise") const;
   /// binds every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "noise");
 };

@@ -26,9 +26,9 @@ class Arena {
 /// Parameters of the flat open floor.
 struct FloorConfig {
   Material ground{.friction = 1.0};  ///< floor surface
-  /// throws InputError naming the bad member
-  void validate() const { ground.validate(); }
-  /// binds every member under "<prefix>.<member>"
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "arena") const { validate_bound(*this, prefix); }
+  /// declares every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "arena") {
     ground.bind(table, prefix + ".ground");
   }
@@ -46,14 +46,14 @@ class FlatFloor : public Arena {
 
 /// Parameters of the walled square arena.
 struct WalledSquareConfig {
-  double half_size = 4.0;    ///< distance from the centre to the wall's centre line, m, [0.5, 1000]
-  double wall_height = 0.5;  ///< m, [0.01, 100]
-  double wall_thickness = 0.2;       ///< m, [0.01, 10]
+  double half_size = 4.0;            ///< distance from the centre to the wall's centre line, m
+  double wall_height = 0.5;          ///< m
+  double wall_thickness = 0.2;       ///< m
   Material ground{.friction = 1.0};  ///< floor surface
   Material wall{.friction = 0.9};    ///< wall surface
-  /// throws InputError naming the bad member
-  void validate() const;
-  /// binds every member under "<prefix>.<member>"
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "arena") const;
+  /// declares every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "arena");
 };
 
@@ -75,7 +75,7 @@ class WalledSquare : public Arena {
 struct BarrierArenaConfig {
   std::array<double, 3> positions{2.1, 4.1, 6.1};   ///< barrier centre lines, max(|x|,|y|), m
   std::array<double, 3> heights{0.06, 0.21, 0.36};  ///< barrier heights above the floor, m
-  double thickness = 0.2;                           ///< barrier and wall thickness, m, [0.01, 10]
+  double thickness = 0.2;                           ///< barrier and wall thickness, m
   bool outer_wall = true;                           ///< build the outer boundary wall
   double outer_position = 8.1;                      ///< outer wall centre line, m
   double outer_height = 0.51;                       ///< outer wall height, m
@@ -83,9 +83,9 @@ struct BarrierArenaConfig {
       0.5;  ///< a barrier is crossed when the centre is this far beyond its outer face, m
   Material ground{.friction = 1.0};  ///< floor surface
   Material wall{.friction = 0.9};    ///< barrier surface (plastic-like)
-  /// throws InputError naming the bad member
-  void validate() const;
-  /// binds every member under "<prefix>.<member>"
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "arena") const;
+  /// declares every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "arena");
 };
 

@@ -29,33 +29,33 @@ enum class Stepper { step, quick };
 
 /// Parameters of the world. All SI units.
 struct WorldConfig {
-  double gravity = 9.81;             ///< downward acceleration, m/s^2, [0, 100]
-  double step = 0.01;                ///< physics step, s, [1e-4, 0.1]
-  double erp = 0.3;                  ///< global error reduction parameter, -, [0, 1]
-  double cfm = 1e-5;                 ///< global constraint force mixing, -, [0, 1]
+  double gravity = 9.81;             ///< downward acceleration, m/s^2
+  double step = 0.01;                ///< physics step, s
+  double erp = 0.3;                  ///< global error reduction parameter, -
+  double cfm = 1e-5;                 ///< global constraint force mixing, -
   Stepper stepper = Stepper::quick;  ///< which ODE stepper advances the world
-  int quick_iterations = 30;         ///< QuickStep sweeps per step, [1, 1000]
+  int quick_iterations = 30;         ///< QuickStep sweeps per step
   double quick_relaxation = 1.3;  ///< QuickStep's successive over-relaxation factor (ODE's default;
-                                  ///< 1 is plain Gauss-Seidel), -, [0.001, 1.999]
-  int max_contacts = 8;           ///< contact points per colliding pair, [1, 64]
+                                  ///< 1 is plain Gauss-Seidel), -
+  int max_contacts = 8;           ///< contact points per colliding pair
   double max_speed = 200;         ///< divergence bound on any body's linear speed, m/s
   double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
-  /// throws InputError naming the first bad member
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "world") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "world");
 };
 
 /// Surface properties of a shape. Two touching shapes combine theirs per contact (see World).
 struct Material {
-  double friction = 0.8;   ///< Coulomb friction coefficient, -, [0, 100]
-  double stiffness = 2e4;  ///< contact spring stiffness, N/m, (0, 1e9]
-  double damping = 200;    ///< contact damping, N s/m, [0, 1e9]
-  double bounce = 0.0;     ///< restitution, -, [0, 1]
-  double slip = 0.0;       ///< force-dependent slip (ODE slip1/slip2), m/(N s), [0, 1]
-  /// throws InputError naming the first bad member
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  double friction = 0.8;   ///< Coulomb friction coefficient, -
+  double stiffness = 2e4;  ///< contact spring stiffness, N/m
+  double damping = 200;    ///< contact damping, N s/m
+  double bounce = 0.0;     ///< restitution, -
+  double slip = 0.0;       ///< force-dependent slip (ODE slip1/slip2), m/(N s)
+  /// throws InputError naming the first bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "material") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix);
 };
 
@@ -200,20 +200,23 @@ enum class ServoMode {
 };
 
 /// A position servo on one axis of a hinge, universal or slider joint.
-/// Motor value y in [-1,1] maps linearly onto [min, max] (each half separately when the range is
+/// Motor value y in [-1, 1] maps linearly onto [min, max] (each half separately when the range is
 /// asymmetric about 0); the sensor is the true position mapped back the same way.
 struct ServoConfig {
   double min = -1.0;         ///< lower end of the range, rad or m
   double max = 1.0;          ///< upper end of the range, rad or m
-  double power = 1.0;        ///< maximal torque (N m) or force (N), > 0
-  double damping = 0.1;      ///< viscous damping, N m s/rad (or N s/m), >= 0
-  double max_velocity = 10;  ///< fastest commanded rate, rad/s or m/s, > 0
-  double gain =
-      20;  ///< velocity mode: 1/s from position error to rate; pid: stiffness = gain*power/range
+  double power = 1.0;        ///< maximal torque (N m) or force (N)
+  double damping = 0.1;      ///< viscous damping, N m s/rad (or N s/m)
+  double max_velocity = 10;  ///< fastest commanded rate, rad/s or m/s
+  /// velocity mode: 1/s from position error to rate; pid: stiffness = gain * power / range
+  double gain = 20;
   ServoMode mode = ServoMode::velocity;  ///< how effort is produced
   double stop_margin = 0.1;  ///< joint stops sit this fraction of the range beyond [min, max]
-  /// throws InputError naming the first bad member
-  void validate() const;
+  /// throws InputError naming the first bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "servo") const;
+  /// declares every member under "<prefix>.<member>" (for a body that offers its servos'
+  /// settings as parameters; the library's bodies set them from their own configs)
+  void bind(ParamTable& table, const std::string& prefix = "servo");
 };
 
 /// A position servo; owned by the World and updated by it every physics step.

@@ -19,31 +19,31 @@ std::string to_string(Backend backend);
 
 /// Size and quality of the rendered frames.
 struct RenderConfig {
-  int width = 640;   ///< frame width, pixels, [16, 4096]
-  int height = 480;  ///< frame height, pixels, [16, 4096]
-  /// supersampling factor, [1, 4]: draw at factor x size and box-filter down; 1 = off. Costs
+  int width = 640;   ///< frame width, pixels
+  int height = 480;  ///< frame height, pixels
+  /// supersampling factor: draw at factor x size and box-filter down; 1 = off. Costs
   /// factor^2 in drawing time; msaa_samples is the cheaper anti-aliasing
   int antialias = 1;
-  /// GL multisamples per pixel, [0, 16]: smooths edges so thin legs stay smooth and visible in
+  /// GL multisamples per pixel: smooths edges so thin legs stay smooth and visible in
   /// wide views; 0 or 1 = off (the default: on llvmpipe 4 samples about double the frame time);
   /// more than the GL offers (llvmpipe: 4) is reduced to its maximum
   int msaa_samples = 0;
   bool shadows = true;         ///< cast shadows from a shadow map of the sun light
-  int shadow_map_size = 1024;  ///< side of the square shadow depth map, texels, [256, 8192]
-  /// half side of the square ground region around the camera target that receives shadows, m,
-  /// [1, 100]; smaller gives sharper shadows
+  int shadow_map_size = 1024;  ///< side of the square shadow depth map, texels
+  /// half side of the square ground region around the camera target that receives shadows, m;
+  /// smaller gives sharper shadows
   double shadow_extent = 8.0;
-  double light_azimuth_deg =
-      -30.0;  ///< compass angle of the sun from +x towards +y, deg, [-360, 360]
-  double light_elevation_deg = 60.0;  ///< height of the sun above the horizon, deg, [10, 90]
-  double tile_size = 1.0;             ///< side of one ground checker tile, m, [0.01, 100]
-  /// distance from the camera at which the ground fades fully into the sky colour, m, [1, 10000]
+  /// compass angle of the sun from +x towards +y, deg
+  double light_azimuth_deg = -30.0;
+  double light_elevation_deg = 60.0;  ///< height of the sun above the horizon, deg
+  double tile_size = 1.0;             ///< side of one ground checker tile, m
+  /// distance from the camera at which the ground fades fully into the sky colour, m
   double fog_distance = 60.0;
   Backend backend = Backend::osmesa;  ///< offscreen GL implementation
 
-  /// Throws InputError naming the first out-of-range member and its value.
-  void validate() const;
-  /// Binds every member to `table` as "<prefix>.<member>" (e.g. "render.width").
+  /// Throws InputError naming the first bad member (its full key under `prefix`) and its value.
+  void validate(const std::string& prefix = "render") const;
+  /// Declares every member in `table` as "<prefix>.<member>" (e.g. "render.width").
   void bind(ParamTable& table, const std::string& prefix = "render");
 };
 
@@ -57,22 +57,21 @@ enum class CameraMode {
 /// Where the camera looks from.
 struct CameraConfig {
   CameraMode mode = CameraMode::follow;  ///< viewpoint rule
-  Vec3 eye{4.0, -6.0, 3.0};              ///< fixed mode: camera position, m, each in [-1000, 1000]
-  Vec3 target{0.0, 0.0, 0.3};  ///< fixed and top modes: point looked at, m, each in [-1000, 1000]
-  double distance = 3.5;       ///< follow mode: horizontal distance from the focus, m, [0.1, 1000]
-  double height = 1.8;         ///< follow mode: eye height above the focus, m, [-100, 1000]
-  /// follow mode: compass angle of the eye seen from the focus, from +x towards +y, deg, [-360,
-  /// 360]
+  Vec3 eye{4.0, -6.0, 3.0};              ///< fixed mode: camera position, m
+  Vec3 target{0.0, 0.0, 0.3};            ///< fixed and top modes: point looked at, m
+  double distance = 3.5;                 ///< follow mode: horizontal distance from the focus, m
+  double height = 1.8;                   ///< follow mode: eye height above the focus, m
+  /// follow mode: compass angle of the eye seen from the focus, from +x towards +y, deg
   double azimuth_deg = -60.0;
-  /// follow mode: time constant of the exponential smoothing of the focus, s of simulated time,
-  /// [0, 100]; 0 = no smoothing
+  /// follow mode: time constant of the exponential smoothing of the focus, s of simulated time;
+  /// 0 = no smoothing
   double smoothing_s = 0.5;
-  double top_height = 22.0;  ///< top mode: eye height above `target`, m, [0.5, 10000]
-  double fov_deg = 45.0;     ///< vertical field of view, deg, [5, 150]
+  double top_height = 22.0;  ///< top mode: eye height above `target`, m
+  double fov_deg = 45.0;     ///< vertical field of view, deg
 
-  /// Throws InputError naming the first out-of-range member and its value.
-  void validate() const;
-  /// Binds every member to `table` as "<prefix>.<member>" (vectors as ".x", ".y", ".z").
+  /// Throws InputError naming the first bad member (its full key under `prefix`) and its value.
+  void validate(const std::string& prefix = "camera") const;
+  /// Declares every member in `table` as "<prefix>.<member>" (vectors as ".x", ".y", ".z").
   void bind(ParamTable& table, const std::string& prefix = "camera");
 };
 

@@ -35,17 +35,23 @@ class FrameWriter {
 
 /// Encoder settings of VideoWriter.
 struct VideoConfig {
-  int crf = 20;  ///< x264 constant rate factor, -, [0, 51]: lower is better
-  std::string preset =
-      "veryfast";  ///< x264 speed preset, -, ultrafast|superfast|veryfast|faster|fast|medium|slow
+  int crf = 20;                     ///< x264 constant rate factor: lower is better
+  std::string preset = "veryfast";  ///< x264 speed preset: faster encodes give larger files
   /// the encoder program, a name searched in PATH or a path (not bound as a parameter)
   std::string program = "ffmpeg";
 
-  /// Throws InputError naming the first bad member and its value.
-  void validate() const;
-  /// Binds every member to `table` as "<prefix>.<member>".
+  /// Throws InputError naming the first bad member (its full key under `prefix`) and its value.
+  void validate(const std::string& prefix = "video") const;
+  /// Declares every member in `table` as "<prefix>.<member>".
   void bind(ParamTable& table, const std::string& prefix = "video");
 };
+
+/// The frame rates a video and the frames of a run take, frames per second of simulated time.
+inline constexpr Range kFrameRate = Range::positive(1000);
+
+/// Throws InputError unless width and height are both even, as H.264 in yuv420p needs; the
+/// message names `what`, the option or parameter the size came from. The one such check.
+void check_even_size(int width, int height, const std::string& what);
 
 /// Pipes raw rgb24 frames into a spawned ffmpeg (no shell) that encodes H.264 (libx264, yuv420p).
 /// The output path may hold any characters. Not copyable.

@@ -20,7 +20,7 @@ struct BrainConfig {
   BrainKind kind = BrainKind::homeokinesis;  ///< homeokinesis|sine|constant
   control::HomeokinesisConfig homeokinesis;  ///< bound as "controller.*"
   control::SineConfig sine;                  ///< bound as "sine.*"
-  double constant = 0.0;                     ///< every motor's value for kind constant, -, [-1, 1]
+  double constant = 0.0;                     ///< every motor's value for kind constant, -
   /// throws InputError naming the bad member
   void validate() const;
   /// binds the kind as "controller.kind", the homeokinetic parameters under "controller.",

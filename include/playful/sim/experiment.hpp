@@ -19,13 +19,13 @@ namespace playful::sim {
 
 /// Parameters of the loop.
 struct ExperimentConfig {
-  int control_interval = 1;    ///< physics steps per control step, [1, 100]
-  double hold_time = 0.0;      ///< the main body is held fixed this long at the start, s, [0, 1e6]
+  int control_interval = 1;    ///< physics steps per control step
+  double hold_time = 0.0;      ///< the main body is held fixed this long at the start, s
   bool learning = true;        ///< false: the controller acts with its learned state frozen
   control::NoiseConfig noise;  ///< sensor noise added before the controller sees the sensors
-  /// throws InputError naming the bad member
-  void validate() const;
-  /// binds every member under "<prefix>.<member>" and the noise under "noise."
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "experiment") const;
+  /// declares every member under "<prefix>.<member>" and the noise under "noise."
   void bind(ParamTable& table, const std::string& prefix = "experiment");
 };
 

@@ -32,15 +32,13 @@ class Metric : public StepObserver {
 
 /// Parameters of the standard metrics.
 struct MetricsConfig {
-  double rest_window = 2.0;  ///< window of the activity measure, s, [0.1, 600]
-  double rest_threshold =
-      0.1;  ///< the robot has left rest when the activity first exceeds this, -, (0, 10]
-  double rest_settle =
-      3.0;  ///< the activity is measured from this long after the hold ends, s, [0, 600]
-  double last_window = 60.0;  ///< "last minute" averages over this much simulated time, s, [1, 1e6]
-  /// throws InputError naming the bad member
-  void validate() const;
-  /// binds every member under "<prefix>.<member>"
+  double rest_window = 2.0;     ///< window of the activity measure, s
+  double rest_threshold = 0.1;  ///< the robot has left rest when the activity first exceeds this, -
+  double rest_settle = 3.0;     ///< the activity is measured from this long after the hold ends, s
+  double last_window = 60.0;    ///< "last minute" averages over this much simulated time, s
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "metrics") const;
+  /// declares every member under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "metrics");
 };
 

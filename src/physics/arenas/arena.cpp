@@ -7,10 +7,6 @@ namespace playful::physics {
 
 namespace {
 
-void check(bool ok, const std::string& name, double value, const std::string& range) {
-  if (!ok) throw InputError(name + ": " + format_real(value) + " is out of range " + range);
-}
-
 double radius_of(const Vec3& p) { return std::max(std::abs(p[0]), std::abs(p[1])); }
 
 }  // namespace
@@ -42,20 +38,15 @@ FlatFloor::FlatFloor(World& world, const FloorConfig& config) {
   world.add_ground(config.ground);
 }
 
-void WalledSquareConfig::validate() const {
-  check(half_size >= 0.5 && half_size <= 1000, "arena.half_size", half_size, "[0.5, 1000]");
-  check(wall_height >= 0.01 && wall_height <= 100, "arena.wall_height", wall_height, "[0.01, 100]");
-  check(wall_thickness >= 0.01 && wall_thickness <= 10, "arena.wall_thickness", wall_thickness,
-        "[0.01, 10]");
-  ground.validate();
-  wall.validate();
+void WalledSquareConfig::validate(const std::string& prefix) const {
+  validate_bound(*this, prefix);
 }
 
 void WalledSquareConfig::bind(ParamTable& t, const std::string& p) {
-  t.real(p + ".half_size", half_size, 0.5, 1000, "m",
+  t.real(p + ".half_size", half_size, {0.5, 1000}, "m",
          "distance from the centre to the walls' centre line");
-  t.real(p + ".wall_height", wall_height, 0.01, 100, "m", "wall height");
-  t.real(p + ".wall_thickness", wall_thickness, 0.01, 10, "m", "wall thickness");
+  t.real(p + ".wall_height", wall_height, {0.01, 100}, "m", "wall height");
+  t.real(p + ".wall_thickness", wall_thickness, {0.01, 10}, "m", "wall thickness");
   ground.bind(t, p + ".ground");
   wall.bind(t, p + ".wall");
 }
@@ -71,43 +62,39 @@ int WalledSquare::ring(const Vec3& point) const {
   return radius_of(point) > cfg_.half_size ? 1 : 0;
 }
 
-void BarrierArenaConfig::validate() const {
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = std::to_string(i + 1);
-    check(positions[i] > 0.1 && positions[i] <= 1000, "arena.barrier" + n + "_position",
-          positions[i], "(0.1, 1000]");
-    check(heights[i] > 0 && heights[i] <= 100, "arena.barrier" + n + "_height", heights[i],
-          "(0, 100]");
-    if (i > 0 && !(positions[i] > positions[i - 1] + thickness))
-      check(false, "arena.barrier" + n + "_position", positions[i],
-            "(beyond the barrier inside it)");
-  }
-  check(thickness >= 0.01 && thickness <= 10, "arena.thickness", thickness, "[0.01, 10]");
-  if (outer_wall && !(outer_position > positions[2] + thickness))
-    check(false, "arena.outer_position", outer_position, "(beyond barrier 3)");
-  check(outer_height > 0 && outer_height <= 100, "arena.outer_height", outer_height, "(0, 100]");
-  check(cross_margin >= 0 && cross_margin <= 100, "arena.cross_margin", cross_margin, "[0, 100]");
-  ground.validate();
-  wall.validate();
+void BarrierArenaConfig::validate(const std::string& prefix) const {
+  validate_bound(*this, prefix);
 }
 
 void BarrierArenaConfig::bind(ParamTable& t, const std::string& p) {
   for (int i = 0; i < 3; ++i) {
     const std::string n = std::to_string(i + 1);
-    t.real(p + ".barrier" + n + "_position", positions[i], 0.1, 1000, "m",
+    t.real(p + ".barrier" + n + "_position", positions[i], {0.1, 1000}, "m",
            "barrier " + n + " centre line, max(|x|,|y|)");
-    t.real(p + ".barrier" + n + "_height", heights[i], 1e-3, 100, "m",
+    t.real(p + ".barrier" + n + "_height", heights[i], Range::positive(100), "m",
            "barrier " + n + " height above the floor");
   }
-  t.real(p + ".thickness", thickness, 0.01, 10, "m", "barrier and wall thickness");
+  t.real(p + ".thickness", thickness, {0.01, 10}, "m", "barrier and wall thickness");
   t.flag(p + ".outer_wall", outer_wall, "build the outer boundary wall");
-  t.real(p + ".outer_position", outer_position, 0.1, 1000, "m", "outer wall centre line");
-  t.real(p + ".outer_height", outer_height, 1e-3, 100, "m", "outer wall height");
+  t.real(p + ".outer_position", outer_position, {0.1, 1000}, "m", "outer wall centre line");
+  t.real(p + ".outer_height", outer_height, Range::positive(100), "m", "outer wall height");
   t.real(
-      p + ".cross_margin", cross_margin, 0, 100, "m",
+      p + ".cross_margin", cross_margin, {0, 100}, "m",
       "a barrier counts as crossed when the main body's centre is this far beyond its outer face");
   ground.bind(t, p + ".ground");
   wall.bind(t, p + ".wall");
+  // each barrier stands beyond the one inside it, and the outer wall beyond them all
+  t.check([this, p] {
+    for (std::size_t i = 1; i < positions.size(); ++i)
+      if (!(positions[i] > positions[i - 1] + thickness))
+        throw InputError(p + ".barrier" + std::to_string(i + 1) + "_position: " +
+                         format_real(positions[i]) + " is not beyond barrier " + std::to_string(i) +
+                         " at " + format_real(positions[i - 1]) + " plus " + p + ".thickness");
+    if (outer_wall && !(outer_position > positions.back() + thickness))
+      throw InputError(p + ".outer_position: " + format_real(outer_position) +
+                       " is not beyond the last barrier at " + format_real(positions.back()) +
+                       " plus " + p + ".thickness");
+  });
 }
 
 BarrierArena::BarrierArena(World& world, const BarrierArenaConfig& config) : cfg_(config) {

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "body_math.hpp"
-
 namespace playful::physics {
 
 namespace {
@@ -51,82 +49,82 @@ Colour leg_colour(bool front, bool left, double shade) {
 
 }  // namespace
 
-void DogConfig::validate() const { detail::check_bound_ranges(*this, "dog"); }
+void DogConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void DogConfig::bind(ParamTable& t, const std::string& prefix) {
   const std::string p = prefix + ".";
-  const double tiny = 1e-9;
   t.flag(p + "spherical_trunk", spherical_trunk, "hippodog: a sphere trunk instead of the box");
-  t.real(p + "trunk_length", trunk_length, 0.1, 10, "m", "box trunk length along x");
-  t.real(p + "trunk_width", trunk_width, 0.1, 10, "m",
+  t.real(p + "trunk_length", trunk_length, {0.1, 10}, "m", "box trunk length along x");
+  t.real(p + "trunk_width", trunk_width, {0.1, 10}, "m",
          "box trunk width along y, sets the hip spread");
-  t.real(p + "trunk_height", trunk_height, 0.02, 10, "m", "box trunk height");
-  t.real(p + "trunk_radius", trunk_radius, 0.05, 10, "m", "sphere trunk radius");
-  t.real(p + "trunk_mass", trunk_mass, 0.01, 100, "kg", "trunk mass");
-  t.real(p + "sphere_lift", sphere_lift, 0, 1, "-",
+  t.real(p + "trunk_height", trunk_height, {0.02, 10}, "m", "box trunk height");
+  t.real(p + "trunk_radius", trunk_radius, {0.05, 10}, "m", "sphere trunk radius");
+  t.real(p + "trunk_mass", trunk_mass, {0.01, 100}, "kg", "trunk mass");
+  t.real(p + "sphere_lift", sphere_lift, {0, 1}, "-",
          "sphere trunk centre above the hips, in leg lengths");
-  t.real(p + "neck_radius", neck_radius, 0.005, 1, "m", "neck capsule radius");
-  t.real(p + "neck_length", neck_length, 0.01, 2, "m", "neck capsule length");
-  t.real(p + "neck_mass", neck_mass, 0.001, 10, "kg", "neck mass");
-  t.real(p + "neck_tilt", neck_tilt, 0, kPi / 2, "rad",
+  t.real(p + "neck_radius", neck_radius, {0.005, 1}, "m", "neck capsule radius");
+  t.real(p + "neck_length", neck_length, {0.01, 2}, "m", "neck capsule length");
+  t.real(p + "neck_mass", neck_mass, {0.001, 10}, "kg", "neck mass");
+  t.real(p + "neck_tilt", neck_tilt, {0, kPi / 2}, "rad",
          "neck elevation above the forward horizontal");
-  t.real(p + "head_radius", head_radius, 0.005, 1, "m", "head capsule radius");
-  t.real(p + "head_length", head_length, 0.01, 2, "m", "head capsule length");
-  t.real(p + "head_mass", head_mass, 0.001, 10, "kg", "head mass");
-  t.real(p + "tail_radius", tail_radius, 0.005, 1, "m", "tail capsule radius");
-  t.real(p + "tail_length", tail_length, 0.01, 2, "m", "tail capsule length");
-  t.real(p + "tail_mass", tail_mass, 0.001, 10, "kg", "tail mass");
-  t.real(p + "tail_tilt", tail_tilt, -kPi / 2, kPi / 2, "rad",
+  t.real(p + "head_radius", head_radius, {0.005, 1}, "m", "head capsule radius");
+  t.real(p + "head_length", head_length, {0.01, 2}, "m", "head capsule length");
+  t.real(p + "head_mass", head_mass, {0.001, 10}, "kg", "head mass");
+  t.real(p + "tail_radius", tail_radius, {0.005, 1}, "m", "tail capsule radius");
+  t.real(p + "tail_length", tail_length, {0.01, 2}, "m", "tail capsule length");
+  t.real(p + "tail_mass", tail_mass, {0.001, 10}, "kg", "tail mass");
+  t.real(p + "tail_tilt", tail_tilt, {-kPi / 2, kPi / 2}, "rad",
          "tail elevation above the backward horizontal");
-  t.real(p + "leg_distance", leg_distance, 0.1, 10, "m", "front to hind hip distance along x");
-  t.real(p + "leg_radius", leg_radius, 0.005, 1, "m", "leg capsule radius");
-  t.real(p + "front_leg_length", front_leg_length, 0.02, 5, "m",
+  t.real(p + "leg_distance", leg_distance, {0.1, 10}, "m", "front to hind hip distance along x");
+  t.real(p + "leg_radius", leg_radius, {0.005, 1}, "m", "leg capsule radius");
+  t.real(p + "front_leg_length", front_leg_length, {0.02, 5}, "m",
          "front upper and lower leg length");
-  t.real(p + "hind_leg_length", hind_leg_length, 0.02, 5, "m", "hind upper and lower leg length");
-  t.real(p + "upper_leg_mass", upper_leg_mass, 0.001, 10, "kg", "upper leg mass");
-  t.real(p + "lower_leg_mass", lower_leg_mass, 0.001, 10, "kg", "lower leg mass");
-  t.real(p + "foot_radius", foot_radius, 0.005, 1, "m", "hind foot capsule radius");
-  t.real(p + "foot_length", foot_length, 0.01, 2, "m", "hind foot capsule length");
-  t.real(p + "foot_mass", foot_mass, 0.001, 10, "kg", "hind foot mass");
-  t.real(p + "front_hip_angle", front_hip_angle, -kPi / 2, kPi / 2, "rad",
+  t.real(p + "hind_leg_length", hind_leg_length, {0.02, 5}, "m", "hind upper and lower leg length");
+  t.real(p + "upper_leg_mass", upper_leg_mass, {0.001, 10}, "kg", "upper leg mass");
+  t.real(p + "lower_leg_mass", lower_leg_mass, {0.001, 10}, "kg", "lower leg mass");
+  t.real(p + "foot_radius", foot_radius, {0.005, 1}, "m", "hind foot capsule radius");
+  t.real(p + "foot_length", foot_length, {0.01, 2}, "m", "hind foot capsule length");
+  t.real(p + "foot_mass", foot_mass, {0.001, 10}, "kg", "hind foot mass");
+  t.real(p + "front_hip_angle", front_hip_angle, {-kPi / 2, kPi / 2}, "rad",
          "initial front hip angle");
-  t.real(p + "hind_hip_angle", hind_hip_angle, -kPi / 2, kPi / 2, "rad", "initial hind hip angle");
-  t.real(p + "knee_angle", knee_angle, 0, kPi / 2, "rad", "initial knee bend");
-  t.real(p + "ankle_angle", ankle_angle, -kPi / 2, kPi / 2, "rad", "initial ankle angle");
-  t.real(p + "friction", friction, 0, 100, "-", "friction coefficient of every part");
-  t.real(p + "neck_range", neck_range, 0.01, kPi, "rad", "neck servo range +-");
-  t.real(p + "neck_power", neck_power, tiny, 1000, "N m", "neck servo torque");
-  t.real(p + "neck_damping", neck_damping, 0, 1000, "s/rad",
+  t.real(p + "hind_hip_angle", hind_hip_angle, {-kPi / 2, kPi / 2}, "rad",
+         "initial hind hip angle");
+  t.real(p + "knee_angle", knee_angle, {0, kPi / 2}, "rad", "initial knee bend");
+  t.real(p + "ankle_angle", ankle_angle, {-kPi / 2, kPi / 2}, "rad", "initial ankle angle");
+  t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
+  t.real(p + "neck_range", neck_range, {0.01, kPi}, "rad", "neck servo range +-");
+  t.real(p + "neck_power", neck_power, Range::positive(1000), "N m", "neck servo torque");
+  t.real(p + "neck_damping", neck_damping, {0, 1000}, "s/rad",
          "neck servo damping, relative to its torque");
-  t.real(p + "tail_range", tail_range, 0.01, kPi, "rad", "tail servo range +-");
-  t.real(p + "tail_power", tail_power, tiny, 1000, "N m", "tail servo torque");
-  t.real(p + "tail_damping", tail_damping, 0, 1000, "s/rad",
+  t.real(p + "tail_range", tail_range, {0.01, kPi}, "rad", "tail servo range +-");
+  t.real(p + "tail_power", tail_power, Range::positive(1000), "N m", "tail servo torque");
+  t.real(p + "tail_damping", tail_damping, {0, 1000}, "s/rad",
          "tail servo damping, relative to its torque");
-  t.real(p + "hip_range", hip_range, 0.01, kPi, "rad", "hip servo range +-");
-  t.real(p + "hip_power", hip_power, tiny, 1000, "N m", "hip servo torque");
-  t.real(p + "hip_damping", hip_damping, 0, 1000, "s/rad",
+  t.real(p + "hip_range", hip_range, {0.01, kPi}, "rad", "hip servo range +-");
+  t.real(p + "hip_power", hip_power, Range::positive(1000), "N m", "hip servo torque");
+  t.real(p + "hip_damping", hip_damping, {0, 1000}, "s/rad",
          "hip servo damping, relative to its torque");
-  t.real(p + "knee_range", knee_range, 0.01, kPi, "rad", "knee servo range +-");
-  t.real(p + "knee_power", knee_power, tiny, 1000, "N m", "knee servo torque");
-  t.real(p + "knee_damping", knee_damping, 0, 1000, "s/rad",
+  t.real(p + "knee_range", knee_range, {0.01, kPi}, "rad", "knee servo range +-");
+  t.real(p + "knee_power", knee_power, Range::positive(1000), "N m", "knee servo torque");
+  t.real(p + "knee_damping", knee_damping, {0, 1000}, "s/rad",
          "knee servo damping, relative to its torque");
-  t.real(p + "ankle_min", ankle_min, -kPi, -0.01, "rad", "ankle servo range lower end");
-  t.real(p + "ankle_max", ankle_max, 0.01, kPi, "rad", "ankle servo range upper end");
-  t.real(p + "ankle_power", ankle_power, tiny, 1000, "N m", "ankle servo torque");
-  t.real(p + "ankle_damping", ankle_damping, 0, 1000, "s/rad",
+  t.real(p + "ankle_min", ankle_min, {-kPi, -0.01}, "rad", "ankle servo range lower end");
+  t.real(p + "ankle_max", ankle_max, {0.01, kPi}, "rad", "ankle servo range upper end");
+  t.real(p + "ankle_power", ankle_power, Range::positive(1000), "N m", "ankle servo torque");
+  t.real(p + "ankle_damping", ankle_damping, {0, 1000}, "s/rad",
          "ankle servo damping, relative to its torque");
-  t.real(p + "power_factor", power_factor, tiny, 100, "-",
+  t.real(p + "power_factor", power_factor, Range::positive(100), "-",
          "multiplies every servo's torque and so its viscous damping");
-  t.real(p + "damping_factor", damping_factor, 0, 100, "-", "multiplies every servo's damping");
+  t.real(p + "damping_factor", damping_factor, {0, 100}, "-", "multiplies every servo's damping");
   t.choice(p + "servo_mode", servo_mode,
            {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
            "servo effort: joint motor (velocity) or torque PID (pid)");
   t.flag(p + "support_box", support_box,
          "carry the invisible support box (touches the ground only)");
-  t.real(p + "support_length", support_length, 0.01, 20, "m", "support box length along x");
-  t.real(p + "support_width", support_width, 0.01, 20, "m", "support box width along y");
-  t.real(p + "support_height", support_height, 0.01, 20, "m", "support box height");
-  t.real(p + "support_bottom", support_bottom, -10, 10, "m",
+  t.real(p + "support_length", support_length, {0.01, 20}, "m", "support box length along x");
+  t.real(p + "support_width", support_width, {0.01, 20}, "m", "support box width along y");
+  t.real(p + "support_height", support_height, {0.01, 20}, "m", "support box height");
+  t.real(p + "support_bottom", support_bottom, {-10, 10}, "m",
          "support box lower face above the trunk centre");
 }
 

@@ -5,42 +5,39 @@
 #include <cmath>
 #include <vector>
 
-#include "body_math.hpp"
-
 namespace playful::physics {
 
-void SnakeConfig::validate() const { detail::check_bound_ranges(*this, "snake"); }
+void SnakeConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void SnakeConfig::bind(ParamTable& t, const std::string& prefix) {
   const std::string p = prefix + ".";
-  const double tiny = 1e-9;
   t.choice(p + "kind", kind,
            {{"planar", SnakeKind::planar},
             {"servo3d", SnakeKind::servo3d},
             {"flatfoot", SnakeKind::flatfoot},
             {"hurling", SnakeKind::hurling}},
            "which snake");
-  t.integer(p + "segments", segments, 2, 200, "-", "number of segments (balls)");
-  t.real(p + "friction", friction, 0, 100, "-", "friction coefficient of every part");
-  t.real(p + "segment_radius", segment_radius, 0.01, 5, "m", "capsule radius");
-  t.real(p + "segment_length", segment_length, 0.02, 20, "m", "capsule length, joint to joint");
-  t.real(p + "segment_mass", segment_mass, 0.001, 100, "kg", "capsule mass");
-  t.real(p + "joint_range", joint_range, 0.01, 1.5, "rad", "servo range +- about straight");
-  t.real(p + "power", power, tiny, 1000, "N m", "servo torque");
-  t.real(p + "joint_friction", joint_friction, 0, 100, "s/rad",
+  t.integer(p + "segments", segments, {2, 200}, "-", "number of segments (balls)");
+  t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
+  t.real(p + "segment_radius", segment_radius, {0.01, 5}, "m", "capsule radius");
+  t.real(p + "segment_length", segment_length, {0.02, 20}, "m", "capsule length, joint to joint");
+  t.real(p + "segment_mass", segment_mass, {0.001, 100}, "kg", "capsule mass");
+  t.real(p + "joint_range", joint_range, {0.01, 1.5}, "rad", "servo range +- about straight");
+  t.real(p + "power", power, Range::positive(1000), "N m", "servo torque");
+  t.real(p + "joint_friction", joint_friction, {0, 100}, "s/rad",
          "servo damping, relative to its torque");
   t.choice(p + "servo_mode", servo_mode,
            {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
            "servo effort: joint motor (velocity) or torque PID (pid)");
-  t.real(p + "foot_length", foot_length, 0.01, 20, "m", "flat foot length along the snake");
-  t.real(p + "foot_width", foot_width, 0.01, 20, "m", "flat foot width across the snake");
-  t.real(p + "foot_height", foot_height, 0.01, 5, "m", "flat foot height");
-  t.real(p + "foot_mass", foot_mass, 0.001, 100, "kg", "flat foot mass");
-  t.real(p + "ball_radius", ball_radius, 0.01, 5, "m", "hurling snake ball radius");
-  t.real(p + "ball_spacing", ball_spacing, 0.02, 20, "m", "distance between ball centres");
-  t.real(p + "ball_mass", ball_mass, 0.001, 100, "kg", "hurling snake ball mass");
-  t.real(p + "push_force", push_force, 0, 1000, "N", "force on the head per unit motor value");
-  t.real(p + "displacement_gain", displacement_gain, tiny, 1e4, "1/m",
+  t.real(p + "foot_length", foot_length, {0.01, 20}, "m", "flat foot length along the snake");
+  t.real(p + "foot_width", foot_width, {0.01, 20}, "m", "flat foot width across the snake");
+  t.real(p + "foot_height", foot_height, {0.01, 5}, "m", "flat foot height");
+  t.real(p + "foot_mass", foot_mass, {0.001, 100}, "kg", "flat foot mass");
+  t.real(p + "ball_radius", ball_radius, {0.01, 5}, "m", "hurling snake ball radius");
+  t.real(p + "ball_spacing", ball_spacing, {0.02, 20}, "m", "distance between ball centres");
+  t.real(p + "ball_mass", ball_mass, {0.001, 100}, "kg", "hurling snake ball mass");
+  t.real(p + "push_force", push_force, {0, 1000}, "N", "force on the head per unit motor value");
+  t.real(p + "displacement_gain", displacement_gain, Range::positive(1e4), "1/m",
          "head displacement per control step to sensor value");
 }
 

@@ -3,25 +3,23 @@
 
 #include <array>
 
-#include "body_math.hpp"
-
 namespace playful::physics {
 
-void SphereConfig::validate() const { detail::check_bound_ranges(*this, "sphere"); }
+void SphereConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void SphereConfig::bind(ParamTable& t, const std::string& prefix) {
   const std::string p = prefix + ".";
-  t.real(p + "shell_radius", shell_radius, 0.05, 10, "m", "shell radius");
-  t.real(p + "shell_mass", shell_mass, 0.001, 100, "kg", "shell mass");
-  t.real(p + "mass_radius", mass_radius, 0.005, 5, "m", "internal mass radius (drawn only)");
-  t.real(p + "mass_mass", mass_mass, 0.001, 100, "kg", "mass of each internal mass");
-  t.real(p + "range_fraction", range_fraction, 0.01, 0.45, "-",
+  t.real(p + "shell_radius", shell_radius, {0.05, 10}, "m", "shell radius");
+  t.real(p + "shell_mass", shell_mass, {0.001, 100}, "kg", "shell mass");
+  t.real(p + "mass_radius", mass_radius, {0.005, 5}, "m", "internal mass radius (drawn only)");
+  t.real(p + "mass_mass", mass_mass, {0.001, 100}, "kg", "mass of each internal mass");
+  t.real(p + "range_fraction", range_fraction, {0.01, 0.45}, "-",
          "slider range +- this fraction of the shell diameter");
-  t.real(p + "power", power, 1e-9, 1e4, "N", "slider servo force");
-  t.real(p + "damping", damping, 0, 100, "s/m", "slider servo damping, relative to its force");
-  t.real(p + "spin_friction", spin_friction, 0, 100, "N m s/rad",
+  t.real(p + "power", power, Range::positive(1e4), "N", "slider servo force");
+  t.real(p + "damping", damping, {0, 100}, "s/m", "slider servo damping, relative to its force");
+  t.real(p + "spin_friction", spin_friction, {0, 100}, "N m s/rad",
          "torque damping spin about the vertical");
-  t.real(p + "friction", friction, 0, 100, "-", "shell friction coefficient");
+  t.real(p + "friction", friction, {0, 100}, "-", "shell friction coefficient");
   t.choice(p + "servo_mode", servo_mode,
            {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
            "servo effort: joint motor (velocity) or force PID (pid)");

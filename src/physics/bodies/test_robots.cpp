@@ -3,31 +3,18 @@
 
 namespace playful::physics {
 
-namespace {
-void check(const std::string& name, double v, double lo, double hi, bool open_lo) {
-  const bool ok = (open_lo ? v > lo : v >= lo) && v <= hi;
-  if (!ok)
-    throw InputError(name + ": " + format_real(v) + " is out of range " + (open_lo ? "(" : "[") +
-                     format_real(lo) + ", " + format_real(hi) + "]");
-}
-}  // namespace
-
-void ThreeSegmentConfig::validate() const {
-  check("three.radius", radius, 0, 1, true);
-  check("three.length", length, 0, 5, true);
-  check("three.mass", mass, 0, 100, true);
-  check("three.range", range, 0, 2.5, true);
-  check("three.power", power, 0, 1e4, true);
-  check("three.damping", damping, 0, 100, false);
+void ThreeSegmentConfig::validate(const std::string& prefix) const {
+  validate_bound(*this, prefix);
 }
 
 void ThreeSegmentConfig::bind(ParamTable& table, const std::string& prefix) {
-  table.real(prefix + ".radius", radius, 1e-3, 1, "m", "capsule radius of each segment");
-  table.real(prefix + ".length", length, 1e-3, 5, "m", "straight length of each segment");
-  table.real(prefix + ".mass", mass, 1e-3, 100, "kg", "mass of each segment");
-  table.real(prefix + ".range", range, 1e-3, 2.5, "rad", "hinge servo range is +-range");
-  table.real(prefix + ".power", power, 1e-6, 1e4, "N m", "servo torque limit");
-  table.real(prefix + ".damping", damping, 0, 100, "N m s/rad", "servo viscous damping");
+  table.real(prefix + ".radius", radius, Range::positive(1), "m", "capsule radius of each segment");
+  table.real(prefix + ".length", length, Range::positive(5), "m",
+             "straight length of each segment");
+  table.real(prefix + ".mass", mass, Range::positive(100), "kg", "mass of each segment");
+  table.real(prefix + ".range", range, Range::positive(2.5), "rad", "hinge servo range is +-range");
+  table.real(prefix + ".power", power, Range::positive(1e4), "N m", "servo torque limit");
+  table.real(prefix + ".damping", damping, {0, 100}, "N m s/rad", "servo viscous damping");
   table.choice(prefix + ".mode", mode, {{"velocity", ServoMode::velocity}, {"pid", ServoMode::pid}},
                "servo kind: joint motor (velocity) or direct torque (pid)");
 }

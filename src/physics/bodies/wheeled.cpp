@@ -3,32 +3,31 @@
 
 #include <array>
 
-#include "body_math.hpp"
-
 namespace playful::physics {
 
-void WheeledConfig::validate() const {
-  detail::check_bound_ranges(*this, "wheeled");
-  if (skid_radius > wheel_radius)
-    throw InputError("wheeled.skid_radius: " + format_real(skid_radius) +
-                     " is larger than wheeled.wheel_radius " + format_real(wheel_radius));
-}
+void WheeledConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void WheeledConfig::bind(ParamTable& t, const std::string& prefix) {
   const std::string p = prefix + ".";
-  const double tiny = 1e-9;
-  t.real(p + "body_length", body_length, 0.05, 10, "m", "chassis length along x");
-  t.real(p + "body_width", body_width, 0.02, 10, "m", "chassis width between the wheels");
-  t.real(p + "body_height", body_height, 0.01, 10, "m", "chassis height");
-  t.real(p + "body_mass", body_mass, 0.001, 100, "kg", "chassis mass");
-  t.real(p + "wheel_radius", wheel_radius, 0.01, 5, "m", "wheel radius");
-  t.real(p + "wheel_width", wheel_width, 0.005, 5, "m", "wheel width");
-  t.real(p + "wheel_mass", wheel_mass, 0.001, 100, "kg", "mass of each wheel");
-  t.real(p + "axle_offset", axle_offset, -5, 5, "m", "axle position ahead of the chassis centre");
-  t.real(p + "skid_radius", skid_radius, 0.005, 5, "m", "rear skid ball radius");
-  t.real(p + "max_speed", max_speed, tiny, 1000, "rad/s", "wheel rate at motor value 1");
-  t.real(p + "motor_torque", motor_torque, tiny, 1000, "N m", "wheel motor torque limit");
-  t.real(p + "friction", friction, 0, 100, "-", "wheel friction coefficient");
+  t.real(p + "body_length", body_length, {0.05, 10}, "m", "chassis length along x");
+  t.real(p + "body_width", body_width, {0.02, 10}, "m", "chassis width between the wheels");
+  t.real(p + "body_height", body_height, {0.01, 10}, "m", "chassis height");
+  t.real(p + "body_mass", body_mass, {0.001, 100}, "kg", "chassis mass");
+  t.real(p + "wheel_radius", wheel_radius, {0.01, 5}, "m", "wheel radius");
+  t.real(p + "wheel_width", wheel_width, {0.005, 5}, "m", "wheel width");
+  t.real(p + "wheel_mass", wheel_mass, {0.001, 100}, "kg", "mass of each wheel");
+  t.real(p + "axle_offset", axle_offset, {-5, 5}, "m", "axle position ahead of the chassis centre");
+  t.real(p + "skid_radius", skid_radius, {0.005, 5}, "m", "rear skid ball radius");
+  t.real(p + "max_speed", max_speed, Range::positive(1000), "rad/s", "wheel rate at motor value 1");
+  t.real(p + "motor_torque", motor_torque, Range::positive(1000), "N m",
+         "wheel motor torque limit");
+  t.real(p + "friction", friction, {0, 100}, "-", "wheel friction coefficient");
+  // the skid ball must not lift the wheels off the ground
+  t.check([this, p] {
+    if (skid_radius > wheel_radius)
+      throw InputError(p + "skid_radius: " + format_real(skid_radius) + " is larger than " + p +
+                       "wheel_radius " + format_real(wheel_radius));
+  });
 }
 
 Wheeled::Wheeled(World& world, const WheeledConfig& config, Vec3 position, int group)

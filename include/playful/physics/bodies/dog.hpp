@@ -17,110 +17,110 @@ struct DogConfig {
   // trunk
   /// hippodog: a sphere trunk instead of the box, true|false
   bool spherical_trunk = false;
-  /// box trunk length along x, m, [0.1, 10]
+  /// box trunk length along x, m
   double trunk_length = 1.0;
-  /// box trunk width along y (also sets the hip spread), m, [0.1, 10]
+  /// box trunk width along y (also sets the hip spread), m
   double trunk_width = 0.667;
-  /// box trunk height, m, [0.02, 10]
+  /// box trunk height, m
   double trunk_height = 0.25;
-  /// sphere trunk radius, m, [0.05, 10]
+  /// sphere trunk radius, m
   double trunk_radius = 0.5;
-  /// trunk mass, kg, [0.01, 100]
+  /// trunk mass, kg
   double trunk_mass = 0.8;
-  /// sphere trunk centre above the hips, fraction of leg length, [0, 1]
+  /// sphere trunk centre above the hips, fraction of leg length
   double sphere_lift = 0.1;
 
   // neck, head, tail
-  /// neck capsule radius, m, [0.005, 1]
+  /// neck capsule radius, m
   double neck_radius = 0.125;
-  /// neck capsule length (straight part), m, [0.01, 2]
+  /// neck capsule length (straight part), m
   double neck_length = 0.167;
-  /// neck mass, kg, [0.001, 10]
+  /// neck mass, kg
   double neck_mass = 0.05;
-  /// neck elevation above the forward horizontal, rad, [0, pi/2]
+  /// neck elevation above the forward horizontal, rad
   double neck_tilt = std::numbers::pi / 4;
-  /// head capsule radius, m, [0.005, 1]
+  /// head capsule radius, m
   double head_radius = 0.125;
-  /// head capsule length, m, [0.01, 2]
+  /// head capsule length, m
   double head_length = 0.25;
-  /// head mass (carried by the neck body), kg, [0.001, 10]
+  /// head mass (carried by the neck body), kg
   double head_mass = 0.05;
-  /// tail capsule radius, m, [0.005, 1]
+  /// tail capsule radius, m
   double tail_radius = 0.033;
-  /// tail capsule length, m, [0.01, 2]
+  /// tail capsule length, m
   double tail_length = 0.333;
-  /// tail mass, kg, [0.001, 10]
+  /// tail mass, kg
   double tail_mass = 0.05;
-  /// tail elevation above the backward horizontal, rad, [-pi/2, pi/2]
+  /// tail elevation above the backward horizontal, rad
   double tail_tilt = std::numbers::pi / 4;
 
   // legs
-  /// distance between front and hind hips along x, m, [0.1, 10]
+  /// distance between front and hind hips along x, m
   double leg_distance = 0.9;
-  /// upper and lower leg capsule radius, m, [0.005, 1]
+  /// upper and lower leg capsule radius, m
   double leg_radius = 0.06;
-  /// front upper (and lower) leg length, m, [0.02, 5]
+  /// front upper (and lower) leg length, m
   double front_leg_length = 0.30;
-  /// hind upper (and lower) leg length, m, [0.02, 5]
+  /// hind upper (and lower) leg length, m
   double hind_leg_length = 0.27;
-  /// upper leg mass, kg, [0.001, 10]
+  /// upper leg mass, kg
   double upper_leg_mass = 0.15;
-  /// lower leg mass, kg, [0.001, 10]
+  /// lower leg mass, kg
   double lower_leg_mass = 0.075;
-  /// hind foot capsule radius, m, [0.005, 1]
+  /// hind foot capsule radius, m
   double foot_radius = 0.05;
-  /// hind foot capsule length, m, [0.01, 2]
+  /// hind foot capsule length, m
   double foot_length = 0.15;
-  /// hind foot mass, kg, [0.001, 10]
+  /// hind foot mass, kg
   double foot_mass = 0.05;
-  /// initial front hip angle (pi/12), rad, [-pi/2, pi/2]
+  /// initial front hip angle (pi/12), rad
   double front_hip_angle = std::numbers::pi / 12;
-  /// initial hind hip angle, rad, [-pi/2, pi/2]
+  /// initial hind hip angle, rad
   double hind_hip_angle = 0.0;
-  /// initial knee bend (pi/5): front back, hind forward, rad, [0, pi/2]
+  /// initial knee bend (pi/5): front back, hind forward, rad
   double knee_angle = std::numbers::pi / 5;
-  /// initial ankle angle (-pi/3), rad, [-pi/2, pi/2]
+  /// initial ankle angle (-pi/3), rad
   double ankle_angle = -std::numbers::pi / 3;
-  /// friction coefficient of every part, -, [0, 100]
+  /// friction coefficient of every part, -
   double friction = 0.8;
 
   // servos: ranges about the initial pose, maximal torque, damping relative to the torque (the
   // viscous coefficient is power x damping, N m s/rad, so damping is a time constant in s)
-  /// neck range +-, about the vertical, rad, [0.01, pi]
+  /// neck range +-, about the vertical, rad
   double neck_range = std::numbers::pi / 4;
-  /// neck torque, N m, (0, 1000]
+  /// neck torque, N m
   double neck_power = 0.05;
-  /// neck damping (x power), s/rad, [0, 1000]
+  /// neck damping (x power), s/rad
   double neck_damping = 0.2;
-  /// tail range +-, about the lateral axis, rad, [0.01, pi]
+  /// tail range +-, about the lateral axis, rad
   double tail_range = std::numbers::pi / 3;
-  /// tail torque, N m, (0, 1000]
+  /// tail torque, N m
   double tail_power = 0.1;
-  /// tail damping (x power), s/rad, [0, 1000]
+  /// tail damping (x power), s/rad
   double tail_damping = 0.2;
-  /// hip range +-, rad, [0.01, pi]
+  /// hip range +-, rad
   double hip_range = std::numbers::pi / 3;
-  /// hip torque, N m, (0, 1000]
+  /// hip torque, N m
   double hip_power = 2.0;
-  /// hip damping (x power), s/rad, [0, 1000]
+  /// hip damping (x power), s/rad
   double hip_damping = 0.1;
-  /// knee range +- (hind knees reversed), rad, [0.01, pi]
+  /// knee range +- (hind knees reversed), rad
   double knee_range = std::numbers::pi / 4;
-  /// knee torque, N m, (0, 1000]
+  /// knee torque, N m
   double knee_power = 1.0;
-  /// knee damping (x power), s/rad, [0, 1000]
+  /// knee damping (x power), s/rad
   double knee_damping = 0.05;
-  /// ankle range lower end (-pi/5), rad, [-pi, -0.01]
+  /// ankle range lower end (-pi/5), rad
   double ankle_min = -std::numbers::pi / 5;
-  /// ankle range upper end (pi/3), rad, [0.01, pi]
+  /// ankle range upper end (pi/3), rad
   double ankle_max = std::numbers::pi / 3;
-  /// ankle torque, N m, (0, 1000]
+  /// ankle torque, N m
   double ankle_power = 0.1;
-  /// ankle damping (x power), s/rad, [0, 1000]
+  /// ankle damping (x power), s/rad
   double ankle_damping = 0.02;
-  /// multiplies every servo's torque (and so its viscous damping), -, (0, 100]
+  /// multiplies every servo's torque (and so its viscous damping), -
   double power_factor = 1.0;
-  /// multiplies every servo's damping, -, [0, 100]. With the torque servos (implicit damping) 3.5
+  /// multiplies every servo's damping, -. With the torque servos (implicit damping) 3.5
   /// brings the dog's crossing times into the original's windows (docs/results.md)
   double damping_factor = 3.5;
   /// torque PID (pid: no solver rows, QuickStep 10 holds a standing dog like dWorldStep) or joint
@@ -130,18 +130,18 @@ struct DogConfig {
   // support box: collision-only, massless, invisible, touches the ground only
   /// carry the support box on the back, true|false
   bool support_box = true;
-  /// support box length along x, m, [0.01, 20]
+  /// support box length along x, m
   double support_length = 1.6;
-  /// support box width along y, m, [0.01, 20]
+  /// support box width along y, m
   double support_width = 1.67;
-  /// support box height along z, m, [0.01, 20]
+  /// support box height along z, m
   double support_height = 2.0;
-  /// its lower face above the trunk centre (0.35 m above the ground), m, [-10, 10]
+  /// its lower face above the trunk centre (0.35 m above the ground), m
   double support_bottom = -0.3;
 
-  /// throws InputError naming the first bad member and its value
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "dog") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "dog");
 };
 

@@ -23,52 +23,52 @@ enum class SnakeKind {
 struct SnakeConfig {
   /// planar|servo3d|flatfoot|hurling
   SnakeKind kind = SnakeKind::planar;
-  /// number of segments (or balls), -, [2, 200]
+  /// number of segments (or balls), -
   int segments = 10;
-  /// friction coefficient of every part, -, [0, 100]
+  /// friction coefficient of every part, -
   double friction = 0.8;
 
   // capsule segments (planar, servo3d, flatfoot)
-  /// capsule radius, m, [0.01, 5]
+  /// capsule radius, m
   double segment_radius = 0.16;
-  /// capsule length = distance between joints, m, [0.02, 20]
+  /// capsule length = distance between joints, m
   double segment_length = 0.8;
-  /// capsule mass, kg, [0.001, 100]
+  /// capsule mass, kg
   double segment_mass = 0.1;
-  /// servo range +- about straight (pi/4), rad, [0.01, 1.5]
+  /// servo range +- about straight (pi/4), rad
   double joint_range = std::numbers::pi / 4;
-  /// servo torque, N m, (0, 1000]
+  /// servo torque, N m
   double power = 1.0;
-  /// servo damping relative to its torque (x power), s/rad, [0, 100]
+  /// servo damping relative to its torque (x power), s/rad
   double joint_friction = 0.02;
   /// joint motor (velocity) or torque PID (pid)
   ServoMode servo_mode = ServoMode::velocity;
 
   // flat feet: the end segments of the flatfoot snake
-  /// foot box length along the snake (x), m, [0.01, 20]
+  /// foot box length along the snake (x), m
   double foot_length = 1.44;
-  /// foot box width across the snake (y), m, [0.01, 20]
+  /// foot box width across the snake (y), m
   double foot_width = 2.4;
-  /// foot box height, m, [0.01, 5]
+  /// foot box height, m
   double foot_height = 0.24;
-  /// foot mass, kg, [0.001, 100]
+  /// foot mass, kg
   double foot_mass = 0.3;
 
   // hurling snake
-  /// ball radius, m, [0.01, 5]
+  /// ball radius, m
   double ball_radius = 0.173;
-  /// distance between neighbouring ball centres, m, [0.02, 20]
+  /// distance between neighbouring ball centres, m
   double ball_spacing = 0.38;
-  /// ball mass, kg, [0.001, 100]
+  /// ball mass, kg
   double ball_mass = 1.0;
-  /// force on the head per unit motor value, N, [0, 1000]
+  /// force on the head per unit motor value, N
   double push_force = 3.0;
-  /// sensor = head displacement per control step x this, 1/m, (0, 1e4]
+  /// sensor = head displacement per control step x this, 1/m
   double displacement_gain = 20;
 
-  /// throws InputError naming the first bad member and its value
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "snake") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "snake");
 };
 

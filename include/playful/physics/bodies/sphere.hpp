@@ -11,30 +11,30 @@ namespace playful::physics {
 
 /// Everything that describes the spherical robot. SI units. Defaults are the reference sphere.
 struct SphereConfig {
-  /// shell radius, m, [0.05, 10]
+  /// shell radius, m
   double shell_radius = 0.5;
-  /// shell mass, kg, [0.001, 100]
+  /// shell mass, kg
   double shell_mass = 0.3;
-  /// internal mass radius (1/14, drawn only), m, [0.005, 5]
+  /// internal mass radius (1/14, drawn only), m
   double mass_radius = 1.0 / 14;
-  /// each internal mass, kg, [0.001, 100]
+  /// each internal mass, kg
   double mass_mass = 1.0;
-  /// slider range +- this x the shell diameter, -, [0.01, 0.45]
+  /// slider range +- this x the shell diameter, -
   double range_fraction = 0.2;
-  /// slider servo force, N, (0, 1e4]
+  /// slider servo force, N
   double power = 100;
-  /// slider servo damping relative to its force (x power), s/m, [0, 100]
+  /// slider servo damping relative to its force (x power), s/m
   double damping = 0.1;
-  /// torque damping spin about the vertical, N m s/rad, [0, 100]
+  /// torque damping spin about the vertical, N m s/rad
   double spin_friction = 0.05;
-  /// shell friction coefficient, -, [0, 100]
+  /// shell friction coefficient, -
   double friction = 0.8;
   /// joint motor (velocity) or force PID (pid)
   ServoMode servo_mode = ServoMode::velocity;
 
-  /// throws InputError naming the first bad member and its value
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "sphere") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "sphere");
 };
 

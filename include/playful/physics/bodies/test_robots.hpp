@@ -10,16 +10,16 @@ namespace playful::physics {
 
 /// Description of a ThreeSegmentRobot. SI units.
 struct ThreeSegmentConfig {
-  double radius = 0.1;    ///< capsule radius, m, (0, 1]
-  double length = 0.4;    ///< straight length of each capsule, m, (0, 5]
-  double mass = 0.2;      ///< mass of each segment, kg, (0, 100]
-  double range = 1.0;     ///< each hinge's servo range is [-range, range], rad, (0, 2.5]
-  double power = 1.0;     ///< servo torque limit, N m, (0, 1e4]
-  double damping = 0.05;  ///< servo viscous damping, N m s/rad, [0, 100]
+  double radius = 0.1;                   ///< capsule radius, m
+  double length = 0.4;                   ///< straight length of each capsule, m
+  double mass = 0.2;                     ///< mass of each segment, kg
+  double range = 1.0;                    ///< each hinge's servo range is [-range, range], rad
+  double power = 1.0;                    ///< servo torque limit, N m
+  double damping = 0.05;                 ///< servo viscous damping, N m s/rad
   ServoMode mode = ServoMode::velocity;  ///< how the servos produce torque
-  /// throws InputError naming the first bad member
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "three") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "three");
 };
 

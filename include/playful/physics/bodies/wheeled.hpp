@@ -11,34 +11,34 @@ namespace playful::physics {
 
 /// Everything that describes the two-wheeled robot. SI units. Forward is +x.
 struct WheeledConfig {
-  /// chassis length along x, m, [0.05, 10]
+  /// chassis length along x, m
   double body_length = 0.4;
-  /// chassis width along y (between the wheels), m, [0.02, 10]
+  /// chassis width along y (between the wheels), m
   double body_width = 0.24;
-  /// chassis height, m, [0.01, 10]
+  /// chassis height, m
   double body_height = 0.1;
-  /// chassis mass, kg, [0.001, 100]
+  /// chassis mass, kg
   double body_mass = 0.5;
-  /// wheel radius, m, [0.01, 5]
+  /// wheel radius, m
   double wheel_radius = 0.1;
-  /// wheel width, m, [0.005, 5]
+  /// wheel width, m
   double wheel_width = 0.04;
-  /// each wheel's mass, kg, [0.001, 100]
+  /// each wheel's mass, kg
   double wheel_mass = 0.1;
-  /// axle position ahead of the chassis centre, m, [-5, 5]
+  /// axle position ahead of the chassis centre, m
   double axle_offset = 0.08;
-  /// rear skid ball radius (it touches the ground), m, [0.005, 5]
+  /// rear skid ball radius (it touches the ground), m
   double skid_radius = 0.04;
-  /// wheel rate at motor value 1, rad/s, (0, 1000]
+  /// wheel rate at motor value 1, rad/s
   double max_speed = 10;
-  /// wheel motor torque limit, N m, (0, 1000]
+  /// wheel motor torque limit, N m
   double motor_torque = 0.5;
-  /// wheel friction coefficient, -, [0, 100]
+  /// wheel friction coefficient, -
   double friction = 0.8;
 
-  /// throws InputError naming the first bad member and its value
-  void validate() const;
-  /// binds every member to `table` under "<prefix>.<member>"
+  /// throws InputError naming the first bad member (its full key under `prefix`) and its value
+  void validate(const std::string& prefix = "wheeled") const;
+  /// declares every member in `table` under "<prefix>.<member>"
   void bind(ParamTable& table, const std::string& prefix = "wheeled");
 };
 
