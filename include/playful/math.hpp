@@ -135,4 +135,21 @@ inline Vec3 column(const Mat3& m, std::size_t j) { return {m[j], m[3 + j], m[6 +
 /// a rotation's up axis (its local z) in world coordinates
 inline Vec3 up_axis(const Mat3& m) { return column(m, 2); }
 
+// 4x4 transforms: affine maps built from readable parts, row-major like the rest
+
+/// the affine map x -> linear x + translation, as a 4x4 matrix (bottom row 0 0 0 1)
+inline Mat4 affine(const Mat3& linear, const Vec3& translation) {
+  // clang-format off
+  return {linear[0], linear[1], linear[2], translation[0],
+          linear[3], linear[4], linear[5], translation[1],
+          linear[6], linear[7], linear[8], translation[2],
+          0,         0,         0,         1};
+  // clang-format on
+}
+
+/// the map x -> (s0 x0, s1 x1, s2 x2) + translation: a scale along the axes, then a shift
+inline Mat4 scale_translate(const Vec3& s, const Vec3& translation) {
+  return affine({s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]}, translation);
+}
+
 }  // namespace playful

@@ -8,29 +8,9 @@ namespace playful::render {
 
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalised(const Vec3& a) {
-  double n = std::sqrt(dot(a, a));
-  return n > 0 ? Vec3{a[0] / n, a[1] / n, a[2] / n} : Vec3{0, 0, 0};
-}
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 }  // namespace
-
-Mat4 multiply(const Mat4& a, const Mat4& b) {
-  Mat4 m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) {
-      double s = 0;
-      for (int k = 0; k < 4; ++k) s += a[4 * k + r] * b[4 * c + k];
-      m[4 * c + r] = s;
-    }
-  return m;
-}
 
 Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
   // orthonormal eye basis: f forward, s right, u up
@@ -40,31 +20,28 @@ Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
   if (dot(s, s) < 1e-12) s = cross(f, Vec3{1, 0, 0});
   s = normalised(s);
   Vec3 u = cross(s, f);
-  return {s[0], u[0], -f[0], 0, s[1],         u[1],         -f[1],       0,
-          s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+  // the rows are the eye axes in world coordinates; the eye goes to the origin
+  const Mat3 rows = {s[0], s[1], s[2], u[0], u[1], u[2], -f[0], -f[1], -f[2]};
+  return affine(rows, {-dot(s, eye), -dot(u, eye), dot(f, eye)});
 }
 
 Mat4 perspective(double fov_deg, double aspect, double near_m, double far_m) {
   double f = 1.0 / std::tan(radians(fov_deg) / 2);
-  Mat4 m{};
-  m[0] = f / aspect;
-  m[5] = f;
-  m[10] = (far_m + near_m) / (near_m - far_m);
-  m[11] = -1;
-  m[14] = 2 * far_m * near_m / (near_m - far_m);
-  return m;
+  // depth: z_clip = a z + b over w_clip = -z takes the near plane to -1 and the far one to +1
+  const double a = (far_m + near_m) / (near_m - far_m);
+  const double b = 2 * far_m * near_m / (near_m - far_m);
+  // clang-format off
+  return {f / aspect, 0,  0, 0,
+          0,          f,  0, 0,
+          0,          0,  a, b,
+          0,          0, -1, 0};
+  // clang-format on
 }
 
 Mat4 orthographic(double l, double r, double b, double t, double n, double f) {
-  Mat4 m{};
-  m[0] = 2 / (r - l);
-  m[5] = 2 / (t - b);
-  m[10] = -2 / (f - n);
-  m[12] = -(r + l) / (r - l);
-  m[13] = -(t + b) / (t - b);
-  m[14] = -(f + n) / (f - n);
-  m[15] = 1;
-  return m;
+  // the box scaled to [-1, 1]^3 (eye -z to clip +z) and centred
+  return scale_translate({2 / (r - l), 2 / (t - b), -2 / (f - n)},
+                         {-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n)});
 }
 
 Camera::Camera(const CameraConfig& config) { set_config(config); }

@@ -5,7 +5,9 @@
 #include "playful/render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -287,11 +289,13 @@ struct Uniforms {
   GLint inv_tile = -1, sun = -1, ambient = -1, shadow_map = -1, shadow_bias = -1;
 };
 
-// column-major double matrix to GL floats
-std::array<float, 16> to_float(const Mat4& m) {
-  std::array<float, 16> f{};
-  for (int i = 0; i < 16; ++i)
-    f[static_cast<std::size_t>(i)] = static_cast<float>(m[static_cast<std::size_t>(i)]);
+// a row-major matrix (math.hpp) as the column-major floats GL wants: the one place the render
+// layer transposes
+template <std::size_t S>
+std::array<float, S> gl_floats(const std::array<double, S>& m) {
+  const std::array<double, S> t = transpose(m);
+  std::array<float, S> f{};
+  for (std::size_t i = 0; i < S; ++i) f[i] = static_cast<float>(t[i]);
   return f;
 }
 
@@ -527,12 +531,8 @@ struct Renderer::Impl {
     Vec3 l = light_direction();
     constexpr double kDistance = 100.0;
     Vec3 up = std::abs(l[2]) > 0.99 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-    Mat4 view = look_at({l[0] * kDistance, l[1] * kDistance, l[2] * kDistance}, {0, 0, 0}, up);
-    double c[3];
-    for (int r = 0; r < 3; ++r)
-      c[r] = view[static_cast<std::size_t>(r)] * centre[0] +
-             view[static_cast<std::size_t>(4 + r)] * centre[1] +
-             view[static_cast<std::size_t>(12 + r)];
+    Mat4 view = look_at(scale(l, kDistance), {0, 0, 0}, up);
+    const Vec3 c = transform_point(view, {centre[0], centre[1], 0});
     double texel = 2 * e / config.shadow_map_size;
     double cx = std::round(c[0] / texel) * texel;
     double cy = std::round(c[1] / texel) * texel;
@@ -593,10 +593,8 @@ struct Renderer::Impl {
   void draw_shape(const SceneShape& s, const Uniforms& u, bool with_colour, const Vec3& eye) {
     if (!finite_pose(s)) return;
     Part part = part_of(s, level_of(s, eye));
-    float rot[9];
-    for (std::size_t i = 0; i < 9; ++i) rot[i] = static_cast<float>(s.pose.rotation[i]);
-    // the scene's rotation is row-major: let GL transpose it
-    gl.UniformMatrix3fv(u.rot, 1, GL_TRUE, rot);
+    const auto rot = gl_floats(s.pose.rotation);
+    gl.UniformMatrix3fv(u.rot, 1, GL_FALSE, rot.data());
     gl.Uniform3f(u.pos, static_cast<float>(s.pose.position[0]),
                  static_cast<float>(s.pose.position[1]), static_cast<float>(s.pose.position[2]));
     gl.Uniform3f(u.scale, part.scale[0], part.scale[1], part.scale[2]);
@@ -616,7 +614,7 @@ struct Renderer::Impl {
     gl.Viewport(0, 0, config.shadow_map_size, config.shadow_map_size);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(depth_program);
-    auto m = to_float(light_vp);
+    const auto m = gl_floats(light_vp);
     gl.UniformMatrix4fv(depth.view_proj, 1, GL_FALSE, m.data());
     // front faces into the map (thin walls keep a solid shadow), pushed away by their slope
     gl.Enable(GL_CULL_FACE);
@@ -661,10 +659,10 @@ struct Renderer::Impl {
       gl.BindTexture(GL_TEXTURE_2D, shadow_texture);
     }
     Mat4 view_proj = multiply(camera.projection(static_cast<double>(w) / h), camera.view());
-    auto vp = to_float(view_proj);
-    // shadow-map coordinates in [0, 1]: bias * light view-projection
-    Mat4 bias = {0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1};
-    auto lm = to_float(multiply(bias, light_vp));
+    const auto vp = gl_floats(view_proj);
+    // shadow-map coordinates: the sun's clip space [-1, 1]^3 taken to the texture's [0, 1]^3
+    const Mat4 bias = scale_translate({0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    const auto lm = gl_floats(multiply(bias, light_vp));
     for (GLuint program : {ground_program, shape_program}) {
       const Uniforms& u = program == shape_program ? shape : ground;
       gl.UseProgram(program);
@@ -710,8 +708,8 @@ struct Renderer::Impl {
     double half =
         std::max(1.5 * config.fog_distance, std::abs(pose.eye[2]) * 4.0 + config.fog_distance);
     gl.UseProgram(ground_program);
-    float rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    gl.UniformMatrix3fv(ground.rot, 1, GL_TRUE, rot);
+    const auto rot = gl_floats(kIdentity3);
+    gl.UniformMatrix3fv(ground.rot, 1, GL_FALSE, rot.data());
     gl.Uniform3f(ground.pos, static_cast<float>(pose.target[0]), static_cast<float>(pose.target[1]),
                  0);
     gl.Uniform3f(ground.scale, static_cast<float>(2 * half), static_cast<float>(2 * half), 1);

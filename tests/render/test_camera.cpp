@@ -11,13 +11,59 @@ namespace {
 using namespace playful;
 using namespace playful::render;
 
-// clip-space transform of a point, divided by w
-std::array<double, 3> to_ndc(const Mat4& m, const Vec3& p) {
-  double v[4];
-  for (int r = 0; r < 4; ++r)
-    v[r] = m[static_cast<std::size_t>(r)] * p[0] + m[static_cast<std::size_t>(4 + r)] * p[1] +
-           m[static_cast<std::size_t>(8 + r)] * p[2] + m[static_cast<std::size_t>(12 + r)];
-  return {v[0] / v[3], v[1] / v[3], v[2] / v[3]};
+// the matrices are row-major (math.hpp): transform_point divides by w, giving NDC for a projection
+Vec3 to_ndc(const Mat4& m, const Vec3& p) { return transform_point(m, p); }
+
+void expect_near(const Vec3& a, const Vec3& b, double tolerance) {
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tolerance) << "component " << i;
+}
+
+TEST(Transforms, ScaleTranslateScalesThenShifts) {
+  const Mat4 m = scale_translate({0.5, 2, -1}, {0.5, 1, 3});
+  expect_near(transform_point(m, {1, 1, 1}), {1, 3, 2}, 1e-15);
+  expect_near(transform_point(m, {-1, 0, 2}), {0, 1, 1}, 1e-15);
+  // row-major: the translation is the last column, the bottom row is 0 0 0 1
+  EXPECT_EQ(m[3], 0.5);
+  EXPECT_EQ(m[7], 1);
+  EXPECT_EQ(m[11], 3);
+  EXPECT_EQ(m[12], 0);
+  EXPECT_EQ(m[15], 1);
+}
+
+TEST(Transforms, AffineAppliesTheLinearPartThenTheTranslation) {
+  // a quarter turn about z, then up by 2
+  const Mat4 m = affine(axis_angle({0, 0, 1}, std::numbers::pi / 2), {0, 0, 2});
+  expect_near(transform_point(m, {1, 0, 0}), {0, 1, 2}, 1e-15);
+  expect_near(transform_point(multiply(m, m), {1, 0, 0}), {-1, 0, 4}, 1e-15);
+}
+
+TEST(Camera, LookAtTakesTheEyeToTheOriginLookingDownMinusZ) {
+  const Vec3 eye{3, -4, 2};
+  const Vec3 target{0.5, 0.2, 0.1};
+  const Mat4 view = look_at(eye, target, {0, 0, 1});
+  expect_near(transform_point(view, eye), {0, 0, 0}, 1e-12);
+  expect_near(transform_point(view, target), {0, 0, -norm(sub(target, eye))}, 1e-12);
+  // world up stays up in the image, and the bottom row is 0 0 0 1 (row-major)
+  EXPECT_GT(transform_point(view, add(eye, {0, 0, 1}))[1], 0);
+  EXPECT_EQ(view[12], 0);
+  EXPECT_EQ(view[13], 0);
+  EXPECT_EQ(view[14], 0);
+  EXPECT_EQ(view[15], 1);
+}
+
+TEST(Camera, PerspectiveTakesTheNearAndFarPlanesToTheDepthRange) {
+  const Mat4 p = perspective(90, 2.0, 0.5, 100);
+  // with a 90 deg field of view, the top edge at distance d is at height d; x is scaled by aspect
+  expect_near(to_ndc(p, {0, 0.5, -0.5}), {0, 1, -1}, 1e-12);
+  expect_near(to_ndc(p, {200, 0, -100}), {1, 0, 1}, 1e-12);
+  EXPECT_NEAR(to_ndc(p, {0, 0, -10})[2], (100.5 - 2 * 100 * 0.5 / 10) / 99.5, 1e-12);
+}
+
+TEST(Camera, OrthographicTakesItsBoxToTheUnitCube) {
+  const Mat4 o = orthographic(-1, 3, 2, 6, 10, 30);
+  expect_near(to_ndc(o, {-1, 2, -10}), {-1, -1, -1}, 1e-12);
+  expect_near(to_ndc(o, {3, 6, -30}), {1, 1, 1}, 1e-12);
+  expect_near(to_ndc(o, {1, 4, -20}), {0, 0, 0}, 1e-12);
 }
 
 TEST(Camera, TargetProjectsToTheImageCentre) {

@@ -1,21 +1,17 @@
 // camera.hpp: viewpoints (fixed, follow, top-down) and the view/projection maths the renderer uses.
 #pragma once
 
-#include <array>
-
+#include "playful/math.hpp"
 #include "playful/render/config.hpp"
 #include "playful/scene.hpp"
 
 namespace playful::render {
 
-/// A 4x4 matrix in column-major order (element (row r, column c) at index 4 c + r), as GL wants.
-using Mat4 = std::array<double, 16>;
+// the matrices here are playful::Mat4 (math.hpp): row-major, acting on column vectors; the
+// renderer transposes them for GL
 
-/// The product a * b.
-Mat4 multiply(const Mat4& a, const Mat4& b);
-
-/// A view matrix: world to eye coordinates for an eye at `eye` looking at `target`, `up` roughly
-/// up.
+/// A view matrix: world to eye coordinates (x right, y up, looking along -z) for an eye at `eye`
+/// looking at `target`, `up` roughly up.
 Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up);
 
 /// A perspective projection (GL clip space) with vertical field of view `fov_deg` (deg), aspect
