@@ -13,21 +13,11 @@
 #include <vector>
 
 #include "gl_api.hpp"
+#include "meshes.hpp"
 
 namespace playful::render {
 
 namespace {
-
-// levels of detail of the round unit meshes: llvmpipe pays per triangle, so a shape takes the
-// first level whose limit exceeds its projected radius (pixels); slices around z, stacks pole to
-// pole (even); each keeps the silhouette within about half a pixel of the true outline
-struct Detail {
-  int slices;
-  int stacks;
-  double below_pixels;
-};
-constexpr Detail kDetails[] = {{8, 4, 6}, {12, 6, 16}, {18, 10, 40}, {28, 14, 1e30}};
-constexpr int kLevels = static_cast<int>(std::size(kDetails));
 
 // the sky (clear and fog) colour, linear 0..1
 constexpr float kSky[3] = {0.70f, 0.79f, 0.88f};
@@ -144,144 +134,6 @@ const char* const kDepthFragment = R"(#version 120
 void main() { gl_FragColor = vec4(1.0); }
 )";
 
-// a contiguous run of indices in the index buffer
-struct Range {
-  GLsizei first = 0;
-  GLsizei count = 0;
-};
-
-// the round meshes at one level of detail
-struct RoundMeshes {
-  Range sphere, capsule, cylinder;
-};
-
-// all unit meshes: vertices and triangle indices. A vertex is a position (x, y, z), a stretch w and
-// a normal; the shader places it at rotation * (scale * xyz + (0, 0, w * stretch)) + position, so
-// a capsule is a sphere whose halves move apart by its length and a cylinder a stretched disc pair.
-struct Meshes {
-  static constexpr int kFloats = 7;
-  std::vector<float> vertices;
-  std::vector<GLushort> indices;
-  Range box, quad;
-  RoundMeshes levels[kLevels];
-
-  GLushort vertex(double x, double y, double z, double w, double nx, double ny, double nz) {
-    for (double v : {x, y, z, w, nx, ny, nz}) vertices.push_back(static_cast<float>(v));
-    return static_cast<GLushort>(vertices.size() / kFloats - 1);
-  }
-  GLushort next() const { return static_cast<GLushort>(vertices.size() / kFloats); }
-  void triangle(int a, int b, int c) {
-    indices.insert(indices.end(),
-                   {static_cast<GLushort>(a), static_cast<GLushort>(b), static_cast<GLushort>(c)});
-  }
-  GLsizei mark() const { return static_cast<GLsizei>(indices.size()); }
-  Range since(GLsizei first) const { return {first, mark() - first}; }
-
-  Meshes() {
-    // unit cube [-0.5, 0.5]^3, one normal per face, counter-clockwise seen from outside
-    GLsizei first = mark();
-    for (int axis = 0; axis < 3; ++axis)
-      for (int sign = -1; sign <= 1; sign += 2) {
-        double n[3] = {0, 0, 0};
-        n[axis] = sign;
-        int u = (axis + 1) % 3;
-        int w = (axis + 2) % 3;
-        const double corners[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
-        GLushort id[4];
-        for (int k = 0; k < 4; ++k) {
-          double p[3];
-          p[axis] = 0.5 * sign;
-          // one tangent flips on the negative side to keep the winding outward
-          p[u] = corners[k][0] * sign;
-          p[w] = corners[k][1];
-          id[k] = vertex(p[0], p[1], p[2], 0, n[0], n[1], n[2]);
-        }
-        triangle(id[0], id[1], id[2]);
-        triangle(id[0], id[2], id[3]);
-      }
-    box = since(first);
-    // unit square in the xy plane, facing +z
-    first = mark();
-    GLushort q[4] = {vertex(-0.5, -0.5, 0, 0, 0, 0, 1), vertex(0.5, -0.5, 0, 0, 0, 0, 1),
-                     vertex(0.5, 0.5, 0, 0, 0, 0, 1), vertex(-0.5, 0.5, 0, 0, 0, 0, 1)};
-    triangle(q[0], q[1], q[2]);
-    triangle(q[0], q[2], q[3]);
-    quad = since(first);
-    for (int i = 0; i < kLevels; ++i) levels[i] = round(kDetails[i].slices, kDetails[i].stacks);
-  }
-
-  // a latitude-longitude sphere; rows [row0, row1] of `stacks`, stretched by w; triangles touching
-  // a pole are single; returns the first vertex
-  int sphere_rows(int slices, int stacks, int row0, int row1, double w) {
-    const double pi = std::numbers::pi;
-    int base = next();
-    for (int i = row0; i <= row1; ++i)
-      for (int j = 0; j <= slices; ++j) {
-        double phi = pi * i / stacks;
-        double theta = 2 * pi * j / slices;
-        double x = std::sin(phi) * std::cos(theta), y = std::sin(phi) * std::sin(theta),
-               z = std::cos(phi);
-        vertex(x, y, z, w, x, y, z);
-      }
-    auto at = [&](int i, int j) { return base + (i - row0) * (slices + 1) + j; };
-    for (int i = row0; i < row1; ++i)
-      for (int j = 0; j < slices; ++j) {
-        if (i != 0) triangle(at(i, j), at(i + 1, j), at(i, j + 1));
-        if (i != stacks - 1) triangle(at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
-      }
-    return base;
-  }
-
-  // a band of quads between two rings of slices + 1 vertices starting at `top` and `bottom`
-  void band(int slices, int top, int bottom) {
-    for (int j = 0; j < slices; ++j) {
-      triangle(bottom + j, bottom + j + 1, top + j + 1);
-      triangle(bottom + j, top + j + 1, top + j);
-    }
-  }
-
-  RoundMeshes round(int slices, int stacks) {
-    const double pi = std::numbers::pi;
-    RoundMeshes m;
-    GLsizei first = mark();
-    sphere_rows(slices, stacks, 0, stacks, 0);
-    m.sphere = since(first);
-    // capsule: the upper half moved up, the lower half down, a tube between their equators
-    first = mark();
-    int upper = sphere_rows(slices, stacks, 0, stacks / 2, 0.5);
-    int lower = sphere_rows(slices, stacks, stacks / 2, stacks, -0.5);
-    band(slices, upper + (stacks / 2) * (slices + 1), lower);
-    m.capsule = since(first);
-    // cylinder: a tube with smooth normals and two flat end discs
-    first = mark();
-    int rings[2];
-    for (int k = 0; k < 2; ++k) {
-      rings[k] = next();
-      for (int j = 0; j <= slices; ++j) {
-        double theta = 2 * pi * j / slices;
-        vertex(std::cos(theta), std::sin(theta), 0, k == 0 ? 0.5 : -0.5, std::cos(theta),
-               std::sin(theta), 0);
-      }
-    }
-    band(slices, rings[0], rings[1]);
-    for (int side = 1; side >= -1; side -= 2) {
-      int centre = vertex(0, 0, 0, 0.5 * side, 0, 0, side);
-      for (int j = 0; j <= slices; ++j) {
-        double theta = 2 * pi * j / slices;
-        vertex(std::cos(theta), std::sin(theta), 0, 0.5 * side, 0, 0, side);
-      }
-      for (int j = 0; j < slices; ++j) {
-        if (side > 0)
-          triangle(centre, centre + 1 + j, centre + 2 + j);
-        else
-          triangle(centre, centre + 2 + j, centre + 1 + j);
-      }
-    }
-    m.cylinder = since(first);
-    return m;
-  }
-};
-
 // uniform locations of one program
 struct Uniforms {
   GLint view_proj = -1, light_matrix = -1, rot = -1, pos = -1, scale = -1, stretch = -1;
@@ -321,7 +173,7 @@ struct Renderer::Impl {
   GLuint msaa_framebuffer = 0;
   GLuint msaa_buffers[2] = {0, 0};
   int samples = 0;
-  Meshes meshes;
+  detail::Meshes meshes;
   Image image;
   std::vector<std::uint32_t> row_sums;
   std::vector<const SceneShape*> translucent;
@@ -428,7 +280,7 @@ struct Renderer::Impl {
                   meshes.indices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(kPosition);
     gl.EnableVertexAttribArray(kNormal);
-    constexpr GLsizei stride = Meshes::kFloats * sizeof(float);
+    constexpr GLsizei stride = detail::Meshes::kFloats * sizeof(float);
     gl.VertexAttribPointer(kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
     gl.VertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(4 * sizeof(float)));
@@ -545,14 +397,14 @@ struct Renderer::Impl {
 
   // how one shape is drawn: which unit mesh, its scale and stretch
   struct Part {
-    Range range;
+    detail::Range range;
     float scale[3];
     float stretch;
   };
 
   Part part_of(const SceneShape& s, int level) const {
     auto positive = [](double v) { return static_cast<float>(std::max(v, 1e-6)); };
-    const RoundMeshes& round = meshes.levels[level];
+    const detail::RoundMeshes& round = meshes.levels[level];
     float r = positive(s.size[0]);
     float len = std::max(0.0f, static_cast<float>(s.size[1]));
     switch (s.kind) {
@@ -576,7 +428,7 @@ struct Renderer::Impl {
     for (int i = 0; i < 3; ++i) d2 += (s.pose.position[i] - eye[i]) * (s.pose.position[i] - eye[i]);
     double pixels = s.size[0] * focal_pixels / std::max(std::sqrt(d2), Camera::kNear);
     int level = 0;
-    while (level < kLevels - 1 && pixels >= kDetails[level].below_pixels) ++level;
+    while (level < detail::kLevels - 1 && pixels >= detail::kDetails[level].below_pixels) ++level;
     return level;
   }
 
