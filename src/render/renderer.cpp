@@ -1,7 +1,8 @@
 // renderer.cpp: draws a Scene with GLSL 1.20 shaders (compatibility GL 2.1 + framebuffer objects):
 // lit shapes from pre-built unit meshes (levels of detail), a procedurally checkered ground, shadow
 // mapping from a sun light, anti-aliasing by GL multisampling and/or supersampling (draw at k x
-// size, box-filter down on the CPU).
+// size, box-filter down on the CPU). The unit meshes are built in meshes.cpp, the GLSL programs in
+// shaders.cpp, and every lighting constant comes from the table in lighting.hpp.
 #include "playful/render/renderer.hpp"
 
 #include <algorithm>
@@ -13,132 +14,22 @@
 #include <vector>
 
 #include "gl_api.hpp"
+#include "lighting.hpp"
 #include "meshes.hpp"
+#include "shaders.hpp"
 
 namespace playful::render {
 
 namespace {
 
-// the sky (clear and fog) colour, linear 0..1
-constexpr float kSky[3] = {0.70f, 0.79f, 0.88f};
-
 // depth of the sun's view volume around the ground point looked at, m
 constexpr double kShadowDepthRange = 120.0;
-
-// attribute locations shared by both programs
-constexpr GLuint kPosition = 0;
-constexpr GLuint kNormal = 1;
-
-const char* const kShapeVertex = R"(#version 120
-attribute vec4 a_pos;
-attribute vec3 a_normal;
-uniform mat4 u_view_proj;
-uniform mat4 u_light_matrix;
-uniform mat3 u_rot;
-uniform vec3 u_pos;
-uniform vec3 u_scale;
-uniform float u_stretch;
-varying vec3 v_world;
-varying vec3 v_normal;
-varying vec4 v_shadow;
-void main() {
-  vec3 world = u_rot * (a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch)) + u_pos;
-  v_world = world;
-  v_normal = u_rot * (a_normal / u_scale);
-  v_shadow = u_light_matrix * vec4(world, 1.0);
-  gl_Position = u_view_proj * vec4(world, 1.0);
-}
-)";
-
-const char* const kShapeFragment = R"(#version 120
-uniform vec4 u_colour;
-uniform int u_shadows;
-uniform vec3 u_light_dir;
-uniform vec3 u_eye;
-uniform vec3 u_sky;
-uniform vec2 u_fog;
-uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_bias;
-varying vec3 v_world;
-varying vec3 v_normal;
-varying vec4 v_shadow;
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 to_eye = u_eye - v_world;
-  // sun (diffuse + specular, shadowed) and a sky/ground hemisphere ambient
-  float diffuse = max(dot(n, u_light_dir), 0.0);
-  float lit = 1.0;
-  // faces at a grazing angle to the sun compare with more bias (no acne)
-  if (u_shadows == 1 && diffuse > 0.0)
-    lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias * (5.0 - 4.0 * diffuse))).r;
-  vec3 ambient = mix(vec3(0.20, 0.19, 0.17), vec3(0.36, 0.40, 0.46), 0.5 + 0.5 * n.z);
-  // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is slow on llvmpipe)
-  vec3 h = normalize(u_light_dir + normalize(to_eye));
-  float spec = max(dot(n, h), 0.0);
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= 0.25 * lit;
-  vec3 c = u_colour.rgb * (ambient + (0.72 * diffuse * lit) * vec3(1.0, 0.97, 0.92)) + vec3(spec);
-  // distance fog into the sky colour, ramped on the squared distance
-  float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
-  gl_FragColor = vec4(mix(c, u_sky, fog), u_colour.a);
-}
-)";
-
-const char* const kGroundFragment = R"(#version 120
-uniform int u_shadows;
-uniform vec3 u_eye;
-uniform vec3 u_sky;
-uniform vec2 u_fog;
-uniform float u_inv_tile;
-uniform vec3 u_sun;
-uniform vec3 u_ambient;
-uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_bias;
-varying vec3 v_world;
-varying vec4 v_shadow;
-void main() {
-  // box-filtered checker tiles (no shimmering in the distance): 0 or 1 per tile, grey far away
-  vec2 p = v_world.xy * u_inv_tile;
-  vec2 w = abs(dFdx(p)) + abs(dFdy(p)) + 0.001;
-  vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
-  vec3 base = mix(vec3(0.66, 0.67, 0.63), vec3(0.44, 0.47, 0.45), 0.5 - 0.5 * i.x * i.y);
-  // the ground faces up: its sun and ambient light are constants
-  float lit = 1.0;
-  if (u_shadows == 1) lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias)).r;
-  vec3 c = base * (u_ambient + lit * u_sun);
-  vec3 to_eye = u_eye - v_world;
-  float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
-  gl_FragColor = vec4(mix(c, u_sky, fog), 1.0);
-}
-)";
-
-const char* const kDepthVertex = R"(#version 120
-attribute vec4 a_pos;
-uniform mat4 u_view_proj;
-uniform mat3 u_rot;
-uniform vec3 u_pos;
-uniform vec3 u_scale;
-uniform float u_stretch;
-void main() {
-  vec3 local = a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch);
-  gl_Position = u_view_proj * vec4(u_rot * local + u_pos, 1.0);
-}
-)";
-
-const char* const kDepthFragment = R"(#version 120
-void main() { gl_FragColor = vec4(1.0); }
-)";
 
 // uniform locations of one program
 struct Uniforms {
   GLint view_proj = -1, light_matrix = -1, rot = -1, pos = -1, scale = -1, stretch = -1;
-  GLint colour = -1, shadows = -1, light_dir = -1, eye = -1, sky = -1, fog = -1;
-  GLint inv_tile = -1, sun = -1, ambient = -1, shadow_map = -1, shadow_bias = -1;
+  GLint colour = -1, shadows = -1, light_dir = -1, eye = -1, fog = -1;
+  GLint inv_tile = -1, sun = -1, shadow_map = -1, shadow_bias = -1;
 };
 
 // a row-major matrix (math.hpp) as the column-major floats GL wants: the one place the render
@@ -215,59 +106,21 @@ struct Renderer::Impl {
     shape_program = ground_program = depth_program = 0;
   }
 
-  GLuint compile(GLenum type, const char* source) {
-    GLuint s = gl.CreateShader(type);
-    gl.ShaderSource(s, 1, &source, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      gl.DeleteShader(s);
-      throw std::runtime_error(std::string("render: shader does not compile: ") + log);
-    }
-    return s;
-  }
-
-  GLuint link(const char* vertex_source, const char* fragment_source, Uniforms& u) {
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
-    GLuint fs = 0;
-    try {
-      fs = compile(GL_FRAGMENT_SHADER, fragment_source);
-    } catch (...) {
-      gl.DeleteShader(vs);
-      throw;
-    }
-    GLuint p = gl.CreateProgram();
-    gl.AttachShader(p, vs);
-    gl.AttachShader(p, fs);
-    gl.BindAttribLocation(p, kPosition, "a_pos");
-    gl.BindAttribLocation(p, kNormal, "a_normal");
-    gl.LinkProgram(p);
-    gl.DeleteShader(vs);
-    gl.DeleteShader(fs);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-      gl.DeleteProgram(p);
-      throw std::runtime_error(std::string("render: shaders do not link: ") + log);
-    }
+  // builds a program and looks up its uniforms (-1 for those it does not use)
+  GLuint link(const detail::ProgramSource& source, Uniforms& u) {
+    GLuint p = detail::build_program(gl, source);
     auto at = [&](const char* name) { return gl.GetUniformLocation(p, name); };
-    u = {at("u_view_proj"),  at("u_light_matrix"), at("u_rot"),     at("u_pos"),
-         at("u_scale"),      at("u_stretch"),      at("u_colour"),  at("u_shadows"),
-         at("u_light_dir"),  at("u_eye"),          at("u_sky"),     at("u_fog"),
-         at("u_inv_tile"),   at("u_sun"),          at("u_ambient"), at("u_shadow_map"),
-         at("u_shadow_bias")};
+    u = {at("u_view_proj"), at("u_light_matrix"), at("u_rot"),        at("u_pos"),
+         at("u_scale"),     at("u_stretch"),      at("u_colour"),     at("u_shadows"),
+         at("u_light_dir"), at("u_eye"),          at("u_fog"),        at("u_inv_tile"),
+         at("u_sun"),       at("u_shadow_map"),   at("u_shadow_bias")};
     return p;
   }
 
   void setup() {
-    shape_program = link(kShapeVertex, kShapeFragment, shape);
-    ground_program = link(kShapeVertex, kGroundFragment, ground);
-    depth_program = link(kDepthVertex, kDepthFragment, depth);
+    shape_program = link(detail::kShapeProgram, shape);
+    ground_program = link(detail::kGroundProgram, ground);
+    depth_program = link(detail::kDepthProgram, depth);
     // the meshes go to the GL once
     gl.GenBuffers(1, &vertex_buffer);
     gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
@@ -278,11 +131,11 @@ struct Renderer::Impl {
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(meshes.indices.size() * sizeof(GLushort)),
                   meshes.indices.data(), GL_STATIC_DRAW);
-    gl.EnableVertexAttribArray(kPosition);
-    gl.EnableVertexAttribArray(kNormal);
+    gl.EnableVertexAttribArray(detail::kPosition);
+    gl.EnableVertexAttribArray(detail::kNormal);
     constexpr GLsizei stride = detail::Meshes::kFloats * sizeof(float);
-    gl.VertexAttribPointer(kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
-    gl.VertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, stride,
+    gl.VertexAttribPointer(detail::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.VertexAttribPointer(detail::kNormal, 3, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(4 * sizeof(float)));
     // the shadow map: a depth texture compared in the shader, drawn through its own framebuffer
     if (config.shadows) {
@@ -339,18 +192,19 @@ struct Renderer::Impl {
     } else {
       samples = 0;
     }
-    // constant uniforms: fog ramp on the squared distance, the sun, the ground's fixed lighting
-    float fog_start = static_cast<float>(0.3 * config.fog_distance);
+    // constant uniforms: fog ramp on the squared distance, the sun, and the ground's sun term
+    // (it faces up: the sun's strength times its height), all from the lighting table
+    const detail::Lighting& lighting = detail::kLighting;
+    float fog_start = static_cast<float>(lighting.fog_start * config.fog_distance);
     float fog_end = static_cast<float>(config.fog_distance);
     float fog_scale = 1.0f / (fog_end * fog_end - fog_start * fog_start);
     Vec3 l = light_direction();
-    float sun = 0.72f * static_cast<float>(l[2]);
+    float sun = lighting.sun_strength * static_cast<float>(l[2]);
     for (GLuint program : {shape_program, ground_program}) {
       const Uniforms& u = program == shape_program ? shape : ground;
       gl.UseProgram(program);
       gl.Uniform1i(u.shadow_map, 0);
       gl.Uniform1i(u.shadows, config.shadows ? 1 : 0);
-      gl.Uniform3f(u.sky, kSky[0], kSky[1], kSky[2]);
       gl.Uniform2f(u.fog, fog_start * fog_start, fog_scale);
     }
     gl.UseProgram(shape_program);
@@ -358,8 +212,8 @@ struct Renderer::Impl {
                  static_cast<float>(l[2]));
     gl.UseProgram(ground_program);
     gl.Uniform1f(ground.inv_tile, static_cast<float>(1.0 / config.tile_size));
-    gl.Uniform3f(ground.sun, sun, 0.97f * sun, 0.92f * sun);
-    gl.Uniform3f(ground.ambient, 0.36f, 0.40f, 0.46f);
+    const detail::Rgb& tint = lighting.sun_tint;
+    gl.Uniform3f(ground.sun, tint.r * sun, tint.g * sun, tint.b * sun);
     gl.UseProgram(0);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LEQUAL);
@@ -503,7 +357,8 @@ struct Renderer::Impl {
     int h = context->height();
     gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
     gl.Viewport(0, 0, w, h);
-    gl.ClearColor(kSky[0], kSky[1], kSky[2], 1);
+    const detail::Rgb& sky = detail::kLighting.sky;
+    gl.ClearColor(sky.r, sky.g, sky.b, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(shape_program);
     if (config.shadows) {
