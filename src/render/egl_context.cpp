@@ -15,45 +15,37 @@ namespace playful::render::detail {
 
 namespace {
 
-// the EGL functions used (named as the functions without their prefix), loaded from the library
+// the EGL functions used, X(name) for egl<name>: called as egl().name(...), loaded from the library
 // the first time a context is made
+#define PLAYFUL_EGL_FUNCTIONS(X) \
+  X(BindAPI)                     \
+  X(ChooseConfig)                \
+  X(CreateContext)               \
+  X(CreatePbufferSurface)        \
+  X(DestroyContext)              \
+  X(DestroySurface)              \
+  X(GetCurrentContext)           \
+  X(GetError)                    \
+  X(GetProcAddress)              \
+  X(Initialize)                  \
+  X(MakeCurrent)                 \
+  X(QueryString)                 \
+  X(Terminate)
+
 struct EglApi {
-  decltype(&eglBindAPI) BindAPI;
-  decltype(&eglChooseConfig) ChooseConfig;
-  decltype(&eglCreateContext) CreateContext;
-  decltype(&eglCreatePbufferSurface) CreatePbufferSurface;
-  decltype(&eglDestroyContext) DestroyContext;
-  decltype(&eglDestroySurface) DestroySurface;
-  decltype(&eglGetCurrentContext) GetCurrentContext;
-  decltype(&eglGetError) GetError;
-  decltype(&eglGetProcAddress) GetProcAddress;
-  decltype(&eglInitialize) Initialize;
-  decltype(&eglMakeCurrent) MakeCurrent;
-  decltype(&eglQueryString) QueryString;
-  decltype(&eglTerminate) Terminate;
+#define PLAYFUL_EGL_MEMBER(name) decltype(&egl##name) name = nullptr;
+  PLAYFUL_EGL_FUNCTIONS(PLAYFUL_EGL_MEMBER)
+#undef PLAYFUL_EGL_MEMBER
 };
 
 const EglApi& egl() {
   static const EglApi api = [] {
     const std::string what = "EGL";
     void* lib = open_library({"libEGL.so.1", "libEGL.so"}, what);
-    const auto load = [&](auto& function, const char* symbol) {
-      load_function(function, lib, symbol, what);
-    };
-    EglApi a{};
-    load(a.BindAPI, "eglBindAPI");
-    load(a.ChooseConfig, "eglChooseConfig");
-    load(a.CreateContext, "eglCreateContext");
-    load(a.CreatePbufferSurface, "eglCreatePbufferSurface");
-    load(a.DestroyContext, "eglDestroyContext");
-    load(a.DestroySurface, "eglDestroySurface");
-    load(a.GetCurrentContext, "eglGetCurrentContext");
-    load(a.GetError, "eglGetError");
-    load(a.GetProcAddress, "eglGetProcAddress");
-    load(a.Initialize, "eglInitialize");
-    load(a.MakeCurrent, "eglMakeCurrent");
-    load(a.QueryString, "eglQueryString");
-    load(a.Terminate, "eglTerminate");
+    EglApi a;
+#define PLAYFUL_EGL_LOAD(name) load_function(a.name, lib, "egl" #name, what);
+    PLAYFUL_EGL_FUNCTIONS(PLAYFUL_EGL_LOAD)
+#undef PLAYFUL_EGL_LOAD
     return a;
   }();
   return api;

@@ -12,35 +12,36 @@ namespace playful::render::detail {
 
 namespace {
 
-// the OSMesa functions used, loaded from the library the first time a context is made
+// the OSMesa functions used, X(name) for OSMesa<name>: called as osmesa().name(...), loaded from
+// the library the first time a context is made
+#define PLAYFUL_OSMESA_FUNCTIONS(X) \
+  X(CreateContextAttribs)           \
+  X(CreateContextExt)               \
+  X(MakeCurrent)                    \
+  X(DestroyContext)                 \
+  X(GetProcAddress)
+
 struct OsmesaApi {
-  decltype(&OSMesaCreateContextAttribs) create_context_attribs;
-  decltype(&OSMesaCreateContextExt) create_context_ext;
-  decltype(&OSMesaMakeCurrent) make_current;
-  decltype(&OSMesaDestroyContext) destroy_context;
-  decltype(&OSMesaGetProcAddress) get_proc_address;
+#define PLAYFUL_OSMESA_MEMBER(name) decltype(&OSMesa##name) name = nullptr;
+  PLAYFUL_OSMESA_FUNCTIONS(PLAYFUL_OSMESA_MEMBER)
+#undef PLAYFUL_OSMESA_MEMBER
 };
 
 const OsmesaApi& osmesa() {
   static const OsmesaApi api = [] {
     const std::string what = "OSMesa";
     void* lib = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what);
-    const auto load = [&](auto& function, const char* symbol) {
-      load_function(function, lib, symbol, what);
-    };
-    OsmesaApi a{};
-    load(a.create_context_attribs, "OSMesaCreateContextAttribs");
-    load(a.create_context_ext, "OSMesaCreateContextExt");
-    load(a.make_current, "OSMesaMakeCurrent");
-    load(a.destroy_context, "OSMesaDestroyContext");
-    load(a.get_proc_address, "OSMesaGetProcAddress");
+    OsmesaApi a;
+#define PLAYFUL_OSMESA_LOAD(name) load_function(a.name, lib, "OSMesa" #name, what);
+    PLAYFUL_OSMESA_FUNCTIONS(PLAYFUL_OSMESA_LOAD)
+#undef PLAYFUL_OSMESA_LOAD
     return a;
   }();
   return api;
 }
 
 struct OsmesaDeleter {
-  void operator()(osmesa_context* c) const { osmesa().destroy_context(c); }
+  void operator()(osmesa_context* c) const { osmesa().DestroyContext(c); }
 };
 
 class OsmesaContext final : public Context {
@@ -59,8 +60,8 @@ class OsmesaContext final : public Context {
                               OSMESA_PROFILE,
                               OSMESA_COMPAT_PROFILE,
                               0};
-    context_.reset(osmesa().create_context_attribs(attributes, nullptr));
-    if (!context_) context_.reset(osmesa().create_context_ext(OSMESA_RGBA, 24, 0, 0, nullptr));
+    context_.reset(osmesa().CreateContextAttribs(attributes, nullptr));
+    if (!context_) context_.reset(osmesa().CreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
     if (!context_) throw std::runtime_error("OSMesa: cannot create a context");
     bind();
   }
@@ -68,7 +69,7 @@ class OsmesaContext final : public Context {
   ~OsmesaContext() override {
     // unbind first: a later context must not be mistaken for this one by make_current
     if (current_context == this) {
-      osmesa().make_current(nullptr, nullptr, 0, 0, 0);
+      osmesa().MakeCurrent(nullptr, nullptr, 0, 0, 0);
       current_context = nullptr;
     }
   }
@@ -78,7 +79,7 @@ class OsmesaContext final : public Context {
   }
 
   void* proc_address(const char* name) override {
-    return reinterpret_cast<void*>(osmesa().get_proc_address(name));
+    return reinterpret_cast<void*>(osmesa().GetProcAddress(name));
   }
 
   std::span<const std::uint8_t> read_pixels() override {
@@ -94,7 +95,7 @@ class OsmesaContext final : public Context {
 
  private:
   void bind() {
-    if (!osmesa().make_current(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    if (!osmesa().MakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       throw std::runtime_error("OSMesa: cannot make the context current (" +
                                std::to_string(width_) + "x" + std::to_string(height_) + ")");
     current_context = this;
