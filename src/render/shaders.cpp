@@ -84,7 +84,7 @@ void main() {
   vec2 w = abs(dFdx(p)) + abs(dFdy(p)) + 0.001;
   vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
   vec3 base = mix(TILE_LIGHT, TILE_DARK, 0.5 - 0.5 * i.x * i.y);
-  // the ground faces up: its ambient is AMBIENT_UP, its sun term u_sun a constant of the frame
+  // the ground faces up: its ambient is AMBIENT_UP, its sun term u_sun set once by the renderer
   float lit = 1.0;
   if (u_shadows == 1) lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias)).r;
   vec3 c = base * (AMBIENT_UP + lit * u_sun);
