@@ -1,297 +1,44 @@
 // renderer.cpp: draws a Scene with GLSL 1.20 shaders (compatibility GL 2.1 + framebuffer objects):
 // lit shapes from pre-built unit meshes (levels of detail), a procedurally checkered ground, shadow
 // mapping from a sun light, anti-aliasing by GL multisampling and/or supersampling (draw at k x
-// size, box-filter down on the CPU).
+// size, box-filter down on the CPU). The unit meshes are built in meshes.cpp, the GLSL programs in
+// shaders.cpp, and every lighting constant comes from the table in lighting.hpp.
 #include "playful/render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "gl_api.hpp"
+#include "lighting.hpp"
+#include "meshes.hpp"
+#include "shaders.hpp"
 
 namespace playful::render {
 
 namespace {
 
-// levels of detail of the round unit meshes: llvmpipe pays per triangle, so a shape takes the
-// first level whose limit exceeds its projected radius (pixels); slices around z, stacks pole to
-// pole (even); each keeps the silhouette within about half a pixel of the true outline
-struct Detail {
-  int slices;
-  int stacks;
-  double below_pixels;
-};
-constexpr Detail kDetails[] = {{8, 4, 6}, {12, 6, 16}, {18, 10, 40}, {28, 14, 1e30}};
-constexpr int kLevels = static_cast<int>(std::size(kDetails));
-
-// the sky (clear and fog) colour, linear 0..1
-constexpr float kSky[3] = {0.70f, 0.79f, 0.88f};
-
 // depth of the sun's view volume around the ground point looked at, m
 constexpr double kShadowDepthRange = 120.0;
-
-// attribute locations shared by both programs
-constexpr GLuint kPosition = 0;
-constexpr GLuint kNormal = 1;
-
-const char* const kShapeVertex = R"(#version 120
-attribute vec4 a_pos;
-attribute vec3 a_normal;
-uniform mat4 u_view_proj;
-uniform mat4 u_light_matrix;
-uniform mat3 u_rot;
-uniform vec3 u_pos;
-uniform vec3 u_scale;
-uniform float u_stretch;
-varying vec3 v_world;
-varying vec3 v_normal;
-varying vec4 v_shadow;
-void main() {
-  vec3 world = u_rot * (a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch)) + u_pos;
-  v_world = world;
-  v_normal = u_rot * (a_normal / u_scale);
-  v_shadow = u_light_matrix * vec4(world, 1.0);
-  gl_Position = u_view_proj * vec4(world, 1.0);
-}
-)";
-
-const char* const kShapeFragment = R"(#version 120
-uniform vec4 u_colour;
-uniform int u_shadows;
-uniform vec3 u_light_dir;
-uniform vec3 u_eye;
-uniform vec3 u_sky;
-uniform vec2 u_fog;
-uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_bias;
-varying vec3 v_world;
-varying vec3 v_normal;
-varying vec4 v_shadow;
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 to_eye = u_eye - v_world;
-  // sun (diffuse + specular, shadowed) and a sky/ground hemisphere ambient
-  float diffuse = max(dot(n, u_light_dir), 0.0);
-  float lit = 1.0;
-  // faces at a grazing angle to the sun compare with more bias (no acne)
-  if (u_shadows == 1 && diffuse > 0.0)
-    lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias * (5.0 - 4.0 * diffuse))).r;
-  vec3 ambient = mix(vec3(0.20, 0.19, 0.17), vec3(0.36, 0.40, 0.46), 0.5 + 0.5 * n.z);
-  // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is slow on llvmpipe)
-  vec3 h = normalize(u_light_dir + normalize(to_eye));
-  float spec = max(dot(n, h), 0.0);
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= spec;
-  spec *= 0.25 * lit;
-  vec3 c = u_colour.rgb * (ambient + (0.72 * diffuse * lit) * vec3(1.0, 0.97, 0.92)) + vec3(spec);
-  // distance fog into the sky colour, ramped on the squared distance
-  float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
-  gl_FragColor = vec4(mix(c, u_sky, fog), u_colour.a);
-}
-)";
-
-const char* const kGroundFragment = R"(#version 120
-uniform int u_shadows;
-uniform vec3 u_eye;
-uniform vec3 u_sky;
-uniform vec2 u_fog;
-uniform float u_inv_tile;
-uniform vec3 u_sun;
-uniform vec3 u_ambient;
-uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_bias;
-varying vec3 v_world;
-varying vec4 v_shadow;
-void main() {
-  // box-filtered checker tiles (no shimmering in the distance): 0 or 1 per tile, grey far away
-  vec2 p = v_world.xy * u_inv_tile;
-  vec2 w = abs(dFdx(p)) + abs(dFdy(p)) + 0.001;
-  vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
-  vec3 base = mix(vec3(0.66, 0.67, 0.63), vec3(0.44, 0.47, 0.45), 0.5 - 0.5 * i.x * i.y);
-  // the ground faces up: its sun and ambient light are constants
-  float lit = 1.0;
-  if (u_shadows == 1) lit = shadow2D(u_shadow_map, v_shadow.xyz - vec3(0.0, 0.0, u_shadow_bias)).r;
-  vec3 c = base * (u_ambient + lit * u_sun);
-  vec3 to_eye = u_eye - v_world;
-  float fog = clamp((dot(to_eye, to_eye) - u_fog.x) * u_fog.y, 0.0, 1.0);
-  gl_FragColor = vec4(mix(c, u_sky, fog), 1.0);
-}
-)";
-
-const char* const kDepthVertex = R"(#version 120
-attribute vec4 a_pos;
-uniform mat4 u_view_proj;
-uniform mat3 u_rot;
-uniform vec3 u_pos;
-uniform vec3 u_scale;
-uniform float u_stretch;
-void main() {
-  vec3 local = a_pos.xyz * u_scale + vec3(0.0, 0.0, a_pos.w * u_stretch);
-  gl_Position = u_view_proj * vec4(u_rot * local + u_pos, 1.0);
-}
-)";
-
-const char* const kDepthFragment = R"(#version 120
-void main() { gl_FragColor = vec4(1.0); }
-)";
-
-// a contiguous run of indices in the index buffer
-struct Range {
-  GLsizei first = 0;
-  GLsizei count = 0;
-};
-
-// the round meshes at one level of detail
-struct RoundMeshes {
-  Range sphere, capsule, cylinder;
-};
-
-// all unit meshes: vertices and triangle indices. A vertex is a position (x, y, z), a stretch w and
-// a normal; the shader places it at rotation * (scale * xyz + (0, 0, w * stretch)) + position, so
-// a capsule is a sphere whose halves move apart by its length and a cylinder a stretched disc pair.
-struct Meshes {
-  static constexpr int kFloats = 7;
-  std::vector<float> vertices;
-  std::vector<GLushort> indices;
-  Range box, quad;
-  RoundMeshes levels[kLevels];
-
-  GLushort vertex(double x, double y, double z, double w, double nx, double ny, double nz) {
-    for (double v : {x, y, z, w, nx, ny, nz}) vertices.push_back(static_cast<float>(v));
-    return static_cast<GLushort>(vertices.size() / kFloats - 1);
-  }
-  GLushort next() const { return static_cast<GLushort>(vertices.size() / kFloats); }
-  void triangle(int a, int b, int c) {
-    indices.insert(indices.end(),
-                   {static_cast<GLushort>(a), static_cast<GLushort>(b), static_cast<GLushort>(c)});
-  }
-  GLsizei mark() const { return static_cast<GLsizei>(indices.size()); }
-  Range since(GLsizei first) const { return {first, mark() - first}; }
-
-  Meshes() {
-    // unit cube [-0.5, 0.5]^3, one normal per face, counter-clockwise seen from outside
-    GLsizei first = mark();
-    for (int axis = 0; axis < 3; ++axis)
-      for (int sign = -1; sign <= 1; sign += 2) {
-        double n[3] = {0, 0, 0};
-        n[axis] = sign;
-        int u = (axis + 1) % 3;
-        int w = (axis + 2) % 3;
-        const double corners[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
-        GLushort id[4];
-        for (int k = 0; k < 4; ++k) {
-          double p[3];
-          p[axis] = 0.5 * sign;
-          // one tangent flips on the negative side to keep the winding outward
-          p[u] = corners[k][0] * sign;
-          p[w] = corners[k][1];
-          id[k] = vertex(p[0], p[1], p[2], 0, n[0], n[1], n[2]);
-        }
-        triangle(id[0], id[1], id[2]);
-        triangle(id[0], id[2], id[3]);
-      }
-    box = since(first);
-    // unit square in the xy plane, facing +z
-    first = mark();
-    GLushort q[4] = {vertex(-0.5, -0.5, 0, 0, 0, 0, 1), vertex(0.5, -0.5, 0, 0, 0, 0, 1),
-                     vertex(0.5, 0.5, 0, 0, 0, 0, 1), vertex(-0.5, 0.5, 0, 0, 0, 0, 1)};
-    triangle(q[0], q[1], q[2]);
-    triangle(q[0], q[2], q[3]);
-    quad = since(first);
-    for (int i = 0; i < kLevels; ++i) levels[i] = round(kDetails[i].slices, kDetails[i].stacks);
-  }
-
-  // a latitude-longitude sphere; rows [row0, row1] of `stacks`, stretched by w; triangles touching
-  // a pole are single; returns the first vertex
-  int sphere_rows(int slices, int stacks, int row0, int row1, double w) {
-    const double pi = std::numbers::pi;
-    int base = next();
-    for (int i = row0; i <= row1; ++i)
-      for (int j = 0; j <= slices; ++j) {
-        double phi = pi * i / stacks;
-        double theta = 2 * pi * j / slices;
-        double x = std::sin(phi) * std::cos(theta), y = std::sin(phi) * std::sin(theta),
-               z = std::cos(phi);
-        vertex(x, y, z, w, x, y, z);
-      }
-    auto at = [&](int i, int j) { return base + (i - row0) * (slices + 1) + j; };
-    for (int i = row0; i < row1; ++i)
-      for (int j = 0; j < slices; ++j) {
-        if (i != 0) triangle(at(i, j), at(i + 1, j), at(i, j + 1));
-        if (i != stacks - 1) triangle(at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
-      }
-    return base;
-  }
-
-  // a band of quads between two rings of slices + 1 vertices starting at `top` and `bottom`
-  void band(int slices, int top, int bottom) {
-    for (int j = 0; j < slices; ++j) {
-      triangle(bottom + j, bottom + j + 1, top + j + 1);
-      triangle(bottom + j, top + j + 1, top + j);
-    }
-  }
-
-  RoundMeshes round(int slices, int stacks) {
-    const double pi = std::numbers::pi;
-    RoundMeshes m;
-    GLsizei first = mark();
-    sphere_rows(slices, stacks, 0, stacks, 0);
-    m.sphere = since(first);
-    // capsule: the upper half moved up, the lower half down, a tube between their equators
-    first = mark();
-    int upper = sphere_rows(slices, stacks, 0, stacks / 2, 0.5);
-    int lower = sphere_rows(slices, stacks, stacks / 2, stacks, -0.5);
-    band(slices, upper + (stacks / 2) * (slices + 1), lower);
-    m.capsule = since(first);
-    // cylinder: a tube with smooth normals and two flat end discs
-    first = mark();
-    int rings[2];
-    for (int k = 0; k < 2; ++k) {
-      rings[k] = next();
-      for (int j = 0; j <= slices; ++j) {
-        double theta = 2 * pi * j / slices;
-        vertex(std::cos(theta), std::sin(theta), 0, k == 0 ? 0.5 : -0.5, std::cos(theta),
-               std::sin(theta), 0);
-      }
-    }
-    band(slices, rings[0], rings[1]);
-    for (int side = 1; side >= -1; side -= 2) {
-      int centre = vertex(0, 0, 0, 0.5 * side, 0, 0, side);
-      for (int j = 0; j <= slices; ++j) {
-        double theta = 2 * pi * j / slices;
-        vertex(std::cos(theta), std::sin(theta), 0, 0.5 * side, 0, 0, side);
-      }
-      for (int j = 0; j < slices; ++j) {
-        if (side > 0)
-          triangle(centre, centre + 1 + j, centre + 2 + j);
-        else
-          triangle(centre, centre + 2 + j, centre + 1 + j);
-      }
-    }
-    m.cylinder = since(first);
-    return m;
-  }
-};
 
 // uniform locations of one program
 struct Uniforms {
   GLint view_proj = -1, light_matrix = -1, rot = -1, pos = -1, scale = -1, stretch = -1;
-  GLint colour = -1, shadows = -1, light_dir = -1, eye = -1, sky = -1, fog = -1;
-  GLint inv_tile = -1, sun = -1, ambient = -1, shadow_map = -1, shadow_bias = -1;
+  GLint colour = -1, shadows = -1, light_dir = -1, eye = -1, fog = -1;
+  GLint inv_tile = -1, sun = -1, shadow_map = -1, shadow_bias = -1;
 };
 
-// column-major double matrix to GL floats
-std::array<float, 16> to_float(const Mat4& m) {
-  std::array<float, 16> f{};
-  for (int i = 0; i < 16; ++i)
-    f[static_cast<std::size_t>(i)] = static_cast<float>(m[static_cast<std::size_t>(i)]);
+// a row-major matrix (math.hpp) as the column-major floats GL wants: the one place the render
+// layer transposes
+template <std::size_t S>
+std::array<float, S> gl_floats(const std::array<double, S>& m) {
+  const std::array<double, S> t = transpose(m);
+  std::array<float, S> f{};
+  for (std::size_t i = 0; i < S; ++i) f[i] = static_cast<float>(t[i]);
   return f;
 }
 
@@ -317,7 +64,7 @@ struct Renderer::Impl {
   GLuint msaa_framebuffer = 0;
   GLuint msaa_buffers[2] = {0, 0};
   int samples = 0;
-  Meshes meshes;
+  detail::Meshes meshes;
   Image image;
   std::vector<std::uint32_t> row_sums;
   std::vector<const SceneShape*> translucent;
@@ -359,59 +106,21 @@ struct Renderer::Impl {
     shape_program = ground_program = depth_program = 0;
   }
 
-  GLuint compile(GLenum type, const char* source) {
-    GLuint s = gl.CreateShader(type);
-    gl.ShaderSource(s, 1, &source, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      gl.DeleteShader(s);
-      throw std::runtime_error(std::string("render: shader does not compile: ") + log);
-    }
-    return s;
-  }
-
-  GLuint link(const char* vertex_source, const char* fragment_source, Uniforms& u) {
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
-    GLuint fs = 0;
-    try {
-      fs = compile(GL_FRAGMENT_SHADER, fragment_source);
-    } catch (...) {
-      gl.DeleteShader(vs);
-      throw;
-    }
-    GLuint p = gl.CreateProgram();
-    gl.AttachShader(p, vs);
-    gl.AttachShader(p, fs);
-    gl.BindAttribLocation(p, kPosition, "a_pos");
-    gl.BindAttribLocation(p, kNormal, "a_normal");
-    gl.LinkProgram(p);
-    gl.DeleteShader(vs);
-    gl.DeleteShader(fs);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-      gl.DeleteProgram(p);
-      throw std::runtime_error(std::string("render: shaders do not link: ") + log);
-    }
+  // builds a program and looks up its uniforms (-1 for those it does not use)
+  GLuint link(const detail::ProgramSource& source, Uniforms& u) {
+    GLuint p = detail::build_program(gl, source);
     auto at = [&](const char* name) { return gl.GetUniformLocation(p, name); };
-    u = {at("u_view_proj"),  at("u_light_matrix"), at("u_rot"),     at("u_pos"),
-         at("u_scale"),      at("u_stretch"),      at("u_colour"),  at("u_shadows"),
-         at("u_light_dir"),  at("u_eye"),          at("u_sky"),     at("u_fog"),
-         at("u_inv_tile"),   at("u_sun"),          at("u_ambient"), at("u_shadow_map"),
-         at("u_shadow_bias")};
+    u = {at("u_view_proj"), at("u_light_matrix"), at("u_rot"),        at("u_pos"),
+         at("u_scale"),     at("u_stretch"),      at("u_colour"),     at("u_shadows"),
+         at("u_light_dir"), at("u_eye"),          at("u_fog"),        at("u_inv_tile"),
+         at("u_sun"),       at("u_shadow_map"),   at("u_shadow_bias")};
     return p;
   }
 
   void setup() {
-    shape_program = link(kShapeVertex, kShapeFragment, shape);
-    ground_program = link(kShapeVertex, kGroundFragment, ground);
-    depth_program = link(kDepthVertex, kDepthFragment, depth);
+    shape_program = link(detail::kShapeProgram, shape);
+    ground_program = link(detail::kGroundProgram, ground);
+    depth_program = link(detail::kDepthProgram, depth);
     // the meshes go to the GL once
     gl.GenBuffers(1, &vertex_buffer);
     gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
@@ -422,11 +131,11 @@ struct Renderer::Impl {
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(meshes.indices.size() * sizeof(GLushort)),
                   meshes.indices.data(), GL_STATIC_DRAW);
-    gl.EnableVertexAttribArray(kPosition);
-    gl.EnableVertexAttribArray(kNormal);
-    constexpr GLsizei stride = Meshes::kFloats * sizeof(float);
-    gl.VertexAttribPointer(kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
-    gl.VertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, stride,
+    gl.EnableVertexAttribArray(detail::kPosition);
+    gl.EnableVertexAttribArray(detail::kNormal);
+    constexpr GLsizei stride = detail::Meshes::kFloats * sizeof(float);
+    gl.VertexAttribPointer(detail::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.VertexAttribPointer(detail::kNormal, 3, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(4 * sizeof(float)));
     // the shadow map: a depth texture compared in the shader, drawn through its own framebuffer
     if (config.shadows) {
@@ -483,18 +192,19 @@ struct Renderer::Impl {
     } else {
       samples = 0;
     }
-    // constant uniforms: fog ramp on the squared distance, the sun, the ground's fixed lighting
-    float fog_start = static_cast<float>(0.3 * config.fog_distance);
+    // constant uniforms: fog ramp on the squared distance, the sun, and the ground's sun term
+    // (it faces up: the sun's strength times its height), all from the lighting table
+    const detail::Lighting& lighting = detail::kLighting;
+    float fog_start = static_cast<float>(lighting.fog_start * config.fog_distance);
     float fog_end = static_cast<float>(config.fog_distance);
     float fog_scale = 1.0f / (fog_end * fog_end - fog_start * fog_start);
     Vec3 l = light_direction();
-    float sun = 0.72f * static_cast<float>(l[2]);
+    float sun = lighting.sun_strength * static_cast<float>(l[2]);
     for (GLuint program : {shape_program, ground_program}) {
       const Uniforms& u = program == shape_program ? shape : ground;
       gl.UseProgram(program);
       gl.Uniform1i(u.shadow_map, 0);
       gl.Uniform1i(u.shadows, config.shadows ? 1 : 0);
-      gl.Uniform3f(u.sky, kSky[0], kSky[1], kSky[2]);
       gl.Uniform2f(u.fog, fog_start * fog_start, fog_scale);
     }
     gl.UseProgram(shape_program);
@@ -502,8 +212,8 @@ struct Renderer::Impl {
                  static_cast<float>(l[2]));
     gl.UseProgram(ground_program);
     gl.Uniform1f(ground.inv_tile, static_cast<float>(1.0 / config.tile_size));
-    gl.Uniform3f(ground.sun, sun, 0.97f * sun, 0.92f * sun);
-    gl.Uniform3f(ground.ambient, 0.36f, 0.40f, 0.46f);
+    const detail::Rgb& tint = lighting.sun_tint;
+    gl.Uniform3f(ground.sun, tint.r * sun, tint.g * sun, tint.b * sun);
     gl.UseProgram(0);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LEQUAL);
@@ -527,12 +237,8 @@ struct Renderer::Impl {
     Vec3 l = light_direction();
     constexpr double kDistance = 100.0;
     Vec3 up = std::abs(l[2]) > 0.99 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-    Mat4 view = look_at({l[0] * kDistance, l[1] * kDistance, l[2] * kDistance}, {0, 0, 0}, up);
-    double c[3];
-    for (int r = 0; r < 3; ++r)
-      c[r] = view[static_cast<std::size_t>(r)] * centre[0] +
-             view[static_cast<std::size_t>(4 + r)] * centre[1] +
-             view[static_cast<std::size_t>(12 + r)];
+    Mat4 view = look_at(scale(l, kDistance), {0, 0, 0}, up);
+    const Vec3 c = transform_point(view, {centre[0], centre[1], 0});
     double texel = 2 * e / config.shadow_map_size;
     double cx = std::round(c[0] / texel) * texel;
     double cy = std::round(c[1] / texel) * texel;
@@ -545,14 +251,14 @@ struct Renderer::Impl {
 
   // how one shape is drawn: which unit mesh, its scale and stretch
   struct Part {
-    Range range;
+    detail::Range range;
     float scale[3];
     float stretch;
   };
 
   Part part_of(const SceneShape& s, int level) const {
     auto positive = [](double v) { return static_cast<float>(std::max(v, 1e-6)); };
-    const RoundMeshes& round = meshes.levels[level];
+    const detail::RoundMeshes& round = meshes.levels[level];
     float r = positive(s.size[0]);
     float len = std::max(0.0f, static_cast<float>(s.size[1]));
     switch (s.kind) {
@@ -576,7 +282,7 @@ struct Renderer::Impl {
     for (int i = 0; i < 3; ++i) d2 += (s.pose.position[i] - eye[i]) * (s.pose.position[i] - eye[i]);
     double pixels = s.size[0] * focal_pixels / std::max(std::sqrt(d2), Camera::kNear);
     int level = 0;
-    while (level < kLevels - 1 && pixels >= kDetails[level].below_pixels) ++level;
+    while (level < detail::kLevels - 1 && pixels >= detail::kDetails[level].below_pixels) ++level;
     return level;
   }
 
@@ -593,10 +299,8 @@ struct Renderer::Impl {
   void draw_shape(const SceneShape& s, const Uniforms& u, bool with_colour, const Vec3& eye) {
     if (!finite_pose(s)) return;
     Part part = part_of(s, level_of(s, eye));
-    float rot[9];
-    for (std::size_t i = 0; i < 9; ++i) rot[i] = static_cast<float>(s.pose.rotation[i]);
-    // the scene's rotation is row-major: let GL transpose it
-    gl.UniformMatrix3fv(u.rot, 1, GL_TRUE, rot);
+    const auto rot = gl_floats(s.pose.rotation);
+    gl.UniformMatrix3fv(u.rot, 1, GL_FALSE, rot.data());
     gl.Uniform3f(u.pos, static_cast<float>(s.pose.position[0]),
                  static_cast<float>(s.pose.position[1]), static_cast<float>(s.pose.position[2]));
     gl.Uniform3f(u.scale, part.scale[0], part.scale[1], part.scale[2]);
@@ -616,7 +320,7 @@ struct Renderer::Impl {
     gl.Viewport(0, 0, config.shadow_map_size, config.shadow_map_size);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(depth_program);
-    auto m = to_float(light_vp);
+    const auto m = gl_floats(light_vp);
     gl.UniformMatrix4fv(depth.view_proj, 1, GL_FALSE, m.data());
     // front faces into the map (thin walls keep a solid shadow), pushed away by their slope
     gl.Enable(GL_CULL_FACE);
@@ -653,7 +357,8 @@ struct Renderer::Impl {
     int h = context->height();
     gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
     gl.Viewport(0, 0, w, h);
-    gl.ClearColor(kSky[0], kSky[1], kSky[2], 1);
+    const detail::Rgb& sky = detail::kLighting.sky;
+    gl.ClearColor(sky.r, sky.g, sky.b, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(shape_program);
     if (config.shadows) {
@@ -661,10 +366,10 @@ struct Renderer::Impl {
       gl.BindTexture(GL_TEXTURE_2D, shadow_texture);
     }
     Mat4 view_proj = multiply(camera.projection(static_cast<double>(w) / h), camera.view());
-    auto vp = to_float(view_proj);
-    // shadow-map coordinates in [0, 1]: bias * light view-projection
-    Mat4 bias = {0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1};
-    auto lm = to_float(multiply(bias, light_vp));
+    const auto vp = gl_floats(view_proj);
+    // shadow-map coordinates: the sun's clip space [-1, 1]^3 taken to the texture's [0, 1]^3
+    const Mat4 bias = scale_translate({0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    const auto lm = gl_floats(multiply(bias, light_vp));
     for (GLuint program : {ground_program, shape_program}) {
       const Uniforms& u = program == shape_program ? shape : ground;
       gl.UseProgram(program);
@@ -710,8 +415,8 @@ struct Renderer::Impl {
     double half =
         std::max(1.5 * config.fog_distance, std::abs(pose.eye[2]) * 4.0 + config.fog_distance);
     gl.UseProgram(ground_program);
-    float rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    gl.UniformMatrix3fv(ground.rot, 1, GL_TRUE, rot);
+    const auto rot = gl_floats(kIdentity3);
+    gl.UniformMatrix3fv(ground.rot, 1, GL_FALSE, rot.data());
     gl.Uniform3f(ground.pos, static_cast<float>(pose.target[0]), static_cast<float>(pose.target[1]),
                  0);
     gl.Uniform3f(ground.scale, static_cast<float>(2 * half), static_cast<float>(2 * half), 1);
