@@ -1,7 +1,8 @@
 // bench_bodies.cpp: the cost of one physics step of each library body standing on a floor,
 // motor targets constant after settling, with the exact (step) and iterative (quick) steppers;
 // and of planar snakes of 10, 20 and 40 segments. range(0): 0 = dWorldStep, else dWorldQuickStep
-// with that many iterations.
+// with that many iterations. BM_DogAccessors: the accessors a control step calls, without the
+// physics.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -92,6 +93,26 @@ void BM_Wheeled(benchmark::State& state) {
   time_steps(state, world, robot);
 }
 
+// the reads of one control step without the physics: the dog's 14 sensors (hinge angles, from the
+// angle cache as after a step's servo update), the servos' joint rates, and the trunk's pose and
+// position
+void BM_DogAccessors(benchmark::State& state) {
+  World world;
+  world.add_ground();
+  Dog dog(world, DogConfig{});
+  std::vector<double> x(dog.sensor_count(), 0.0);
+  for (int i = 0; i < 200; ++i) world.step();
+  double sum = 0;
+  for (auto _ : state) {
+    dog.sense(x);
+    for (const Servo* s : dog.servos()) sum += s->joint().velocity(s->axis());
+    const Body& trunk = dog.main_body();
+    sum += trunk.pose().rotation[8] + trunk.position()[0];
+    benchmark::DoNotOptimize(x.data());
+  }
+  benchmark::DoNotOptimize(sum);
+}
+
 // range(0): 0 = Stepper::step, n > 0 = Stepper::quick with n iterations
 void steppers(benchmark::internal::Benchmark* b) {
   b->ArgName("quick_iterations")->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
@@ -112,6 +133,7 @@ BENCHMARK(BM_FlatFootedSnake)->Apply(steppers);
 BENCHMARK(BM_HurlingSnake)->Apply(steppers);
 BENCHMARK(BM_Sphere)->Apply(steppers);
 BENCHMARK(BM_Wheeled)->Apply(steppers);
+BENCHMARK(BM_DogAccessors);
 BENCHMARK(BM_PlanarSnake)
     ->ArgsProduct({{0, 10, 30}, {10, 20, 40}})
     ->ArgNames({"quick_iterations", "segments"})
