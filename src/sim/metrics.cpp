@@ -133,25 +133,27 @@ void StandardMetrics::report(MetricsSink& sink) const {
   sink.number("mean_speed_mps", span > 0 ? std::optional<double>(distance_ / span) : std::nullopt);
 }
 
-BarrierMetrics::BarrierMetrics(const physics::BarrierArena& arena) : arena_(arena) {}
+BarrierMetrics::BarrierMetrics(const physics::Arena& arena)
+    : arena_(arena),
+      crossed_(static_cast<std::size_t>(arena.barrier_count())),
+      ring_time_(static_cast<std::size_t>(arena.barrier_count()) + 1, 0.0) {}
 
 void BarrierMetrics::observe(const Experiment& e) {
   const auto p = e.robot().main_body().position();
-  for (int i = 0; i < 3; ++i)
-    if (!crossed_[i] && arena_.crossed(i, p)) crossed_[i] = e.time();
+  for (std::size_t i = 0; i < crossed_.size(); ++i)
+    if (!crossed_[i] && arena_.crossed(static_cast<int>(i), p)) crossed_[i] = e.time();
   final_ring_ = arena_.ring(p);
   max_ring_ = std::max(max_ring_, final_ring_);
-  ring_time_[final_ring_] += e.time() - last_time_;
+  ring_time_[static_cast<std::size_t>(final_ring_)] += e.time() - last_time_;
   last_time_ = e.time();
 }
 
 void BarrierMetrics::report(MetricsSink& sink) const {
-  sink.numbers("barrier_crossed_s", std::span<const std::optional<double>>(crossed_, 3));
+  sink.numbers("barrier_crossed_s", crossed_);
   sink.number("final_ring", final_ring_);
   sink.number("max_ring", max_ring_);
-  const std::optional<double> rings[4] = {ring_time_[0], ring_time_[1], ring_time_[2],
-                                          ring_time_[3]};
-  sink.numbers("time_in_ring_s", std::span<const std::optional<double>>(rings, 4));
+  const std::vector<std::optional<double>> rings(ring_time_.begin(), ring_time_.end());
+  sink.numbers("time_in_ring_s", rings);
 }
 
 FallMetrics::FallMetrics(double fall_up_z, double stand_up_z)
@@ -159,7 +161,7 @@ FallMetrics::FallMetrics(double fall_up_z, double stand_up_z)
 
 void FallMetrics::observe(const Experiment& e) {
   // hysteresis between the fall and the stand thresholds on the up axis
-  const double up = e.robot().main_body().pose().rotation[8];
+  const double up = up_axis(e.robot().main_body().pose().rotation)[2];
   const double dt = e.time() - last_time_;
   last_time_ = e.time();
   total_time_ += dt;

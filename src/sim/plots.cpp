@@ -113,11 +113,10 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
         "of the main body seen from above'\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nunset key\n";
   double extent = 3;
-  if (const auto* b = dynamic_cast<const physics::BarrierArena*>(arena)) {
+  if (arena && !arena->rings().empty()) {
     int k = 1;
-    std::vector<double> rings(b->config().positions.begin(), b->config().positions.end());
-    if (b->config().outer_wall) rings.push_back(b->config().outer_position);
-    for (double r : rings) {
+    for (const physics::Ring& ring : arena->rings()) {
+      const double r = ring.half_size;
       gp << "set object " << k++ << " rect from " << -r << "," << -r << " to " << r << "," << r
          << " fillstyle empty border lc rgb '#b05030' lw 2\n";
       extent = std::max(extent, r + 0.5);

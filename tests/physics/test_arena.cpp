@@ -53,7 +53,7 @@ bool rejects(const Config& config, const std::string& needle) {
 TEST(BarrierArena, RingCountsBarriersInsideTheMaxNorm) {
   World w;
   const BarrierArena a(w);
-  EXPECT_EQ(a.ring_count(), 3);
+  EXPECT_EQ(a.barrier_count(), 3);
   EXPECT_EQ(a.name(), "barriers");
   // the start and points short of barrier 1's centre line (2.1) in every direction
   EXPECT_EQ(a.ring({0, 0, 0}), 0);
@@ -111,6 +111,32 @@ TEST(BarrierArena, CrossedNeedsTheMarginBeyondTheOuterFace) {
   // a point in ring 1 has not crossed barrier 2
   EXPECT_FALSE(a.crossed(1, {3.0, 0, 0}));
   EXPECT_THROW((void)a.crossed(3, {0, 0, 0}), std::out_of_range);
+}
+
+TEST(BarrierArena, DescribesItsBarriersThenTheOuterWall) {
+  for (const bool outer : {true, false}) {
+    World w;
+    BarrierArenaConfig c;
+    c.outer_wall = outer;
+    const BarrierArena a(w, c);
+    EXPECT_EQ(a.barrier_count(), 3);
+    EXPECT_DOUBLE_EQ(a.cross_margin(), c.cross_margin);
+    ASSERT_EQ(a.rings().size(), outer ? 4u : 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Ring& r = a.rings()[i];
+      EXPECT_TRUE(r.barrier);
+      EXPECT_DOUBLE_EQ(r.half_size, c.positions[i]);
+      EXPECT_DOUBLE_EQ(r.height, c.heights[i]);
+      EXPECT_DOUBLE_EQ(r.thickness, c.thickness);
+    }
+    if (outer) {
+      EXPECT_FALSE(a.rings()[3].barrier);
+      EXPECT_DOUBLE_EQ(a.rings()[3].half_size, c.outer_position);
+      EXPECT_DOUBLE_EQ(a.rings()[3].height, c.outer_height);
+    }
+    // the outer wall divides no rings: beyond it is still ring 3
+    EXPECT_EQ(a.ring({9, 0, 0}), 3);
+  }
 }
 
 TEST(BarrierArena, CrossMarginIsAParameter) {
@@ -180,7 +206,12 @@ TEST(WalledSquare, RingAndWalls) {
   WalledSquareConfig c;
   c.half_size = 2.0;
   const WalledSquare a(w, c);
-  EXPECT_EQ(a.ring_count(), 1);
+  EXPECT_EQ(a.barrier_count(), 1);
+  ASSERT_EQ(a.rings().size(), 1u);
+  EXPECT_DOUBLE_EQ(a.rings()[0].half_size, 2.0);
+  EXPECT_TRUE(a.rings()[0].barrier);
+  EXPECT_FALSE(a.crossed(0, {2.05, 0, 0}));  // within the wall
+  EXPECT_TRUE(a.crossed(0, {2.15, 0, 0}));   // beyond its outer face (no margin)
   EXPECT_EQ(a.ring({0, 0, 0}), 0);
   EXPECT_EQ(a.ring({1.9, -1.9, 0}), 0);
   EXPECT_EQ(a.ring({2.1, 0, 0}), 1);
@@ -195,7 +226,9 @@ TEST(WalledSquare, RingAndWalls) {
 TEST(FlatFloor, HoldsABallAndHasNoRings) {
   World w;
   const FlatFloor a(w);
-  EXPECT_EQ(a.ring_count(), 0);
+  EXPECT_EQ(a.barrier_count(), 0);
+  EXPECT_TRUE(a.rings().empty());
+  EXPECT_THROW((void)a.crossed(0, {0, 0, 0}), std::out_of_range);
   EXPECT_EQ(a.ring({100, -100, 0}), 0);
   Body& ball = add_ball(w, 0, 0, {3, 0, 0});
   const double max_x = run_max_x(w, ball, 3.0);

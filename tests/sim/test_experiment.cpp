@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "playful/physics/bodies/test_robots.hpp"
@@ -163,4 +164,27 @@ TEST(Metrics, LeftRestOnlyWhenMoving) {
       EXPECT_LT(m.activity(), 0.01);
     }
   }
+}
+
+// a sink that keeps the arrays it is given
+struct ArraySink : sim::MetricsSink {
+  void number(const std::string&, std::optional<double>) override {}
+  void numbers(const std::string& name, std::span<const std::optional<double>> values) override {
+    arrays[name].assign(values.begin(), values.end());
+  }
+  std::map<std::string, std::vector<std::optional<double>>> arrays;
+};
+
+TEST(Metrics, BarrierMetricsAreSizedByTheArena) {
+  // a flat floor has no barriers and one ring, which holds all the time
+  Rig rig(1, sim::BrainKind::constant);
+  sim::BarrierMetrics m(rig.floor);
+  rig.experiment->add_observer(m);
+  for (int i = 0; i < 50; ++i) rig.experiment->step();
+  ArraySink sink;
+  m.report(sink);
+  EXPECT_TRUE(sink.arrays.at("barrier_crossed_s").empty());
+  ASSERT_EQ(sink.arrays.at("time_in_ring_s").size(), 1u);
+  EXPECT_NEAR(*sink.arrays.at("time_in_ring_s")[0], rig.experiment->time(), 1e-9);
+  EXPECT_THROW((void)m.crossed(0), std::out_of_range);
 }

@@ -1,26 +1,59 @@
 // arena.hpp: the environments a robot lives in: a flat floor, a walled square and the paper's
-// concentric barrier squares. An arena builds static obstacles into a World and can say which
-// ring a point is in.
+// concentric barrier squares. An arena builds square rings of static walls into a World,
+// describes them (rings()) and says from them which ring of the floor a point is in.
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "playful/params.hpp"
 #include "playful/physics/world.hpp"
 
 namespace playful::physics {
 
-/// An environment built into a World.
+/// One square ring of walls centred on the origin, as an arena builds it.
+struct Ring {
+  double half_size = 1.0;  ///< the walls' centre line, max(|x|, |y|), m
+  double thickness = 0.2;  ///< wall thickness, m
+  double height = 0.5;     ///< wall height above the floor, m
+  /// true: a barrier between two rings of the floor (ring() counts it, crossed() watches it);
+  /// false: a bounding wall, built and drawn only
+  bool barrier = true;
+};
+
+/// An environment built into a World. Its rings() go from the inside out, the barriers first; N
+/// barriers divide the floor into N + 1 rings, numbered 0 (inside every barrier) to N.
 class Arena {
  public:
   virtual ~Arena() = default;
   /// a short name, e.g. "barriers"
   virtual std::string name() const = 0;
-  /// the ring a point is in: 0 = innermost region .. ring_count() = outside every barrier
-  virtual int ring(const Vec3& point) const = 0;
-  /// number of barriers that define rings (0 for a plain floor)
-  virtual int ring_count() const = 0;
+  /// every square ring built, from the inside out: the barriers, then the bounding walls
+  std::span<const Ring> rings() const { return rings_; }
+  /// the number of barriers N (0 for a plain floor)
+  int barrier_count() const { return barriers_; }
+  /// the ring a point is in: the number of barriers whose centre line lies inside max(|x|, |y|)
+  /// of the point, 0 .. barrier_count()
+  int ring(const Vec3& point) const;
+  /// true when `point` is more than cross_margin() beyond barrier i's outer face; throws
+  /// std::out_of_range unless 0 <= i < barrier_count()
+  bool crossed(int barrier, const Vec3& point) const;
+  /// how far beyond a barrier's outer face a point counts as having crossed it, m
+  double cross_margin() const { return cross_margin_; }
+
+ protected:
+  /// an arena whose barriers count as crossed `cross_margin` (m) beyond their outer face
+  explicit Arena(double cross_margin = 0) : cross_margin_(cross_margin) {}
+  /// builds `ring` into `world` as four static boxes and adds it to rings(); the barriers must
+  /// come before the walls, each list from the inside out
+  void add_ring(World& world, const Ring& ring, const Material& material, const Colour& colour);
+
+ private:
+  std::vector<Ring> rings_;
+  int barriers_ = 0;
+  double cross_margin_;
 };
 
 /// Parameters of the flat open floor.
@@ -40,8 +73,6 @@ class FlatFloor : public Arena {
   /// adds the ground to `world`
   FlatFloor(World& world, const FloorConfig& config = {});
   std::string name() const override { return "floor"; }
-  int ring(const Vec3&) const override { return 0; }
-  int ring_count() const override { return 0; }
 };
 
 /// Parameters of the walled square arena.
@@ -57,17 +88,13 @@ struct WalledSquareConfig {
   void bind(ParamTable& table, const std::string& prefix = "arena");
 };
 
-/// A floor inside a square of four walls. ring() is 0 inside, 1 outside the walls.
+/// A floor inside a square of four walls, its one barrier: ring() is 0 inside, 1 outside them,
+/// and crossed(0) is true once the point is beyond their outer face.
 class WalledSquare : public Arena {
  public:
   /// adds the ground and the walls to `world`
   WalledSquare(World& world, const WalledSquareConfig& config = {});
   std::string name() const override { return "walled_square"; }
-  int ring(const Vec3& point) const override;
-  int ring_count() const override { return 1; }
-
- private:
-  WalledSquareConfig cfg_;
 };
 
 /// Parameters of the concentric barrier arena (bodies.md): three square rings of barriers of
@@ -89,17 +116,13 @@ struct BarrierArenaConfig {
   void bind(ParamTable& table, const std::string& prefix = "arena");
 };
 
-/// The paper's arena of three concentric barrier squares. ring(p) counts the barriers whose
-/// centre line lies inside max(|x|, |y|) of p: 0 = innermost square .. 3 = outside all three.
+/// The paper's arena of concentric barrier squares (three by default) and an optional outer
+/// wall: ring() is 0 in the innermost square .. barrier_count() outside every barrier.
 class BarrierArena : public Arena {
  public:
   /// adds the ground, the barriers and the outer wall to `world`
   BarrierArena(World& world, const BarrierArenaConfig& config = {});
   std::string name() const override { return "barriers"; }
-  int ring(const Vec3& point) const override;
-  int ring_count() const override { return 3; }
-  /// true when `point` is more than cross_margin beyond barrier i's outer face (i in 0..2)
-  bool crossed(int barrier, const Vec3& point) const;
   /// the configuration
   const BarrierArenaConfig& config() const { return cfg_; }
 
@@ -107,8 +130,8 @@ class BarrierArena : public Arena {
   BarrierArenaConfig cfg_;
 };
 
-/// Adds the four walls of a square ring, centre line at `half`, to `world` as static boxes.
-void add_square_ring(World& world, double half, double thickness, double height,
-                     const Material& material, const Colour& colour);
+/// Adds the four walls of a square ring to `world` as static boxes standing on the floor.
+void add_square_ring(World& world, const Ring& ring, const Material& material,
+                     const Colour& colour);
 
 }  // namespace playful::physics

@@ -87,22 +87,23 @@ class StandardMetrics : public Metric {
   std::size_t activity_steps_ = 0;
 };
 
-/// For the barrier arena: barrier_crossed_s (the first simulated second each barrier was crossed,
-/// null if never), final_ring, max_ring, and the time spent in each ring.
+/// For an arena with barriers: barrier_crossed_s (the first simulated second each of its N
+/// barriers was crossed, null if never), final_ring, max_ring, and time_in_ring_s, the time spent
+/// in each of its N + 1 rings.
 class BarrierMetrics : public Metric {
  public:
-  /// watches the main body in `arena`
-  explicit BarrierMetrics(const physics::BarrierArena& arena);
+  /// watches the main body in `arena`; sized once for its barriers and rings
+  explicit BarrierMetrics(const physics::Arena& arena);
   void observe(const Experiment& experiment) override;
   void report(MetricsSink& sink) const override;
-  /// when barrier i (0..2) was first crossed
-  std::optional<double> crossed(int i) const { return crossed_[static_cast<std::size_t>(i)]; }
+  /// when barrier i (0 .. N - 1) was first crossed; throws std::out_of_range for another i
+  std::optional<double> crossed(int i) const { return crossed_.at(static_cast<std::size_t>(i)); }
 
  private:
-  const physics::BarrierArena& arena_;
-  std::optional<double> crossed_[3];
+  const physics::Arena& arena_;
+  std::vector<std::optional<double>> crossed_;  // per barrier
   int final_ring_ = 0, max_ring_ = 0;
-  double ring_time_[4] = {0, 0, 0, 0};
+  std::vector<double> ring_time_;  // per ring, s
   double last_time_ = 0;
 };
 

@@ -1,7 +1,10 @@
+// arena.cpp: the square rings of static walls, the rings of the floor they divide, and the
+// three arenas.
 #include "playful/physics/arena.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace playful::physics {
 
@@ -15,9 +18,12 @@ double radius_of(const Vec3& p) { return std::max(std::abs(p[0]), std::abs(p[1])
 
 }  // namespace
 
-void add_square_ring(World& world, double half, double thickness, double height,
-                     const Material& material, const Colour& colour) {
+void add_square_ring(World& world, const Ring& ring, const Material& material,
+                     const Colour& colour) {
   // four boxes standing on the floor; the x-walls run the full length to close the corners
+  const double half = ring.half_size;
+  const double thickness = ring.thickness;
+  const double height = ring.height;
   const double length = 2 * half + thickness;
   const std::array<std::pair<Vec3, Vec3>, 4> walls = {{
       {{0, half, height / 2}, {length, thickness, height}},
@@ -35,6 +41,30 @@ void add_square_ring(World& world, double half, double thickness, double height,
     spec.mask = category::robot;
     world.add_static(spec);
   }
+}
+
+void Arena::add_ring(World& world, const Ring& ring, const Material& material,
+                     const Colour& colour) {
+  if (ring.barrier && barriers_ != static_cast<int>(rings_.size()))
+    throw std::logic_error("Arena::add_ring: a barrier after a bounding wall");
+  add_square_ring(world, ring, material, colour);
+  rings_.push_back(ring);
+  if (ring.barrier) ++barriers_;
+}
+
+int Arena::ring(const Vec3& point) const {
+  const double r = radius_of(point);
+  int ring = 0;
+  for (int i = 0; i < barriers_; ++i)
+    if (r > rings_[static_cast<std::size_t>(i)].half_size) ++ring;
+  return ring;
+}
+
+bool Arena::crossed(int barrier, const Vec3& point) const {
+  if (barrier < 0 || barrier >= barriers_)
+    throw std::out_of_range("Arena::crossed: no barrier " + std::to_string(barrier));
+  const Ring& b = rings_[static_cast<std::size_t>(barrier)];
+  return radius_of(point) > b.half_size + b.thickness / 2 + cross_margin_;
 }
 
 FlatFloor::FlatFloor(World& world, const FloorConfig& config) {
@@ -60,15 +90,11 @@ void WalledSquareConfig::bind(ParamTable& t, const std::string& p) {
   wall.bind(t, p + ".wall");
 }
 
-WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) : cfg_(config) {
-  cfg_.validate();
-  world.add_ground(cfg_.ground);
-  add_square_ring(world, cfg_.half_size, cfg_.wall_thickness, cfg_.wall_height, cfg_.wall,
-                  Colour{0.55f, 0.45f, 0.35f, 1});
-}
-
-int WalledSquare::ring(const Vec3& point) const {
-  return radius_of(point) > cfg_.half_size ? 1 : 0;
+WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) {
+  config.validate();
+  world.add_ground(config.ground);
+  add_ring(world, {config.half_size, config.wall_thickness, config.wall_height, true}, config.wall,
+           Colour{0.55f, 0.45f, 0.35f, 1});
 }
 
 void BarrierArenaConfig::validate() const {
@@ -110,31 +136,21 @@ void BarrierArenaConfig::bind(ParamTable& t, const std::string& p) {
   wall.bind(t, p + ".wall");
 }
 
-BarrierArena::BarrierArena(World& world, const BarrierArenaConfig& config) : cfg_(config) {
+BarrierArena::BarrierArena(World& world, const BarrierArenaConfig& config)
+    : Arena(config.cross_margin), cfg_(config) {
   cfg_.validate();
   world.add_ground(cfg_.ground);
-  // barriers in warm shades getting darker outwards, the outer wall grey
+  // barriers in warm shades getting darker outwards (the last shade for any further ones), the
+  // outer wall grey
   const std::array<Colour, 3> colours = {Colour{0.85f, 0.65f, 0.30f, 1},
                                          Colour{0.80f, 0.45f, 0.25f, 1},
                                          Colour{0.65f, 0.30f, 0.25f, 1}};
-  for (int i = 0; i < 3; ++i)
-    add_square_ring(world, cfg_.positions[i], cfg_.thickness, cfg_.heights[i], cfg_.wall,
-                    colours[i]);
+  for (std::size_t i = 0; i < cfg_.positions.size(); ++i)
+    add_ring(world, {cfg_.positions[i], cfg_.thickness, cfg_.heights[i], true}, cfg_.wall,
+             colours[std::min(i, colours.size() - 1)]);
   if (cfg_.outer_wall)
-    add_square_ring(world, cfg_.outer_position, cfg_.thickness, cfg_.outer_height, cfg_.wall,
-                    Colour{0.5f, 0.5f, 0.55f, 1});
-}
-
-int BarrierArena::ring(const Vec3& point) const {
-  const double r = radius_of(point);
-  int ring = 0;
-  for (double p : cfg_.positions)
-    if (r > p) ++ring;
-  return ring;
-}
-
-bool BarrierArena::crossed(int barrier, const Vec3& point) const {
-  return radius_of(point) > cfg_.positions.at(barrier) + cfg_.thickness / 2 + cfg_.cross_margin;
+    add_ring(world, {cfg_.outer_position, cfg_.thickness, cfg_.outer_height, false}, cfg_.wall,
+             Colour{0.5f, 0.5f, 0.55f, 1});
 }
 
 }  // namespace playful::physics
