@@ -30,18 +30,18 @@ class Inchworm : public physics::ServoRobot {
     const double z = c.leg_length + 0.05;  // height of the box's centre above the floor
     // the first body added is the main body: its pose stands for the robot's
     auto& body = add_body({.name = "inchworm.body",
-                           .shape = physics::Shape::box(c.body_length, 0.3, 0.1),
                            .mass = 1.0,
                            .pose = {{0, 0, z}},
-                           .colour = {0.2f, 0.5f, 0.8f, 1}});
+                           .geom = {.shape = physics::Shape::box(c.body_length, 0.3, 0.1),
+                                    .colour = {0.2f, 0.5f, 0.8f, 1}}});
     // one leg at each end of the body, hanging down (capsules lie along their local z axis)
     for (double side : {-1.0, 1.0}) {
       const double x = side * c.body_length / 2;
       auto& leg = add_body({.name = side < 0 ? "inchworm.hind_leg" : "inchworm.front_leg",
-                            .shape = physics::Shape::capsule(0.04, c.leg_length),
                             .mass = 0.2,
                             .pose = {{x, 0, z - c.leg_length / 2}},
-                            .colour = {0.9f, 0.5f, 0.2f, 1}});
+                            .geom = {.shape = physics::Shape::capsule(0.04, c.leg_length),
+                                     .colour = {0.9f, 0.5f, 0.2f, 1}}});
       // the hinge at the top of the leg; the servo adds a motor and a sensor named "hind"/"front"
       auto& hinge = add_hinge(leg, &body, {x, 0, z}, {0, 1, 0});
       add_servo(side < 0 ? "hind" : "front", hinge, 0,

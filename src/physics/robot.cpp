@@ -51,7 +51,7 @@ double ServoRobot::mass() const {
 }
 
 Body& ServoRobot::add_body(BodySpec spec) {
-  spec.group = group_;
+  spec.geom.group = group_;
   Body& b = world_->add_body(spec);
   bodies_.push_back(&b);
   if (!main_) main_ = &b;

@@ -353,18 +353,15 @@ void Joint::set_limits(int axis, double lo, double hi) {
 // ---------------------------------------------------------------------------------------------
 // the world
 
-/// What the world knows about each geom, found through dGeomGetData.
+/// What the world knows about each geom, found through dGeomGetData: its spec and its handle.
 struct World::GeomInfo {
-  dxGeom* geom = nullptr;                    ///< ode handle
-  Shape shape;                               ///< geometry (kind plane for the ground)
-  Material material;                         ///< surface
-  Colour colour;                             ///< drawn colour
-  bool visible = true;                       ///< exported to the scene
-  bool collides = true;                      ///< takes part in collision
-  std::uint32_t category = category::robot;  ///< what it is
-  std::uint32_t mask = category::all;        ///< what it may touch
-  int group = 0;                             ///< scene tag
+  GeomSpec spec;           ///< as added (shape kind plane for the ground)
+  dxGeom* geom = nullptr;  ///< ode handle
 };
+
+/// Where a new geom goes: centred on a body (its main shape), fixed to a body at spec.offset, or
+/// at spec.offset in the world (the ground plane has no pose).
+enum class World::Mount { body_centre, body_offset, world };
 
 World::World(const WorldConfig& config, std::uint64_t seed) : cfg_(config) {
   cfg_.validate();
@@ -400,7 +397,12 @@ World::~World() {
   release_ode();
 }
 
-dxGeom* World::make_geom(const Shape& shape, dxSpace* space) {
+World::GeomInfo& World::info_of(dxGeom* g) { return *static_cast<GeomInfo*>(dGeomGetData(g)); }
+
+namespace {
+
+// a geom of `shape` in `space`
+dGeomID make_geom(const Shape& shape, dSpaceID space) {
   switch (shape.kind) {
     case ShapeKind::box:
       return dCreateBox(space, shape.size[0], shape.size[1], shape.size[2]);
@@ -411,46 +413,68 @@ dxGeom* World::make_geom(const Shape& shape, dxSpace* space) {
     case ShapeKind::cylinder:
       return dCreateCylinder(space, shape.size[0], shape.size[1]);
     case ShapeKind::plane:
-      break;
+      return dCreatePlane(space, 0, 0, 1, 0);
   }
-  throw InputError("shape: a plane cannot be a body or obstacle shape");
+  throw InputError("shape: unknown kind");
 }
 
-World::GeomInfo& World::info_of(dxGeom* g) { return *static_cast<GeomInfo*>(dGeomGetData(g)); }
-
-namespace {
-// applies the collision filter bits of a geom (none when it does not collide)
-void set_filter(dGeomID g, bool collides, std::uint32_t cat, std::uint32_t mask) {
-  dGeomSetCategoryBits(g, collides ? cat : 0u);
-  dGeomSetCollideBits(g, collides ? mask : 0u);
+// checks a spec's shape and surface before anything is built
+void check_geom(const GeomSpec& spec, const std::string& what) {
+  check_shape(spec.shape, what + ".shape");
+  spec.material.validate();
 }
+
 }  // namespace
+
+void World::create_geom(const GeomSpec& spec, dxBody* body, Mount mount) {
+  // the bodies' geoms share one space, the ground and the static obstacles another
+  auto info = std::make_unique<GeomInfo>(GeomInfo{spec, nullptr});
+  dGeomID g = make_geom(spec.shape, body ? space_ : static_space_);
+  info->geom = g;
+  // collision filter bits (none when it does not collide)
+  dGeomSetCategoryBits(g, spec.collides ? spec.category : 0u);
+  dGeomSetCollideBits(g, spec.collides ? spec.mask : 0u);
+  if (body) dGeomSetBody(g, body);
+  const Vec3& p = spec.offset.position;
+  dMatrix3 r;
+  to_ode(spec.offset.rotation, r);
+  if (mount == Mount::body_offset) {
+    dGeomSetOffsetPosition(g, p[0], p[1], p[2]);
+    dGeomSetOffsetRotation(g, r);
+  } else if (mount == Mount::world && spec.shape.kind != ShapeKind::plane) {
+    dGeomSetPosition(g, p[0], p[1], p[2]);
+    dGeomSetRotation(g, r);
+  }
+  dGeomSetData(g, info.get());
+  geoms_.push_back(std::move(info));
+}
 
 void World::add_ground(const Material& material) {
   material.validate();
-  auto info = std::make_unique<GeomInfo>();
-  info->geom = dCreatePlane(static_space_, 0, 0, 1, 0);
-  info->shape = {ShapeKind::plane, {0, 0, 0}};
-  info->material = material;
-  info->visible = false;
-  info->category = category::ground;
-  info->mask = category::all;
-  set_filter(info->geom, true, info->category, info->mask);
-  dGeomSetData(info->geom, info.get());
-  geoms_.push_back(std::move(info));
+  GeomSpec ground;
+  ground.shape = {ShapeKind::plane, {0, 0, 0}};
+  ground.material = material;
+  ground.visible = false;
+  ground.category = category::ground;
+  ground.mask = category::all;
+  create_geom(ground, nullptr, Mount::world);
   has_ground_ = true;
 }
 
 Body& World::add_body(const BodySpec& spec) {
-  check_shape(spec.shape, "body '" + spec.name + "'.shape");
-  check_open_range("body '" + spec.name + "'.mass", spec.mass, 0, 1e9);
-  spec.material.validate();
+  const std::string what = "body '" + spec.name + "'";
+  check_geom(spec.geom, what + ".geom");
+  check_open_range(what + ".mass", spec.mass, 0, 1e9);
+  if (spec.geom.offset.position != Vec3{0, 0, 0} || spec.geom.offset.rotation != kIdentity3)
+    throw InputError(what +
+                     ".geom.offset: a body's main shape is centred on it (add_geom adds "
+                     "a shape at an offset)");
 
   // body with the mass spread over its main shape
   dBodyID b = dBodyCreate(world_);
   dMass m;
-  const Vec3& s = spec.shape.size;
-  switch (spec.shape.kind) {
+  const Vec3& s = spec.geom.shape.size;
+  switch (spec.geom.shape.kind) {
     case ShapeKind::box:
       dMassSetBoxTotal(&m, spec.mass, s[0], s[1], s[2]);
       break;
@@ -467,72 +491,19 @@ Body& World::add_body(const BodySpec& spec) {
   dBodySetMass(b, &m);
   auto body = std::unique_ptr<Body>(new Body(b, spec.name));
   body->set_pose(spec.pose);
-
-  // main geom centred on the body
-  auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape, space_);
-  info->shape = spec.shape;
-  info->material = spec.material;
-  info->colour = spec.colour;
-  info->visible = spec.visible;
-  info->collides = spec.collides;
-  info->category = spec.category;
-  info->mask = spec.mask;
-  info->group = spec.group;
-  set_filter(info->geom, spec.collides, spec.category, spec.mask);
-  dGeomSetBody(info->geom, b);
-  dGeomSetData(info->geom, info.get());
-  geoms_.push_back(std::move(info));
-
+  create_geom(spec.geom, b, Mount::body_centre);
   bodies_.push_back(std::move(body));
   return *bodies_.back();
 }
 
 void World::add_geom(Body& body, const GeomSpec& spec) {
-  check_shape(spec.shape, "geom on '" + body.name() + "'.shape");
-  spec.material.validate();
-  auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape, space_);
-  info->shape = spec.shape;
-  info->material = spec.material;
-  info->colour = spec.colour;
-  info->visible = spec.visible;
-  info->collides = spec.collides;
-  info->category = spec.category;
-  info->mask = spec.mask;
-  info->group = spec.group;
-  set_filter(info->geom, spec.collides, spec.category, spec.mask);
-  dGeomSetBody(info->geom, body.id());
-  dMatrix3 r;
-  to_ode(spec.offset.rotation, r);
-  dGeomSetOffsetPosition(info->geom, spec.offset.position[0], spec.offset.position[1],
-                         spec.offset.position[2]);
-  dGeomSetOffsetRotation(info->geom, r);
-  dGeomSetData(info->geom, info.get());
-  geoms_.push_back(std::move(info));
+  check_geom(spec, "geom on '" + body.name() + "'");
+  create_geom(spec, body.id(), Mount::body_offset);
 }
 
 void World::add_static(const GeomSpec& spec) {
-  check_shape(spec.shape, "static geom.shape");
-  spec.material.validate();
-  auto info = std::make_unique<GeomInfo>();
-  info->geom = make_geom(spec.shape, static_space_);
-  info->shape = spec.shape;
-  info->material = spec.material;
-  info->colour = spec.colour;
-  info->visible = spec.visible;
-  info->collides = spec.collides;
-  info->category = spec.category;
-  info->mask = spec.mask;
-  info->group = spec.group;
-  set_filter(info->geom, spec.collides, spec.category, spec.mask);
-  dMatrix3 r;
-  to_ode(spec.offset.rotation, r);
-  dGeomSetPosition(info->geom, spec.offset.position[0], spec.offset.position[1],
-                   spec.offset.position[2]);
-  dGeomSetRotation(info->geom, r);
-  dGeomSetData(info->geom, info.get());
-  geoms_.push_back(std::move(info));
+  check_geom(spec, "static geom");
+  create_geom(spec, nullptr, Mount::world);
 }
 
 Joint& World::add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis) {
@@ -621,8 +592,8 @@ void World::collide(dxGeom* a, dxGeom* b) {
   const GeomInfo& ib = info_of(b);
 
   // filters: collision flags, categories both ways, same body, joined, ignored
-  if (!ia.collides || !ib.collides) return;
-  if (!(ia.mask & ib.category) || !(ib.mask & ia.category)) return;
+  if (!ia.spec.collides || !ib.spec.collides) return;
+  if (!(ia.spec.mask & ib.spec.category) || !(ib.spec.mask & ia.spec.category)) return;
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
   if (ba == bb) return;
@@ -636,7 +607,7 @@ void World::collide(dxGeom* a, dxGeom* b) {
   if (n <= 0) return;
 
   // the pair's surface: springs and dampers turned into erp and cfm for this step size
-  const Material m = combine(ia.material, ib.material);
+  const Material m = combine(ia.spec.material, ib.spec.material);
   const double h = cfg_.step;
   const double denom = h * m.stiffness + m.damping;
   int mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
@@ -716,14 +687,14 @@ void World::check_divergence() const {
 
 void World::export_scene(Scene& scene) const {
   for (const auto& g : geoms_) {
-    if (!g->visible || g->shape.kind == ShapeKind::plane) continue;
+    if (!g->spec.visible || g->spec.shape.kind == ShapeKind::plane) continue;
     SceneShape s;
-    s.kind = g->shape.kind;
-    s.size = g->shape.size;
+    s.kind = g->spec.shape.kind;
+    s.size = g->spec.shape.size;
     s.pose.position = vec(dGeomGetPosition(g->geom));
     s.pose.rotation = from_ode(dGeomGetRotation(g->geom));
-    s.colour = g->colour;
-    s.group = g->group;
+    s.colour = g->spec.colour;
+    s.group = g->spec.group;
     scene.shapes.push_back(s);
   }
   scene.has_ground = has_ground_;

@@ -18,7 +18,7 @@ namespace {
 Body& add_ball(World& w, double x, double y, const Vec3& velocity) {
   BodySpec s;
   s.name = "ball";
-  s.shape = Shape::sphere(0.1);
+  s.geom.shape = Shape::sphere(0.1);
   s.mass = 1.0;
   s.pose.position = {x, y, 0.1};
   Body& b = w.add_body(s);

@@ -130,7 +130,7 @@ TEST(ServoRobot, ExtraSensorsAndMotorsAfterServos) {
   r.add_sensor("custom.const", [] { return 0.25; });
   BodySpec s;
   s.name = "custom.a";
-  s.shape = Shape::box(0.2, 0.2, 0.2);
+  s.geom.shape = Shape::box(0.2, 0.2, 0.2);
   Body& a = r.add_body(s);
   s.name = "custom.b";
   s.pose.position = {0.3, 0, 0};

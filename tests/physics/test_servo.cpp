@@ -15,7 +15,7 @@ struct Arm {
   explicit Arm(double gravity, double mass = 0.1, double length = 0.2) : world(config(gravity)) {
     BodySpec s;
     s.name = "arm";
-    s.shape = Shape::box(length, 0.05, 0.05);
+    s.geom.shape = Shape::box(length, 0.05, 0.05);
     s.mass = mass;
     s.pose.position = {length / 2, 0, 1};
     body = &world.add_body(s);
@@ -147,7 +147,7 @@ TEST(Divergence, AbsurdServoPowerIsReportedWithBodyName) {
   World world(w);
   BodySpec s;
   s.name = "tiny.arm";
-  s.shape = Shape::box(0.02, 0.01, 0.01);
+  s.geom.shape = Shape::box(0.02, 0.01, 0.01);
   s.mass = 0.001;
   s.pose.position = {0.01, 0, 1};
   Body& b = world.add_body(s);
@@ -174,7 +174,7 @@ TEST(Divergence, NonFiniteStateIsReported) {
   World world;
   BodySpec s;
   s.name = "nan.ball";
-  s.shape = Shape::sphere(0.1);
+  s.geom.shape = Shape::sphere(0.1);
   Body& b = world.add_body(s);
   world.step();
   b.set_velocity({std::nan(""), 0, 0}, {0, 0, 0});
@@ -194,7 +194,7 @@ TEST(Divergence, SpeedBeyondBound) {
   World world(w);
   BodySpec s;
   s.name = "fast";
-  s.shape = Shape::sphere(0.1);
+  s.geom.shape = Shape::sphere(0.1);
   s.pose.position = {0, 0, 100};
   world.add_body(s);
   // free fall passes 5 m/s after about 0.51 s

@@ -25,10 +25,10 @@ class Crawler : public playful::physics::ServoRobot {
     // the body: a box, mass 0.5 kg
     BodySpec body;
     body.name = "crawler.body";
-    body.shape = Shape::box(0.6, 0.3, 0.1);
+    body.geom.shape = Shape::box(0.6, 0.3, 0.1);
     body.mass = 0.5;
     body.pose.position = {at[0], at[1], at[2] + 0.17};
-    body.colour = {0.9f, 0.6f, 0.2f, 1};
+    body.geom.colour = {0.9f, 0.6f, 0.2f, 1};
     Body& box = add_body(body);
 
     // two arms hanging from the front corners, each on a servo hinge about the lateral axis
@@ -41,10 +41,10 @@ class Crawler : public playful::physics::ServoRobot {
       const playful::Vec3 shoulder{at[0] + 0.25, at[1] + side * 0.2, at[2] + 0.17};
       BodySpec arm;
       arm.name = side > 0 ? "crawler.left_arm" : "crawler.right_arm";
-      arm.shape = Shape::capsule(0.04, 0.12);  // capsules lie along their local z: hanging
+      arm.geom.shape = Shape::capsule(0.04, 0.12);  // capsules lie along their local z: hanging
       arm.mass = 0.1;
       arm.pose.position = {shoulder[0], shoulder[1], shoulder[2] - 0.06};
-      arm.colour = {0.3f, 0.4f, 0.9f, 1};
+      arm.geom.colour = {0.3f, 0.4f, 0.9f, 1};
       Body& a = add_body(arm);
       Joint& hinge = add_hinge(a, &box, shoulder, {0, 1, 0});
       add_servo(side > 0 ? "left_arm" : "right_arm", hinge, 0, servo);

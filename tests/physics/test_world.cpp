@@ -3,6 +3,7 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "playful/physics/world.hpp"
@@ -15,7 +16,7 @@ namespace {
 BodySpec sphere_spec(double r, double z, const std::string& name = "ball") {
   BodySpec s;
   s.name = name;
-  s.shape = Shape::sphere(r);
+  s.geom.shape = Shape::sphere(r);
   s.mass = 1.0;
   s.pose.position = {0, 0, z};
   return s;
@@ -25,7 +26,7 @@ BodySpec sphere_spec(double r, double z, const std::string& name = "ball") {
 BodySpec box_spec(const std::string& name, const Vec3& size, const Vec3& position) {
   BodySpec s;
   s.name = name;
-  s.shape = Shape::box(size[0], size[1], size[2]);
+  s.geom.shape = Shape::box(size[0], size[1], size[2]);
   s.mass = 1.0;
   s.pose.position = position;
   return s;
@@ -55,11 +56,11 @@ double slide_distance(double friction) {
   w.add_static(slope);
   BodySpec box;
   box.name = "box";
-  box.shape = Shape::box(0.2, 0.2, 0.2);
+  box.geom.shape = Shape::box(0.2, 0.2, 0.2);
   box.mass = 1.0;
   const double lift = 0.1 + 0.1 + 0.001;  // half slope thickness + half box + a gap
   box.pose = {{s * lift, 0, 5 + c * lift}, tilt};
-  box.material.friction = friction;
+  box.geom.material.friction = friction;
   Body& b = w.add_body(box);
   // let it settle onto the slope, then measure
   for (int i = 0; i < 20; ++i) w.step();
@@ -168,7 +169,7 @@ double rest_height(std::uint32_t mask) {
   block.category = category::obstacle;
   w.add_static(block);
   BodySpec s = sphere_spec(0.1, 1.0);
-  s.mask = mask;
+  s.geom.mask = mask;
   Body& b = w.add_body(s);
   for (int i = 0; i < 300; ++i) w.step();
   return b.position()[2];
@@ -183,7 +184,7 @@ TEST(World, NonCollidingGeomFallsThrough) {
   World w;
   w.add_ground();
   BodySpec s = sphere_spec(0.1, 0.5);
-  s.collides = false;
+  s.geom.collides = false;
   Body& b = w.add_body(s);
   for (int i = 0; i < 100; ++i) w.step();
   EXPECT_LT(b.position()[2], -1.0);
@@ -194,10 +195,10 @@ TEST(World, ExportsVisibleShapesWithPoses) {
   w.add_ground();
   BodySpec s;
   s.name = "cap";
-  s.shape = Shape::capsule(0.1, 0.5);
+  s.geom.shape = Shape::capsule(0.1, 0.5);
   s.pose = {{1, 2, 3}, {0, 0, 1, 0, 1, 0, -1, 0, 0}};
-  s.colour = {0.1f, 0.2f, 0.3f, 1};
-  s.group = 7;
+  s.geom.colour = {0.1f, 0.2f, 0.3f, 1};
+  s.geom.group = 7;
   Body& b = w.add_body(s);
   GeomSpec hidden;
   hidden.shape = Shape::box(1, 1, 1);
@@ -242,7 +243,7 @@ TEST(World, BodyPoseAndMass) {
   World w;
   BodySpec s;
   s.name = "b";
-  s.shape = Shape::box(1, 2, 3);
+  s.geom.shape = Shape::box(1, 2, 3);
   s.mass = 2.5;
   s.pose.position = {1, 0, 0};
   Body& b = w.add_body(s);
@@ -255,6 +256,35 @@ TEST(World, BodyPoseAndMass) {
   EXPECT_DOUBLE_EQ(b.linear_velocity()[1], 2);
   EXPECT_DOUBLE_EQ(b.angular_velocity()[2], 1);
   ASSERT_EQ(w.bodies().size(), 1u);
+}
+
+TEST(World, GeometryIsCheckedBeforeAnythingIsBuilt) {
+  World w;
+  auto message = [](const std::function<void()>& f) -> std::string {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  BodySpec bad = sphere_spec(0, 1, "flat");
+  EXPECT_NE(message([&] { w.add_body(bad); }).find("body 'flat'.geom.shape.radius"),
+            std::string::npos);
+  BodySpec shifted = sphere_spec(0.1, 1, "shifted");
+  shifted.geom.offset.position = {0.1, 0, 0};
+  EXPECT_NE(message([&] { w.add_body(shifted); }).find("body 'shifted'.geom.offset"),
+            std::string::npos);
+  GeomSpec plane;
+  plane.shape = {ShapeKind::plane, {0, 0, 0}};
+  EXPECT_NE(message([&] { w.add_static(plane); }).find("static geom.shape"), std::string::npos);
+  GeomSpec slippery;
+  slippery.material.friction = -1;
+  EXPECT_NE(message([&] { w.add_static(slippery); }).find("material.friction"), std::string::npos);
+  EXPECT_TRUE(w.bodies().empty());
+  Scene scene;
+  w.export_scene(scene);
+  EXPECT_TRUE(scene.shapes.empty());
 }
 
 TEST(World, FixedJointToWorldHoldsAndReleases) {

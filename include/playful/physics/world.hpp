@@ -88,32 +88,28 @@ inline constexpr std::uint32_t support = 1u << 3;   ///< helpers that must touch
 inline constexpr std::uint32_t all = 0xffffffffu;   ///< collide with everything
 }  // namespace category
 
-/// How a geometry shape behaves: surface, looks and collision filtering.
+/// A geometry shape with its surface, looks and collision filtering: a body's main shape, a
+/// shape fixed to a body, or a static obstacle.
 struct GeomSpec {
-  Shape shape;           ///< geometry
-  Pose offset;           ///< pose relative to its body (or in the world for static geoms)
-  Material material;     ///< surface
-  Colour colour;         ///< drawn colour
-  bool visible = true;   ///< drawn by the renderer
-  bool collides = true;  ///< takes part in collision at all
+  Shape shape;  ///< geometry
+  /// pose relative to its body (for a body's main shape the identity: it is centred on the body),
+  /// or in the world for a static obstacle
+  Pose offset;
+  Material material;                         ///< surface
+  Colour colour;                             ///< drawn colour
+  bool visible = true;                       ///< drawn by the renderer
+  bool collides = true;                      ///< takes part in collision at all
   std::uint32_t category = category::robot;  ///< what this geom is
   std::uint32_t mask = category::all;        ///< what it may touch
   int group = 0;                             ///< scene tag (0 environment, > 0 a robot)
 };
 
-/// A rigid body made of one main shape (which gives its mass distribution).
+/// A rigid body made of one main shape, centred on it, which gives its mass distribution.
 struct BodySpec {
-  std::string name;                          ///< for messages and the scene, e.g. "dog.trunk"
-  Shape shape;                               ///< main shape, centred on the body
-  double mass = 1.0;                         ///< kg, > 0
-  Pose pose;                                 ///< initial pose in the world
-  Material material;                         ///< surface of the main shape
-  Colour colour;                             ///< drawn colour of the main shape
-  bool visible = true;                       ///< draw the main shape
-  bool collides = true;                      ///< the main shape collides
-  std::uint32_t category = category::robot;  ///< collision category of the main shape
-  std::uint32_t mask = category::all;        ///< collision mask of the main shape
-  int group = 0;                             ///< scene tag
+  std::string name;   ///< for messages and the scene, e.g. "dog.trunk"
+  double mass = 1.0;  ///< kg, > 0
+  Pose pose;          ///< initial pose in the world
+  GeomSpec geom;      ///< the main shape (geom.offset must stay the identity)
 };
 
 class World;
@@ -364,10 +360,11 @@ class World {
 
  private:
   struct GeomInfo;
+  enum class Mount;
   static void near_callback(void* data, dxGeom* a, dxGeom* b);
   void collide(dxGeom* a, dxGeom* b);
   void check_divergence() const;
-  dxGeom* make_geom(const Shape& shape, dxSpace* space);
+  void create_geom(const GeomSpec& spec, dxBody* body, Mount mount);
   GeomInfo& info_of(dxGeom* g);
 
   WorldConfig cfg_;

@@ -159,12 +159,12 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
                      double mass, Colour colour) -> Body& {
     BodySpec s;
     s.name = n + part;
-    s.shape = Shape::capsule(radius, norm(sub(b, a)));
+    s.geom.shape = Shape::capsule(radius, norm(sub(b, a)));
     s.mass = mass;
     s.pose.position = scale(add(a, b), 0.5);
     s.pose.rotation = z_onto(sub(b, a));
-    s.material = surface;
-    s.colour = colour;
+    s.geom.material = surface;
+    s.geom.colour = colour;
     return add_body(s);
   };
   // damping figures are relative to the power: viscous coefficient = power x damping
@@ -181,12 +181,12 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
   // trunk
   BodySpec ts;
   ts.name = n + "trunk";
-  ts.shape = c.spherical_trunk ? Shape::sphere(c.trunk_radius)
-                               : Shape::box(c.trunk_length, c.trunk_width, c.trunk_height);
+  ts.geom.shape = c.spherical_trunk ? Shape::sphere(c.trunk_radius)
+                                    : Shape::box(c.trunk_length, c.trunk_width, c.trunk_height);
   ts.mass = c.trunk_mass;
   ts.pose.position = centre;
-  ts.material = surface;
-  ts.colour = {0.78f, 0.58f, 0.32f, 1};
+  ts.geom.material = surface;
+  ts.geom.colour = {0.78f, 0.58f, 0.32f, 1};
   trunk_ = &add_body(ts);
   set_main_body(*trunk_);
 

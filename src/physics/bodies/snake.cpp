@@ -88,27 +88,27 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
   for (int i = 0; i < n; ++i) {
     BodySpec s;
     s.name = prefix + "segment" + std::to_string(i);
-    s.material = surface;
-    s.colour = segment_colour(i, n);
+    s.geom.material = surface;
+    s.geom.colour = segment_colour(i, n);
     const double x = position[0] + ((n - 1) / 2.0 - i) * spacing;
     s.pose.position = {x, position[1], axis_z};
     const bool foot = c.kind == SnakeKind::flatfoot && (i == 0 || i == n - 1);
     if (balls) {
-      s.shape = Shape::sphere(c.ball_radius);
+      s.geom.shape = Shape::sphere(c.ball_radius);
       s.mass = c.ball_mass;
     } else if (foot) {
       const double outward = i == 0 ? 1 : -1;
-      s.shape = Shape::box(c.foot_length, c.foot_width, c.foot_height);
+      s.geom.shape = Shape::box(c.foot_length, c.foot_width, c.foot_height);
       s.mass = c.foot_mass;
       s.pose.position = {joint_x(i == 0 ? 0 : n - 2) + outward * c.foot_length / 2, position[1],
                          position[2] + 0.001 + c.foot_height / 2};
-      s.colour = {0.55f, 0.45f, 0.25f, 1};
+      s.geom.colour = {0.55f, 0.45f, 0.25f, 1};
     } else {
-      s.shape = Shape::capsule(c.segment_radius, c.segment_length);
+      s.geom.shape = Shape::capsule(c.segment_radius, c.segment_length);
       s.mass = c.segment_mass;
       s.pose.rotation = z_onto({1, 0, 0});
     }
-    if (i == 0) s.colour = {0.85f, 0.30f, 0.20f, 1};
+    if (i == 0) s.geom.colour = {0.85f, 0.30f, 0.20f, 1};
     parts.push_back(&add_body(s));
   }
   head_ = parts.front();

@@ -36,11 +36,11 @@ Sphere::Sphere(World& world, const SphereConfig& config, Vec3 position, int grou
   // shell, drawn half transparent so that the masses show
   BodySpec shell;
   shell.name = "sphere.shell";
-  shell.shape = Shape::sphere(c.shell_radius);
+  shell.geom.shape = Shape::sphere(c.shell_radius);
   shell.mass = c.shell_mass;
   shell.pose.position = centre;
-  shell.material.friction = c.friction;
-  shell.colour = {0.55f, 0.70f, 0.90f, 0.45f};
+  shell.geom.material.friction = c.friction;
+  shell.geom.colour = {0.55f, 0.70f, 0.90f, 0.45f};
   shell_ = &add_body(shell);
 
   // three masses at the centre, each on a slider along one body axis; no collision shapes
@@ -56,11 +56,11 @@ Sphere::Sphere(World& world, const SphereConfig& config, Vec3 position, int grou
   for (std::size_t i = 0; i < 3; ++i) {
     BodySpec m;
     m.name = std::string("sphere.mass_") + kAxis[i];
-    m.shape = Shape::sphere(c.mass_radius);
+    m.geom.shape = Shape::sphere(c.mass_radius);
     m.mass = c.mass_mass;
     m.pose.position = centre;
-    m.collides = false;
-    m.colour = kColour[i];
+    m.geom.collides = false;
+    m.geom.colour = kColour[i];
     Body& mass = add_body(m);
     Vec3 axis{0, 0, 0};
     axis[i] = 1;

@@ -44,10 +44,10 @@ ThreeSegmentRobot::ThreeSegmentRobot(World& world, const ThreeSegmentConfig& con
   for (int i = 0; i < 3; ++i) {
     BodySpec s;
     s.name = "three.segment" + std::to_string(i);
-    s.shape = Shape::capsule(cfg_.radius, cfg_.length);
+    s.geom.shape = Shape::capsule(cfg_.radius, cfg_.length);
     s.mass = cfg_.mass;
     s.pose = {{x + i * pitch, y, cfg_.radius}, along_x};
-    s.colour = {0.9f, 0.5f - 0.15f * static_cast<float>(i), 0.2f, 1.0f};
+    s.geom.colour = {0.9f, 0.5f - 0.15f * static_cast<float>(i), 0.2f, 1.0f};
     seg[i] = &add_body(s);
   }
 

@@ -40,10 +40,10 @@ Wheeled::Wheeled(World& world, const WheeledConfig& config, Vec3 position, int g
   // chassis centred at axle height
   BodySpec body;
   body.name = "wheeled.chassis";
-  body.shape = Shape::box(c.body_length, c.body_width, c.body_height);
+  body.geom.shape = Shape::box(c.body_length, c.body_width, c.body_height);
   body.mass = c.body_mass;
   body.pose.position = {position[0], position[1], axle_z};
-  body.colour = {0.85f, 0.75f, 0.25f, 1};
+  body.geom.colour = {0.85f, 0.75f, 0.25f, 1};
   chassis_ = &add_body(body);
 
   // frictionless skid balls: the rear one touches the ground, the front one stops nose-dives
@@ -69,12 +69,12 @@ Wheeled::Wheeled(World& world, const WheeledConfig& config, Vec3 position, int g
                       position[1] + side * (c.body_width / 2 + c.wheel_width / 2 + 0.01), axle_z};
     BodySpec w;
     w.name = std::string("wheeled.") + kName[i];
-    w.shape = Shape::cylinder(c.wheel_radius, c.wheel_width);
+    w.geom.shape = Shape::cylinder(c.wheel_radius, c.wheel_width);
     w.mass = c.wheel_mass;
     w.pose.position = centre;
     w.pose.rotation = z_onto({0, 1, 0});
-    w.material.friction = c.friction;
-    w.colour = i == 0 ? Colour{0.2f, 0.3f, 0.8f, 1} : Colour{0.8f, 0.3f, 0.2f, 1};
+    w.geom.material.friction = c.friction;
+    w.geom.colour = i == 0 ? Colour{0.2f, 0.3f, 0.8f, 1} : Colour{0.8f, 0.3f, 0.2f, 1};
     Body& wheel = add_body(w);
     Joint& axle = add_hinge(wheel, chassis_, centre, {0, 1, 0});
     axle.set_motor(0, 0, c.motor_torque);
