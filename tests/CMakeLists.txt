@@ -10,6 +10,8 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
     set(target ${layer}_${name})
     add_executable(${target} ${src})
     target_link_libraries(${target} PRIVATE playful::${layer} GTest::gtest GTest::gtest_main)
+    # a test may include its layer's internal headers as "<layer>/<header>"
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${target} PRIVATE
       PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

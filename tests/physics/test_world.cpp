@@ -6,6 +6,7 @@
 #include <functional>
 #include <numbers>
 
+#include "physics/world_ode.hpp"  // internal: the World's ODE handles
 #include "playful/physics/world.hpp"
 
 using namespace playful;
@@ -380,8 +381,8 @@ TEST(WorldConfig, QuickStepSettingsReachTheSolver) {
   c.quick_iterations = 8;
   c.quick_relaxation = 1.0;
   World w(c);
-  EXPECT_EQ(dWorldGetQuickStepNumIterations(w.world_id()), 8);
-  EXPECT_DOUBLE_EQ(dWorldGetQuickStepW(w.world_id()), 1.0);
+  EXPECT_EQ(dWorldGetQuickStepNumIterations(impl_of(w).world), 8);
+  EXPECT_DOUBLE_EQ(dWorldGetQuickStepW(impl_of(w).world), 1.0);
 }
 
 TEST(WorldConfig, BindSetsMembers) {

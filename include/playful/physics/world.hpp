@@ -1,5 +1,6 @@
-// world.hpp: the physics world over ODE. ODE's types stay behind opaque handles here, so that a
-// user's main and the other layers need no ODE header; only src/physics includes ODE.
+// world.hpp: the physics world over ODE. Nothing of ODE shows here: the ODE-facing parts of World,
+// Body and Joint are in src/physics/world_ode.hpp, so that a user's main and the other layers need
+// no ODE header; only src/physics includes ODE.
 #pragma once
 
 #include <array>
@@ -12,14 +13,6 @@
 
 #include "playful/params.hpp"
 #include "playful/scene.hpp"
-
-// ODE's opaque handle types (dWorldID = dxWorld*, ...), declared so that no ODE header is needed.
-struct dxWorld;
-struct dxSpace;
-struct dxBody;
-struct dxGeom;
-struct dxJoint;
-struct dxJointGroup;
 
 namespace playful::physics {
 
@@ -112,11 +105,11 @@ struct BodySpec {
   GeomSpec geom;      ///< the main shape (geom.offset must stay the identity)
 };
 
-class World;
-
-/// A handle to a rigid body owned by a World.
+/// A rigid body owned by a World (which hands out references; not copyable).
 class Body {
  public:
+  Body(const Body&) = delete;
+  Body& operator=(const Body&) = delete;
   /// the body's name
   const std::string& name() const { return name_; }
   /// centre of mass position, m
@@ -139,22 +132,21 @@ class Body {
   void add_torque(const Vec3& t);
   /// converts a point from body to world coordinates
   Vec3 to_world(const Vec3& local) const;
-  /// the ODE handle (for code inside src/physics)
-  dxBody* id() const { return id_; }
 
  private:
-  friend class World;
-  Body(dxBody* id, std::string name) : id_(id), name_(std::move(name)) {}
-  dxBody* id_;
+  friend struct OdeBody;  // the World's body, with its ODE handle (src/physics/world_ode.hpp)
+  explicit Body(std::string name) : name_(std::move(name)) {}
   std::string name_;
 };
 
 /// The joint types.
 enum class JointKind { hinge, universal, slider, ball, fixed };
 
-/// A handle to a joint owned by a World.
+/// A joint owned by a World (which hands out references; not copyable).
 class Joint {
  public:
+  Joint(const Joint&) = delete;
+  Joint& operator=(const Joint&) = delete;
   /// the kind of joint
   JointKind kind() const { return kind_; }
   /// joint angle (rad) or slider position (m) on an axis (0, or 1 for a universal joint's second)
@@ -170,21 +162,11 @@ class Joint {
   /// the inertia (kg m^2, or mass in kg for a slider) the axis moves in the current pose: the two
   /// attached bodies about the axis, in series; bodies further along the chain are not counted
   double axis_inertia(int axis = 0) const;
-  /// the ODE handle
-  dxJoint* id() const { return id_; }
 
  private:
-  friend class World;
-  Joint(dxJoint* id, JointKind kind, dxBody* a = nullptr, dxBody* b = nullptr)
-      : id_(id), kind_(kind), bodies_{a, b} {}
-  dxJoint* id_;
+  friend struct OdeJoint;  // the World's joint, with its ODE handle (src/physics/world_ode.hpp)
+  explicit Joint(JointKind kind) : kind_(kind) {}
   JointKind kind_;
-  dxBody* bodies_[2];  // a hinge's attached bodies (b may be null: the static world)
-  // a hinge's last angle and the body orientations it was computed from (zeros, which no unit
-  // quaternion matches, before the first read): the servo and the sensor read the same pose, and
-  // ODE's angle costs a quaternion product and an atan2
-  mutable double hinge_key_[8] = {};
-  mutable double hinge_angle_ = 0;
 };
 
 /// How a servo produces its effort.
@@ -331,17 +313,17 @@ class World {
   /// Throws DivergenceError on a non-finite state or a speed beyond the bounds.
   void step();
   /// simulated time, s
-  double time() const { return time_; }
+  double time() const;
   /// physics steps taken
-  std::uint64_t steps() const { return steps_; }
+  std::uint64_t steps() const;
   /// the configuration
-  const WorldConfig& config() const { return cfg_; }
+  const WorldConfig& config() const;
   /// contact joints made in the last step
-  int last_contacts() const { return last_contacts_; }
+  int last_contacts() const;
 
   // reading
   /// every body, in creation order
-  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+  const std::vector<Body*>& bodies() const;
   /// appends every visible shape (dynamic and static) to `scene`, without allocating once sized
   void export_scene(Scene& scene) const;
   /// a hash of every body's position, rotation and velocities, bit for bit (FNV-1a)
@@ -353,37 +335,10 @@ class World {
   /// not match or a value is not finite.
   void restore(const WorldState& state);
 
-  /// the ODE handles, for code inside src/physics
-  dxWorld* world_id() const { return world_; }
-  /// the collision space of the bodies' geoms (the ground and static obstacles have their own)
-  dxSpace* space_id() const { return space_; }
-
  private:
-  struct GeomInfo;
-  enum class Mount;
-  static void near_callback(void* data, dxGeom* a, dxGeom* b);
-  void collide(dxGeom* a, dxGeom* b);
-  void check_divergence() const;
-  void create_geom(const GeomSpec& spec, dxBody* body, Mount mount);
-  GeomInfo& info_of(dxGeom* g);
-
-  WorldConfig cfg_;
-  dxWorld* world_ = nullptr;
-  dxSpace* space_ = nullptr;         // the bodies' geoms
-  dxSpace* static_space_ = nullptr;  // the ground and static obstacles
-  dxJointGroup* contacts_ = nullptr;
-  unsigned long rand_state_ = 0;
-  double time_ = 0;
-  std::uint64_t steps_ = 0;
-  int last_contacts_ = 0;
-  bool has_ground_ = false;
-  std::vector<std::unique_ptr<Body>> bodies_;
-  std::vector<std::unique_ptr<Joint>> joints_;
-  std::vector<std::unique_ptr<Servo>> servos_;
-  std::vector<std::function<void()>> hooks_;
-  std::vector<std::unique_ptr<GeomInfo>> geoms_;
-  std::vector<std::pair<const dxBody*, const dxBody*>> ignored_;
-  std::vector<char> contact_buffer_;
+  struct Impl;  // the ODE world and everything the World owns (src/physics/world_ode.hpp)
+  friend const Impl& impl_of(const World& world);
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Converts a motor value y in [-1, 1] onto [min, max], each half separately about 0 when the
