@@ -95,23 +95,19 @@ void Joint::add_effort(int axis, double effort) {
 }
 
 namespace {
-// a body's moment of inertia about the line through `point` along the unit vector `axis`
-double inertia_about(dBodyID b, const dVector3 point, const dVector3 axis) {
+// a body's moment of inertia about the line through `point` along the unit vector `axis`. Its
+// tensor is diagonal in the body frame (one centred shape), so the quadratic form gives the bits
+// of the sum over all nine entries, in any order
+double inertia_about(dBodyID b, const Vec3& point, const Vec3& axis) {
   dMass m;
   dBodyGetMass(b, &m);
-  // the body-frame tensor turned into the world frame along the axis: a' R I R^T a
-  const dReal* r = dBodyGetRotation(b);
-  dVector3 local;
-  dMultiply1_331(local, r, axis);
-  double about_centre = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) about_centre += local[i] * m.I[i * 4 + j] * local[j];
+  // the body-frame tensor turned into the world frame along the axis: a' R I R' a
+  const Vec3 local = rotate(transpose(from_ode(dBodyGetRotation(b))), axis);
+  const double about_centre = quadratic_form(from_ode(m.I), local);
   // parallel axes: the centre's squared distance from the line
-  const dReal* c = dBodyGetPosition(b);
-  const double d[3] = {c[0] - point[0], c[1] - point[1], c[2] - point[2]};
-  const double along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
-  const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - along * along;
-  return about_centre + m.mass * std::max(0.0, dist2);
+  const Vec3 d = sub(vec(dBodyGetPosition(b)), point);
+  const double along = dot(d, axis);
+  return about_centre + m.mass * std::max(0.0, dot(d, d) - along * along);
 }
 }  // namespace
 
@@ -147,7 +143,7 @@ double Joint::axis_inertia(int axis) const {
       dBodyGetMass(b, &m);
       inverse += 1.0 / m.mass;
     } else {
-      inverse += 1.0 / inertia_about(b, p, a);
+      inverse += 1.0 / inertia_about(b, vec(p), vec(a));
     }
   }
   return inverse > 0 ? 1.0 / inverse : std::numeric_limits<double>::infinity();

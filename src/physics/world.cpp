@@ -4,7 +4,6 @@
 // checkpoints in world_state.cpp, the ODE-facing declarations in world_ode.hpp.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <mutex>
 #include <sstream>
 

@@ -72,9 +72,7 @@ struct OdeJoint final : Joint {
 };
 
 /// the World's part of a joint it made
-inline const OdeJoint& ode_joint(const Joint& joint) {
-  return static_cast<const OdeJoint&>(joint);
-}
+inline const OdeJoint& ode_joint(const Joint& joint) { return static_cast<const OdeJoint&>(joint); }
 
 /// What the world knows about each geom, found through dGeomGetData: its spec and its handle.
 struct GeomInfo {
@@ -112,22 +110,22 @@ struct World::Impl {
   /// throws DivergenceError when a body's state is not finite or too fast
   void check_divergence() const;
 
-  WorldConfig cfg;                      ///< the configuration, validated
-  dWorldID world = nullptr;             ///< the ODE world
-  dSpaceID space = nullptr;             ///< the bodies' geoms
-  dSpaceID static_space = nullptr;      ///< the ground and static obstacles
-  dJointGroupID contacts = nullptr;     ///< this step's contact joints
-  unsigned long rand_state = 0;         ///< ODE's random state for this world
-  double time = 0;                      ///< simulated time, s
-  std::uint64_t steps = 0;              ///< physics steps taken
-  int last_contacts = 0;                ///< contact joints made in the last step
-  bool has_ground = false;              ///< add_ground was called
-  std::vector<std::unique_ptr<OdeBody>> bodies;   ///< every body, in creation order
-  std::vector<Body*> body_list;                   ///< the same, as World::bodies() shows them
-  std::vector<std::unique_ptr<OdeJoint>> joints;  ///< every joint
-  std::vector<std::unique_ptr<Servo>> servos;     ///< every servo, in creation order
-  std::vector<std::function<void()>> hooks;       ///< step hooks, in the order added
-  std::vector<std::unique_ptr<GeomInfo>> geoms;   ///< every geom, in creation order
+  WorldConfig cfg;                                   ///< the configuration, validated
+  dWorldID world = nullptr;                          ///< the ODE world
+  dSpaceID space = nullptr;                          ///< the bodies' geoms
+  dSpaceID static_space = nullptr;                   ///< the ground and static obstacles
+  dJointGroupID contacts = nullptr;                  ///< this step's contact joints
+  unsigned long rand_state = 0;                      ///< ODE's random state for this world
+  double time = 0;                                   ///< simulated time, s
+  std::uint64_t steps = 0;                           ///< physics steps taken
+  int last_contacts = 0;                             ///< contact joints made in the last step
+  bool has_ground = false;                           ///< add_ground was called
+  std::vector<std::unique_ptr<OdeBody>> bodies;      ///< every body, in creation order
+  std::vector<Body*> body_list;                      ///< the same, as World::bodies() shows them
+  std::vector<std::unique_ptr<OdeJoint>> joints;     ///< every joint
+  std::vector<std::unique_ptr<Servo>> servos;        ///< every servo, in creation order
+  std::vector<std::function<void()>> hooks;          ///< step hooks, in the order added
+  std::vector<std::unique_ptr<GeomInfo>> geoms;      ///< every geom, in creation order
   std::vector<std::pair<dBodyID, dBodyID>> ignored;  ///< pairs that never collide
   std::vector<dContact> contact_buffer;              ///< max_contacts contacts, sized once
 };

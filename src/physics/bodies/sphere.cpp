@@ -77,7 +77,7 @@ Sphere::Sphere(World& world, const SphereConfig& config, Vec3 position, int grou
   // tilt sensors: world z component of each body axis (column j of the rotation)
   for (std::size_t j = 0; j < 3; ++j)
     add_sensor(std::string("axis_") + kAxis[j] + "_z",
-               [this, j] { return shell_->pose().rotation[6 + j]; });
+               [this, j] { return column(shell_->pose().rotation, j)[2]; });
 }
 
 }  // namespace playful::physics
