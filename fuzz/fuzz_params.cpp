@@ -1,5 +1,5 @@
 // fuzz target: the command line's parsers. Each line of the input is given to the parameter
-// table (bound to the real configs of the programs), to parse_duration and to parse_size. Bad
+// table (bound to the real configs of the programs), to Duration::parse and to parse_size. Bad
 // input may only ever throw InputError; after any accepted assignment every config validates.
 #include <cstddef>
 #include <cstdint>
@@ -49,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
     }
     try {
-      const double s = sim::parse_duration(line, 0.01);
+      const double s = sim::Duration::parse(line).seconds(0.01);
       if (!(s >= 0 && s <= 1e8)) __builtin_trap();
     } catch (const InputError&) {
     }

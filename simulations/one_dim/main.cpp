@@ -19,38 +19,47 @@ int main(int argc, char** argv) {
                            "steps between rows of series.csv");
 
   return program.main(argc, argv, [&](sim::Run& run) {
-    // one step stands for 0.01 s, so --simtime 200s is 20000 steps
-    constexpr double step_s = 0.01;
-    loop.steps = static_cast<std::uint64_t>(std::llround(run.simtime(step_s) / step_s));
+    // --simtime in steps of the loop's own period
+    loop.steps = run.simtime().steps(loop.step_time);
     if (loop.steps == 0)
-      throw InputError("--simtime: " + run.options().simtime + " is less than one step");
+      throw InputError("--simtime: '" + run.simtime().text() + "' is less than one step");
     const auto start = std::chrono::steady_clock::now();
     const auto samples =
         control::run_one_dim(loop, brain, run.seed(), static_cast<std::uint64_t>(record_every));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double total = static_cast<double>(loop.steps) * loop.step_time;
+    if (samples.empty())
+      throw InputError("--simtime: '" + run.simtime().text() + "' is shorter than one row (" +
+                       "one_dim.record_every " + std::to_string(record_every) + " steps)");
 
-    // the table and what it shows
+    // the table; when c first passed 1; the errors averaged over the last window (metrics.*)
     std::vector<std::vector<double>> rows;
     std::optional<double> passed;
-    double noise = 0;
+    double e_sum = 0, xi_sum = 0, in_window = 0;
     for (const auto& s : samples) {
-      rows.push_back({static_cast<double>(s.step), static_cast<double>(s.step) * step_s, s.c, s.h,
-                      s.amplitude_rms, s.noise_rms, s.E, s.xi});
+      const double t = static_cast<double>(s.step) * loop.step_time;
+      rows.push_back(
+          {static_cast<double>(s.step), t, s.c, s.h, s.amplitude_rms, s.noise_rms, s.E, s.xi});
       if (!passed && s.c > 1) passed = static_cast<double>(s.step);
-      noise = s.noise_rms;
+      if (t > total - program.metrics().last_window) {
+        e_sum += s.E_mean;
+        xi_sum += s.xi_mean;
+        in_window += 1;
+      }
     }
     const auto& last = samples.back();
     auto metrics = [&](sim::MetricsSink& m) {
       m.number("c_final", last.c);
       m.number("h_final", last.h);
       m.number("amplitude_rms_final", last.amplitude_rms);
-      m.number("noise_rms", noise);
-      m.number("amplitude_gain",
-               noise > 0 ? std::optional<double>(last.amplitude_rms / noise) : std::nullopt);
+      m.number("noise_rms", last.noise_rms);
+      m.number("amplitude_gain", last.noise_rms > 0
+                                     ? std::optional<double>(last.amplitude_rms / last.noise_rms)
+                                     : std::nullopt);
       m.number("step_c_passed_1", passed);
-      m.number("mean_tle_last_min", last.E);
-      m.number("mean_model_error_last_min", last.xi);
+      m.number("mean_tle_last_min", e_sum / in_window);
+      m.number("mean_model_error_last_min", xi_sum / in_window);
     };
     const std::string plot =
         "set datafile separator ','\nset terminal pngcairo size 1000,600 noenhanced\nset grid\n"
@@ -61,7 +70,6 @@ int main(int argc, char** argv) {
         "'series.csv' using 1:5 axes x1y2 with lines title 'RMS x', "
         "'series.csv' using 1:6 axes x1y2 with lines title 'RMS noise'\n";
     return run.write_outputs({"step", "t", "c", "h", "amplitude_rms", "noise_rms", "E", "xi_norm"},
-                             rows, static_cast<double>(loop.steps) * step_s, loop.steps, wall,
-                             metrics, plot);
+                             rows, total, loop.steps, wall, metrics, plot);
   });
 }

@@ -313,8 +313,8 @@ void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool lear
   // reject a faulty body before anything is stored or learned
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i]))
-      throw std::domain_error("homeokinesis: sensor " + std::to_string(i) + " is " +
-                              (std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf")));
+      throw NumericalError("homeokinesis: sensor " + std::to_string(i) + " is " +
+                           (std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf")));
 
   // remember x_t
   const Eigen::Index now = slot(t_);
@@ -422,8 +422,14 @@ double Homeokinesis::feedback() const {
 void OneDimConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
 void OneDimConfig::bind(ParamTable& t, const std::string& p) {
-  t.integer(p + ".steps", steps, {1, 1000000000}, "steps", "control steps to run");
+  t.real(p + ".step_time", step_time, Range::positive(10), "s",
+         "the simulated time one step of the loop stands for");
   noise.bind(t, p + ".noise");
+  // the length comes from the program (--simtime), not from a parameter
+  t.check([this, p] {
+    if (steps < 1 || steps > 1000000000)
+      throw InputError(p + ": " + std::to_string(steps) + " steps is out of range [1, 1000000000]");
+  });
 }
 
 HomeokinesisConfig one_dim_controller_config() {
@@ -455,6 +461,8 @@ std::vector<OneDimSample> run_one_dim(const OneDimConfig& config,
   double y = 0;
   double sum_x2 = 0;
   double sum_n2 = 0;
+  double sum_e = 0;
+  double sum_xi = 0;
   std::uint64_t count = 0;
   for (std::uint64_t s = 1; s <= config.steps; ++s) {
     // sense, control, and the body: x_{t+1} = y_t + noise
@@ -463,15 +471,17 @@ std::vector<OneDimSample> run_one_dim(const OneDimConfig& config,
     noise.add({&u, 1});
     x = y + u;
 
-    // record the window's RMS amplitude
+    // record the window's RMS amplitude and mean errors
     sum_x2 += x * x;
     sum_n2 += u * u;
+    sum_e += brain.E();
+    sum_xi += brain.xi_norm();
     ++count;
     if (s % record_every == 0) {
       const auto c = static_cast<double>(count);
       samples.push_back({s, brain.C()(0, 0), brain.h()(0), std::sqrt(sum_x2 / c),
-                         std::sqrt(sum_n2 / c), brain.E(), brain.xi_norm()});
-      sum_x2 = sum_n2 = 0;
+                         std::sqrt(sum_n2 / c), brain.E(), brain.xi_norm(), sum_e / c, sum_xi / c});
+      sum_x2 = sum_n2 = sum_e = sum_xi = 0;
       count = 0;
     }
   }

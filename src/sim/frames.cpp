@@ -14,10 +14,6 @@ FrameObserver::FrameObserver(const Experiment& e, const RunOptions& options,
                              const render::RenderConfig& render, const render::CameraConfig& camera,
                              const render::VideoConfig& video)
     : renderer_(sized(render, options), camera), period_(1.0 / options.fps) {
-  if (options.video && (options.width % 2 || options.height % 2))
-    throw InputError("--size: " + std::to_string(options.width) + "x" +
-                     std::to_string(options.height) +
-                     " must be even in both directions for --video");
   if (options.frames) png_ = std::make_unique<render::FrameWriter>(options.out);
   if (options.video)
     video_ = std::make_unique<render::VideoWriter>(options.out / "video.part.mp4", options.width,

@@ -141,3 +141,14 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
 }
 
 }  // namespace playful::sim
+
+namespace playful::sim {
+
+bool write_plot_script(const std::filesystem::path& dir, const std::string& script) {
+  write_file_atomically(dir / "plot.gp", script);
+  const auto gnuplot = find_program("gnuplot");
+  if (gnuplot.empty()) return false;
+  return run_program(gnuplot, {"plot.gp"}, dir) == 0;
+}
+
+}  // namespace playful::sim

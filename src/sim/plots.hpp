@@ -16,6 +16,10 @@ namespace playful::sim {
 bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns,
                  std::size_t n, std::size_t m, const physics::Arena* arena);
 
+/// Writes `dir`/plot.gp with a program's own gnuplot commands and runs it in `dir` when gnuplot
+/// is on the PATH. Returns false when gnuplot is missing or failed.
+bool write_plot_script(const std::filesystem::path& dir, const std::string& script);
+
 /// Finds a program on the PATH; empty when missing.
 std::filesystem::path find_program(const std::string& name);
 

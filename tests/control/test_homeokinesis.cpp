@@ -231,13 +231,13 @@ TEST(Homeokinesis, NonFiniteSensorIsRejectedWithoutLearning) {
   try {
     brain.step(x, y);
     FAIL() << "no throw";
-  } catch (const std::domain_error& e) {
+  } catch (const playful::NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("sensor 3 is nan"), std::string::npos) << e.what();
   }
   x[3] = 0.1;
   x[0] = -std::numeric_limits<double>::infinity();
-  EXPECT_THROW(brain.step(x, y), std::domain_error);
-  EXPECT_THROW(brain.step_no_learning(x, y), std::domain_error);
+  EXPECT_THROW(brain.step(x, y), playful::NumericalError);
+  EXPECT_THROW(brain.step_no_learning(x, y), playful::NumericalError);
   EXPECT_TRUE(same_bits(brain.C(), C));
   EXPECT_TRUE(same_bits(brain.A(), A));
   EXPECT_EQ(brain.steps(), steps);

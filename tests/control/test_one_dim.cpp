@@ -81,10 +81,36 @@ TEST(OneDim, BindsEveryMember) {
   pc::OneDimConfig c;
   playful::ParamTable t;
   c.bind(t);
-  t.set("one_dim.steps", "123");
+  t.set("one_dim.step_time", "0.02");
   t.set("one_dim.noise.strength", "0.2");
-  EXPECT_EQ(c.steps, 123u);
+  EXPECT_EQ(c.step_time, 0.02);
   EXPECT_EQ(c.noise.strength, 0.2);
+  // the length is the program's (--simtime), checked but not settable
+  EXPECT_FALSE(t.has("one_dim.steps"));
+  c.steps = 0;
+  EXPECT_THROW(t.validate(), playful::InputError);
   EXPECT_TRUE(t.has("one_dim.noise.kind"));
   EXPECT_TRUE(t.has("one_dim.noise.tau"));
+}
+
+TEST(OneDim, RecordsTheMeanErrorsOfEachInterval) {
+  // every step recorded, and every 10th: a sample's means are those of its ten steps
+  const auto every = pc::run_one_dim(loop(200), pc::one_dim_controller_config(), 3, 1);
+  const auto tenth = pc::run_one_dim(loop(200), pc::one_dim_controller_config(), 3, 10);
+  ASSERT_EQ(every.size(), 200u);
+  ASSERT_EQ(tenth.size(), 20u);
+  for (const auto& s : every) {
+    EXPECT_EQ(s.E_mean, s.E);
+    EXPECT_EQ(s.xi_mean, s.xi);
+  }
+  for (std::size_t k = 0; k < tenth.size(); ++k) {
+    double e = 0, xi = 0;
+    for (std::size_t i = 10 * k; i < 10 * k + 10; ++i) {
+      e += every[i].E;
+      xi += every[i].xi;
+    }
+    EXPECT_NEAR(tenth[k].E_mean, e / 10, 1e-12 * (1 + e));
+    EXPECT_NEAR(tenth[k].xi_mean, xi / 10, 1e-12 * (1 + xi));
+    EXPECT_EQ(tenth[k].E, every[10 * k + 9].E);
+  }
 }

@@ -86,6 +86,14 @@ err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file" 2>&1 >/dev/null); cod
 err=$("$prog" --quiet --simtime 1s --out "$scratch/a_file/sub" 2>&1 >/dev/null); code=$?
 [ $code -eq 2 ] && [[ $err == error:*a_file* ]] && passes=$((passes + 1)) || fail "--out under a file -> $code $err"
 
+# a folder that cannot be made (nothing can be created under /proc): exit 2, named
+err=$("$prog" --quiet --simtime 1s --out /proc/nope/x 2>&1 >/dev/null); code=$?
+[ $code -eq 2 ] && [[ $err == "error: --out '/proc/nope/x': cannot create folder ("* ]] &&
+  passes=$((passes + 1)) || fail "--out /proc/nope/x -> $code $err"
+# --size is checked against render.width and render.height, the one declaration of its range
+expect_bad "render.width: 9000 is out of range [16, 4096]" --size 9000x100
+expect_bad "render.height: 8 is out of range [16, 4096]" --size 640x8
+
 # an empty --out, and a folder that is not writable (on a read-only file system, or as a user
 # without write permission; root may write anywhere, so that case is skipped for root)
 err=$("$prog" --quiet --simtime 1s --out "" 2>&1 >/dev/null); code=$?

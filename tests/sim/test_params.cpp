@@ -195,18 +195,36 @@ TEST(ValidateBound, NamesTheFullKeyUnderAnyPrefix) {
 }
 
 TEST(Duration, Units) {
-  EXPECT_DOUBLE_EQ(sim::parse_duration("90s", 0.01), 90);
-  EXPECT_DOUBLE_EQ(sim::parse_duration("90", 0.01), 90);
-  EXPECT_DOUBLE_EQ(sim::parse_duration("10m", 0.01), 600);
-  EXPECT_DOUBLE_EQ(sim::parse_duration("1.5h", 0.01), 5400);
-  EXPECT_DOUBLE_EQ(sim::parse_duration("5000steps", 0.02), 100);
-  for (const char* bad : {"", "s", "10x", "-5s", "1e999", "abc", "5 s", "m10"})
-    EXPECT_THROW(sim::parse_duration(bad, 0.01), InputError) << bad;
+  EXPECT_DOUBLE_EQ(sim::Duration::parse("90s").seconds(0.01), 90);
+  EXPECT_DOUBLE_EQ(sim::Duration::parse("90").seconds(0.01), 90);
+  EXPECT_DOUBLE_EQ(sim::Duration::parse("10m").seconds(0.01), 600);
+  EXPECT_DOUBLE_EQ(sim::Duration::parse("1.5h").seconds(0.01), 5400);
+  EXPECT_DOUBLE_EQ(sim::Duration::parse("5000steps").seconds(0.02), 100);
+  for (const char* bad : {"", "s", "10x", "-5s", "1e999", "abc", "5 s", "m10", "2e8s"})
+    EXPECT_THROW(sim::Duration::parse(bad), InputError) << bad;
+}
+
+TEST(Duration, ResolvedAgainstTheControlPeriod) {
+  // steps count the program's own period; a time is rounded to whole steps
+  const auto steps = sim::Duration::parse("300steps");
+  EXPECT_TRUE(steps.in_steps());
+  EXPECT_EQ(steps.steps(0.05), 300u);
+  EXPECT_DOUBLE_EQ(steps.seconds(0.05), 15);
+  const auto time = sim::Duration::parse("2m");
+  EXPECT_FALSE(time.in_steps());
+  EXPECT_EQ(time.steps(0.01), 12000u);
+  EXPECT_EQ(time.steps(0.07), 1714u);
+  EXPECT_EQ(time.text(), "2m");
+  // a number of steps too long only at this period
+  EXPECT_NO_THROW(sim::Duration::parse("1e9steps").seconds(0.01));
+  EXPECT_THROW(sim::Duration::parse("1e9steps").seconds(1), InputError);
 }
 
 TEST(Size, Parses) {
   EXPECT_EQ(sim::parse_size("640x480"), std::make_pair(640, 480));
-  for (const char* bad : {"640", "x480", "640x", "10x10", "640x480x2", "-640x480", "99999x10"})
+  // the syntax only: the ranges are render.width's and render.height's
+  EXPECT_EQ(sim::parse_size("10x10"), std::make_pair(10, 10));
+  for (const char* bad : {"640", "x480", "640x", "640x480x2", "-640x480", "0x10", "99999999x10"})
     EXPECT_THROW(sim::parse_size(bad), InputError) << bad;
 }
 

@@ -24,7 +24,7 @@ class Controller {
   std::size_t motor_count() const { return m_; }
   /// one control step with learning: reads x (n values), writes y (m values).
   /// Throws std::invalid_argument on wrong sizes, InputError-free; a non-finite x throws
-  /// std::domain_error naming the channel.
+  /// playful::NumericalError naming the channel.
   virtual void step(std::span<const double> x, std::span<double> y) = 0;
   /// the same step with every learned quantity held fixed
   virtual void step_no_learning(std::span<const double> x, std::span<double> y) = 0;

@@ -155,7 +155,7 @@ class Homeokinesis : public Controller {
   Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfig& config = {});
 
   /// one step with learning (unless config.learning is false); a non-finite x throws
-  /// std::domain_error
+  /// NumericalError
   void step(std::span<const double> x, std::span<double> y) override;
   /// the same step with C, h, A, S, b held fixed (E and xi are still evaluated)
   void step_no_learning(std::span<const double> x, std::span<double> y) override;
@@ -265,12 +265,15 @@ class Homeokinesis : public Controller {
 
 /// The one-dimensional loop x_{t+1} = y_t + noise with a 1 x 1 homeokinetic controller.
 struct OneDimConfig {
-  std::uint64_t steps = 10000;  ///< control steps to run
+  /// steps to run (the one_dim program sets it from --simtime; not a parameter)
+  std::uint64_t steps = 10000;
+  /// the simulated time one step of the loop stands for, s: the loop's control period
+  double step_time = 0.01;
   /// sensor noise (white: uniform in [-strength, strength])
   NoiseConfig noise{NoiseKind::white, 0.05, 0.05};
   /// throws InputError naming the bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "one_dim") const;
-  /// binds every member under "<prefix>.<member>" (the noise under "<prefix>.noise")
+  /// declares the step time under "<prefix>.step_time" and the noise under "<prefix>.noise"
   void bind(ParamTable& table, const std::string& prefix = "one_dim");
 };
 
@@ -283,6 +286,8 @@ struct OneDimSample {
   double noise_rms = 0;      ///< RMS of the noise over the same steps
   double E = 0;              ///< time loop error at the record
   double xi = 0;             ///< |xi| at the record
+  double E_mean = 0;         ///< mean time loop error over the steps since the previous record
+  double xi_mean = 0;        ///< mean |xi| over the same steps
 };
 
 /// The controller settings of the one_dim program's check (docs/controller.md): c0 = 0.1,

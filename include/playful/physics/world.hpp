@@ -233,11 +233,11 @@ class Servo {
 };
 
 /// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.
-class DivergenceError : public std::runtime_error {
+class DivergenceError : public NumericalError {
  public:
   /// message, simulated time (s) and the name of the body at fault
   DivergenceError(const std::string& what, double time, std::string body)
-      : std::runtime_error(what), time_(time), body_(std::move(body)) {}
+      : NumericalError(what), time_(time), body_(std::move(body)) {}
   /// simulated time of the fault, s
   double time() const { return time_; }
   /// name of the body at fault

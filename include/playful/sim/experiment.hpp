@@ -58,7 +58,7 @@ class Experiment {
              const physics::Arena* arena, const ExperimentConfig& config, std::uint64_t seed);
 
   /// one control step: sense, noise, control, act, control_interval physics steps, observers.
-  /// Throws physics::DivergenceError when the world blows up, std::domain_error on a bad sensor.
+  /// Throws physics::DivergenceError when the world blows up, NumericalError on a bad sensor.
   void step();
 
   /// adds an observer called after every control step (not owned)

@@ -19,6 +19,7 @@
 #include "playful/render/config.hpp"
 #include "playful/render/video.hpp"
 #include "playful/sim/checkpoint.hpp"
+#include "playful/sim/duration.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
 
@@ -28,37 +29,30 @@ namespace playful::sim {
 namespace exit_code {
 inline constexpr int ok = 0;         ///< the run finished
 inline constexpr int bad_input = 2;  ///< a flag, --set value or file was wrong; nothing written
-inline constexpr int diverged = 3;  ///< the simulation blew up; summary and series written up to it
-inline constexpr int failed = 4;    ///< an output could not be written, or another runtime error
-inline constexpr int interrupted =
-    130;  ///< SIGINT or SIGTERM; outputs flushed, status "interrupted"
+inline constexpr int diverged = 3;   ///< the numbers went bad; summary and series written up to it
+inline constexpr int failed = 4;     ///< an output could not be written, or another runtime error
+inline constexpr int interrupted = 130;  ///< SIGINT or SIGTERM; outputs flushed
 }  // namespace exit_code
 
-/// Parses a duration: a number with unit s, m or h ("90s", "10m", "1.5h"; a bare number is
-/// seconds), or a number of control steps ("5000steps"), which needs `control_period` (s).
-/// Throws InputError naming the option `what` and the text.
-double parse_duration(const std::string& text, double control_period,
-                      const std::string& what = "--simtime");
-
-/// Parses "WxH" (each 16..8192); throws InputError naming the text.
+/// Parses "WxH" into two positive integers; throws InputError naming the text when malformed
+/// (the sizes' ranges are render.width's and render.height's).
 std::pair<int, int> parse_size(const std::string& text);
 
 /// The shared options of every program, as parsed.
 struct RunOptions {
-  std::string simtime = "60s";  ///< --simtime, as given (resolved by Run::execute)
-  std::uint64_t seed = 1;       ///< --seed
-  std::filesystem::path out;    ///< --out, default out/<program>
-  bool frames = false;          ///< --frames: write frames/frame_%06d.png
-  bool video = false;           ///< --video: write video.mp4 through ffmpeg
-  double fps = 25;              ///< --fps, frames per simulated second
-  int width = 640;              ///< --size W
-  int height = 480;             ///< --size H
-  bool quiet = false;           ///< --quiet: no progress line, no closing line
-  double record_interval =
-      0.05;           ///< --record-interval, s of simulated time between rows of series.csv
-  bool plots = true;  ///< write plot.gp and, with gnuplot, the PNG plots
-  std::string checkpoint_every;  ///< --checkpoint-every, a duration as given; empty: no checkpoints
-  std::filesystem::path resume;  ///< --resume FILE; empty: a fresh run
+  Duration simtime;               ///< --simtime, resolved against the control period
+  std::uint64_t seed = 1;         ///< --seed
+  std::filesystem::path out;      ///< --out, default out/<program>
+  bool frames = false;            ///< --frames: write frames/frame_%06d.png
+  bool video = false;             ///< --video: write video.mp4 through ffmpeg
+  double fps = 25;                ///< --fps, frames per simulated second
+  int width = 640;                ///< frame width, pixels (render.width, or --size)
+  int height = 480;               ///< frame height, pixels (render.height, or --size)
+  bool quiet = false;             ///< --quiet: no progress line, no closing line
+  double record_interval = 0.05;  ///< --record-interval, s of simulated time between rows
+  bool plots = true;              ///< write plot.gp and, with gnuplot, the PNG plots
+  std::optional<Duration> checkpoint_every;  ///< --checkpoint-every; none: no checkpoints
+  std::filesystem::path resume;              ///< --resume FILE; empty: a fresh run
 };
 
 /// One run of a program: what the body function gets.
@@ -68,30 +62,31 @@ class Run {
   const RunOptions& options() const { return opts_; }
   /// the seed
   std::uint64_t seed() const { return opts_.seed; }
-  /// the output folder (created by execute)
+  /// the output folder (created before the body is called)
   const std::filesystem::path& out() const { return opts_.out; }
+  /// the requested run length (--simtime)
+  const Duration& simtime() const { return opts_.simtime; }
   /// adds a metric reported in summary.json (not owned; must live until execute returns)
   void add_metric(Metric& metric) { metrics_.push_back(&metric); }
   /// adds an extra entry to summary.json's "metrics" computed at the end
   void add_metric_function(std::function<void(MetricsSink&)> f) {
     metric_functions_.push_back(std::move(f));
   }
-  /// runs the experiment for --simtime with recording, metrics, frames, video, progress and
-  /// summary. Catches divergence (exit status 3) and interruption (130); returns the status.
-  /// With --checkpoint-every it writes checkpoint.json (atomically) every so much simulated time;
-  /// with --resume it first restores the checkpoint (throws InputError when it does not fit this
-  /// run) and runs on to --simtime, the total simulated time.
+  /// Runs the experiment for --simtime with recording, metrics, frames, video, progress and
+  /// summary; returns the exit status. Numerical trouble ends the run with status 3 and
+  /// SIGINT/SIGTERM with 130, both with every output still written. With --checkpoint-every it
+  /// writes checkpoint.json every so much simulated time; with --resume it first restores the
+  /// checkpoint (throws InputError when it does not fit this run) and runs on to --simtime, the
+  /// total simulated time.
   int execute(Experiment& experiment);
-  /// for programs without a physics world (e.g. one_dim): writes `columns` and `rows` as
+  /// For programs without a physics world (one_dim): writes `columns` and `rows` as
   /// series.csv, summary.json (with the metrics of `metrics`), and plot.gp with `plot_script`
-  /// (gnuplot commands run in the output folder); returns the exit status (0)
+  /// (gnuplot commands run in the output folder); returns the exit status (0).
   int write_outputs(const std::vector<std::string>& columns,
                     const std::vector<std::vector<double>>& rows, double simulated_s,
                     std::uint64_t steps, double wall_s,
                     const std::function<void(MetricsSink&)>& metrics,
                     const std::string& plot_script);
-  /// the requested duration in seconds, with "steps" counted at `control_period` s each
-  double simtime(double control_period) const;
 
  private:
   friend class Program;
@@ -124,7 +119,7 @@ class Program {
   Program(std::string name, std::string description, std::string default_simtime = "60s");
   /// the table every config is bound to (for --set and --params)
   ParamTable& params() { return params_; }
-  /// the renderer's settings, bound as "render.*" (width and height come from --size)
+  /// the renderer's settings, bound as "render.*" (--size sets width and height)
   render::RenderConfig& render() { return render_; }
   /// the camera, bound as "camera.*"
   render::CameraConfig& camera() { return camera_; }
@@ -132,9 +127,10 @@ class Program {
   render::VideoConfig& video() { return video_; }
   /// the standard metrics' settings, bound as "metrics.*"
   MetricsConfig& metrics() { return metrics_; }
-  /// parses the command line, applies --set, handles --params and --help, then calls `body`.
-  /// Returns the exit code: 0, 2 for bad input (one line "error: ..." on stderr), 3 diverged,
-  /// 4 other failures, 130 interrupted.
+  /// Parses the command line, applies --set, validates every parameter, handles --params and
+  /// --help, creates the output folder, then calls `body`. Returns the exit code: 0, 2 for bad
+  /// input (one line "error: ..." on stderr, nothing written), 3 diverged, 4 other failures,
+  /// 130 interrupted.
   int main(int argc, char** argv, const std::function<int(Run&)>& body);
 
  private:

@@ -1,0 +1,126 @@
+// run.cpp: one run of a program, in three parts: restore and observers, the loop (run_loop.cpp),
+// and the outputs (series, frames, summary, plots, the closing line).
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+
+#include "frames.hpp"
+#include "playful/sim/program.hpp"
+#include "playful/sim/recorder.hpp"
+#include "plots.hpp"
+#include "run_loop.hpp"
+#include "summary.hpp"
+
+namespace playful::sim {
+
+namespace {
+
+// the line a run ends with on stdout (unless --quiet), and its error on stderr
+void print_closing(const std::string& program, const RunOptions& o, double simulated_s,
+                   double wall_s, const Outcome& outcome) {
+  if (!o.quiet)
+    std::printf("%s: %s simulated in %.2f s (%.0fx real time), status %s, outputs in %s\n",
+                program.c_str(), format_seconds(simulated_s).c_str(), wall_s,
+                wall_s > 0 ? simulated_s / wall_s : 0.0, outcome.status.c_str(),
+                o.out.string().c_str());
+  if (outcome.code != exit_code::ok) std::fprintf(stderr, "error: %s\n", outcome.message.c_str());
+}
+
+}  // namespace
+
+int Run::execute(Experiment& e) {
+  const double end_s = opts_.simtime.seconds(e.control_period());
+  std::optional<double> every;
+  if (opts_.checkpoint_every) every = opts_.checkpoint_every->seconds(e.control_period());
+  // a resumed run restores everything before it writes anything
+  if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
+
+  // the observers: the series, the standard metrics, the program's metrics, the frames
+  SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval);
+  if (resume_) series.set_next_time(resume_->next_record);
+  StandardMetrics standard(e, metrics_config_);
+  e.add_observer(series);
+  e.add_observer(standard);
+  for (auto* m : metrics_) e.add_observer(*m);
+  std::unique_ptr<FrameObserver> frames;
+  if (opts_.frames || opts_.video) {
+    frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_);
+    e.add_observer(*frames);
+  }
+  // the first row; a resumed run writes it only where the saved run wrote one
+  if (!resume_ || resume_->row_at_checkpoint) series.record(e);
+
+  // the loop, checkpointing on its schedule
+  auto write_checkpoint = [&] {
+    const auto c = capture_checkpoint(e, program_, opts_.seed, params_, series.next_time(),
+                                      series.last_row_time() == e.time());
+    write_file_atomically(opts_.out / "checkpoint.json", checkpoint_json(c));
+  };
+  const bool progress = !opts_.quiet && isatty(STDERR_FILENO);
+  RunLoop loop(e, program_, end_s, CheckpointSchedule(every, e.time()), write_checkpoint,
+               progress);
+  Outcome outcome = loop.run();
+  e.clear_observers();
+
+  // the outputs are closed whatever the outcome; a failure here is reported, not thrown
+  auto close = [&outcome](auto&& finish) {
+    try {
+      finish();
+    } catch (const std::exception& x) {
+      outcome.add_failure(x.what());
+    }
+  };
+  close([&] { series.finish(); });
+  if (frames) close([&] { frames->finish(); });
+  Summary summary(program_, opts_, params_);
+  summary.outcome(outcome);
+  summary.times(e.time(), end_s, loop.wall_s(), e.control_steps(), e.world().steps());
+  summary.robot(e.robot());
+  summary.arena(e.arena());
+  if (resume_) summary.resumed(opts_.resume.string(), resume_->world.time);
+  standard.report(summary.metrics());
+  for (auto* m : metrics_) m->report(summary.metrics());
+  for (auto& f : metric_functions_) f(summary.metrics());
+  summary.write(opts_.out);
+  if (opts_.plots)
+    write_plots(opts_.out, series.columns(), e.robot().sensor_count(), e.robot().motor_count(),
+                e.arena());
+  print_closing(program_, opts_, e.time(), loop.wall_s(), outcome);
+  return outcome.code;
+}
+
+int Run::write_outputs(const std::vector<std::string>& columns,
+                       const std::vector<std::vector<double>>& rows, double simulated_s,
+                       std::uint64_t steps, double wall_s,
+                       const std::function<void(MetricsSink&)>& metrics,
+                       const std::string& plot_script) {
+  // the table, nine significant digits as the recorder writes them
+  std::string csv;
+  for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + columns[i];
+  csv += '\n';
+  char buf[32];
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) csv += ',';
+      csv.append(buf, format_number(buf, row[i]));
+    }
+    csv += '\n';
+  }
+  write_file_atomically(opts_.out / "series.csv", csv);
+
+  // the summary, as for a run with a world
+  const Outcome outcome;
+  Summary summary(program_, opts_, params_);
+  summary.outcome(outcome);
+  summary.times(simulated_s, simulated_s, wall_s, steps, 0);
+  summary.arena(nullptr);
+  if (metrics) metrics(summary.metrics());
+  for (auto& f : metric_functions_) f(summary.metrics());
+  summary.write(opts_.out);
+  if (opts_.plots) write_plot_script(opts_.out, plot_script);
+  print_closing(program_, opts_, simulated_s, wall_s, outcome);
+  return outcome.code;
+}
+
+}  // namespace playful::sim

@@ -1,0 +1,57 @@
+// run_loop.hpp (internal): the loop of a run: control steps to the end time, the checkpoint
+// schedule, stopping on SIGINT/SIGTERM, the progress line, and how the loop ended.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "playful/sim/experiment.hpp"
+#include "summary.hpp"
+
+namespace playful::sim {
+
+/// Checkpoints at whole multiples of an interval of simulated time, counted so that no rounding
+/// accumulates.
+class CheckpointSchedule {
+ public:
+  /// every `interval` s (none: never), the first after `now`
+  CheckpointSchedule(std::optional<double> interval, double now);
+  /// true when a checkpoint is due at simulated time `t`; then the next one is scheduled
+  bool due(double t);
+  /// true when checkpoints are written at all
+  bool active() const { return interval_ > 0; }
+
+ private:
+  double interval_ = 0;
+  double index_ = 0;
+};
+
+/// Runs an experiment to its end time.
+class RunLoop {
+ public:
+  /// `end_s`: simulated time to reach; `write_checkpoint` is called when one is due and when a
+  /// signal stops a checkpointing run; `progress` prints a progress line on stderr
+  RunLoop(Experiment& experiment, std::string program, double end_s,
+          CheckpointSchedule checkpoints, std::function<void()> write_checkpoint, bool progress);
+  /// steps until the end time, a stop signal or a failure; returns how it ended. Numerical
+  /// trouble (NumericalError) is "diverged" (exit 3), any other error "failed" (exit 4).
+  Outcome run();
+  /// wall-clock seconds the loop took
+  double wall_s() const { return wall_s_; }
+
+ private:
+  void print_progress(double wall_s) const;
+  Experiment& e_;
+  std::string program_;
+  double end_s_;
+  CheckpointSchedule checkpoints_;
+  std::function<void()> write_checkpoint_;
+  bool progress_;
+  double wall_s_ = 0;
+};
+
+/// A duration as a short readable text: "42.0s", "12.5m", "2.00h".
+std::string format_seconds(double s);
+
+}  // namespace playful::sim
