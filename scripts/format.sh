@@ -8,9 +8,10 @@ cd "$root"
 format=$(command -v clang-format-14 || true)
 [ -n "$format" ] || { echo "error: clang-format-14 is not installed (scripts/install-deps.sh)" >&2; exit 2; }
 
-# the sources: what git tracks, or every source below the root outside a checkout
+# the sources: what git tracks or would track (new files too), or every source below the root
+# outside a checkout
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  mapfile -t files < <(git ls-files -- '*.cpp' '*.hpp' '*.h' '*.cc')
+  mapfile -t files < <(git ls-files --cached --others --exclude-standard -- '*.cpp' '*.hpp' '*.h' '*.cc')
 else
   mapfile -t files < <(find . -path ./build -prune -o -path './build-*' -prune -o -path ./out -prune -o \
     \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.cc' \) -print | sed 's|^\./||' | sort)

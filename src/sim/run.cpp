@@ -58,8 +58,7 @@ int Run::execute(Experiment& e) {
     write_file_atomically(opts_.out / "checkpoint.json", checkpoint_json(c));
   };
   const bool progress = !opts_.quiet && isatty(STDERR_FILENO);
-  RunLoop loop(e, program_, end_s, CheckpointSchedule(every, e.time()), write_checkpoint,
-               progress);
+  RunLoop loop(e, program_, end_s, CheckpointSchedule(every, e.time()), write_checkpoint, progress);
   Outcome outcome = loop.run();
   e.clear_observers();
 

@@ -32,8 +32,8 @@ class RunLoop {
  public:
   /// `end_s`: simulated time to reach; `write_checkpoint` is called when one is due and when a
   /// signal stops a checkpointing run; `progress` prints a progress line on stderr
-  RunLoop(Experiment& experiment, std::string program, double end_s,
-          CheckpointSchedule checkpoints, std::function<void()> write_checkpoint, bool progress);
+  RunLoop(Experiment& experiment, std::string program, double end_s, CheckpointSchedule checkpoints,
+          std::function<void()> write_checkpoint, bool progress);
   /// steps until the end time, a stop signal or a failure; returns how it ended. Numerical
   /// trouble (NumericalError) is "diverged" (exit 3), any other error "failed" (exit 4).
   Outcome run();
