@@ -7,7 +7,7 @@
 
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/physics/world.hpp"
 #include "playful/render/config.hpp"
 #include "playful/sim/brains.hpp"
@@ -19,7 +19,7 @@ using namespace playful;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // the configs of a program, bound as the crawler binds them
   physics::WorldConfig world;
-  physics::ThreeSegmentConfig body;
+  physics::CrawlerConfig body;
   physics::FloorConfig floor;
   sim::BrainConfig brain;
   sim::ExperimentConfig experiment;

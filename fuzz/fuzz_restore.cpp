@@ -8,7 +8,7 @@
 
 #include "playful/control/homeokinesis.hpp"
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/checkpoint.hpp"
 #include "playful/sim/experiment.hpp"
@@ -27,7 +27,7 @@ struct Rig {
         experiment(world, robot, *controller, &floor, sim::ExperimentConfig{}, 1) {}
   physics::World world;
   physics::FlatFloor floor;
-  physics::ThreeSegmentRobot robot;
+  physics::Crawler robot;
   std::unique_ptr<control::Controller> controller;
   sim::Experiment experiment;
 };

@@ -6,7 +6,7 @@
 #include "playful/control/noise.hpp"
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/physics/robot.hpp"
 #include "playful/physics/world.hpp"
 #include "playful/render/camera.hpp"

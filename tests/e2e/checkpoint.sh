@@ -69,7 +69,7 @@ echo 'not json at all' > garbage.json
 : > empty.json
 sed 's/"program": "crawler"/"program": "snake"/' $cp > other_program.json
 sed '0,/"servo_targets": \[/s//"servo_targets": [ 0.5,/' $cp > extra_servo.json
-sed 's/"three\.hinge0"/"three.hingeX"/g' $cp > other_sensors.json
+sed 's/"crawler\.hinge0"/"crawler.hingeX"/g' $cp > other_sensors.json
 sed '0,/"position": \[/s//"position": [ "x",/' $cp > bad_position.json
 sed '0,/"quaternion": \[/s//"quaternion": [ 0.5,/' $cp > long_quaternion.json
 sed 's/"x_buffer"/"x_bufer"/' $cp > bad_controller.json
@@ -108,7 +108,7 @@ complete long
 err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set controller.kind=sine --set crawler.power=1e4 \
       --set crawler.mass=0.001 --set crawler.radius=0.001 2>&1 >/dev/null); code=$?
 [ $code -eq 3 ] && pass || fail "absurd power -> exit $code ($err)"
-[[ $err == error:*three.segment*"t = "* ]] && pass || fail "absurd power message: $err"
+[[ $err == error:*crawler.segment*"t = "* ]] && pass || fail "absurd power message: $err"
 grep -q '"status": "diverged"' boom/summary.json 2>/dev/null && pass || fail "absurd power summary"
 complete boom
 

@@ -139,7 +139,7 @@ cmp -s "$out/series.csv" "$scratch/other/series.csv" && fail "other seed, same s
 err=$("$prog" --quiet --simtime 5s --out "$scratch/boom" --set world.max_speed=0.01 --set crawler.power=50 \
       --set controller.kind=sine 2>&1 >/dev/null); code=$?
 [ $code -eq 3 ] && passes=$((passes + 1)) || fail "blow-up -> exit $code ($err)"
-[[ $err == error:*three.segment* ]] && passes=$((passes + 1)) || fail "blow-up message: $err"
+[[ $err == error:*crawler.segment* ]] && passes=$((passes + 1)) || fail "blow-up message: $err"
 grep -q '"status": "diverged"' "$scratch/boom/summary.json" 2>/dev/null && passes=$((passes + 1)) || fail "blow-up summary"
 [ -s "$scratch/boom/series.csv" ] && passes=$((passes + 1)) || fail "blow-up series"
 

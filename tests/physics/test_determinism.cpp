@@ -5,14 +5,14 @@
 #include <cmath>
 #include <memory>
 
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 
 using namespace playful;
 using namespace playful::physics;
 
 namespace {
 
-// a world with ground and a three-segment robot driven by a fixed sine
+// a world with ground and a crawler driven by a fixed sine
 struct Sim {
   Sim(std::uint64_t seed, Stepper stepper) : world(config(stepper), seed), robot(make(world)) {}
   static WorldConfig config(Stepper stepper) {
@@ -20,9 +20,9 @@ struct Sim {
     c.stepper = stepper;
     return c;
   }
-  static ThreeSegmentRobot make(World& w) {
+  static Crawler make(World& w) {
     w.add_ground();
-    return ThreeSegmentRobot(w);
+    return Crawler(w);
   }
   void step() {
     const double t = world.time();
@@ -31,7 +31,7 @@ struct Sim {
     world.step();
   }
   World world;
-  ThreeSegmentRobot robot;
+  Crawler robot;
 };
 
 constexpr int kSteps = 10000;

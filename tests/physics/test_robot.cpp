@@ -1,4 +1,4 @@
-// test_robot.cpp: ServoRobot through the three-segment test robot.
+// test_robot.cpp: ServoRobot through the crawler, the smallest library body.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <string>
 #include <vector>
 
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 
 using namespace playful;
 using namespace playful::physics;
@@ -39,20 +40,26 @@ double max_speed(const ServoRobot& r) {
 
 }  // namespace
 
-TEST(ThreeSegmentRobot, SensorsMotorsAndSizes) {
+TEST(Crawler, SensorsMotorsAndSizes) {
   World w;
   w.add_ground();
-  ThreeSegmentRobot r(w);
-  EXPECT_EQ(r.name(), "three");
+  Crawler r(w);
+  EXPECT_EQ(r.name(), "crawler");
   ASSERT_EQ(r.sensor_count(), 2u);
   ASSERT_EQ(r.motor_count(), 2u);
-  EXPECT_EQ(r.sensor_names()[0], "three.hinge0");
-  EXPECT_EQ(r.motor_names()[1], "three.hinge1");
+  EXPECT_EQ(r.sensor_names(), (std::vector<std::string>{"crawler.hinge0", "crawler.hinge1"}));
+  EXPECT_EQ(r.motor_names(), (std::vector<std::string>{"crawler.hinge0", "crawler.hinge1"}));
   EXPECT_EQ(r.dof(), 2);
   EXPECT_EQ(r.bodies().size(), 3u);
   EXPECT_EQ(r.servos().size(), 2u);
   EXPECT_NEAR(r.mass(), 0.6, 1e-12);
   EXPECT_EQ(&r.main_body(), r.bodies()[0]);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(r.bodies()[i]->name(), "crawler.segment" + std::to_string(i));
+  // lying on the ground along +x, the first segment at the origin
+  EXPECT_NEAR(r.main_body().position()[0], 0, 1e-12);
+  EXPECT_NEAR(r.main_body().position()[2], r.config().radius, 1e-12);
+  EXPECT_NEAR(r.bodies()[2]->position()[0], 2 * (r.config().length + 2 * r.config().radius), 1e-12);
 
   std::vector<double> x(2, 9.0);
   r.sense(x);
@@ -65,10 +72,26 @@ TEST(ThreeSegmentRobot, SensorsMotorsAndSizes) {
   EXPECT_THROW(r.act(one), std::invalid_argument);
 }
 
-TEST(ThreeSegmentRobot, SensorsFollowMotors) {
+TEST(Crawler, PlacedAtItsPositionAndDropped) {
   World w;
   w.add_ground();
-  ThreeSegmentRobot r(w);
+  Crawler r(w, {}, {1, -2, 0.5});
+  const double pitch = r.config().length + 2 * r.config().radius;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3 p = r.bodies()[i]->position();
+    EXPECT_NEAR(p[0], 1 + static_cast<double>(i) * pitch, 1e-12) << i;
+    EXPECT_NEAR(p[1], -2, 1e-12) << i;
+    EXPECT_NEAR(p[2], 0.5 + r.config().radius, 1e-12) << i;
+  }
+  // dropped from 0.5 m it lands and lies on the ground
+  for (int i = 0; i < 300; ++i) w.step();
+  EXPECT_NEAR(r.main_body().position()[2], r.config().radius, 0.01);
+}
+
+TEST(Crawler, SensorsFollowMotors) {
+  World w;
+  w.add_ground();
+  Crawler r(w);
   const std::array<double, 2> y = {0.5, -0.8};
   r.act(y);
   for (int i = 0; i < 200; ++i) w.step();
@@ -78,10 +101,10 @@ TEST(ThreeSegmentRobot, SensorsFollowMotors) {
   EXPECT_NEAR(x[1], -0.8, 0.05);
 }
 
-TEST(ThreeSegmentRobot, StaysStillWithZeroMotors) {
+TEST(Crawler, StaysStillWithZeroMotors) {
   World w;
   w.add_ground();
-  ThreeSegmentRobot r(w);
+  Crawler r(w);
   const Vec3 p0 = r.main_body().position();
   const std::array<double, 2> y = {0, 0};
   for (int i = 0; i < 1000; ++i) {
@@ -94,11 +117,10 @@ TEST(ThreeSegmentRobot, StaysStillWithZeroMotors) {
   EXPECT_NEAR(p1[1], p0[1], 1e-2);
 }
 
-TEST(ThreeSegmentRobot, HoldKeepsMainBodyInPlace) {
+TEST(Crawler, HoldKeepsMainBodyInPlace) {
   World w;
   w.add_ground();
-  ThreeSegmentConfig c;
-  ThreeSegmentRobot r(w, c, 0, 0);
+  Crawler r(w);
   // lift the robot: raise every body by 1 m, then hold it there
   for (Body* b : r.bodies()) {
     Pose p = b->pose();
@@ -162,25 +184,30 @@ TEST(ServoRobot, ExtraSensorsAndMotorsAfterServos) {
   EXPECT_EQ(scene.shapes[0].group, 3);
 }
 
-TEST(ThreeSegmentConfig, ValidateAndBind) {
-  ThreeSegmentConfig c;
+TEST(CrawlerConfig, ValidateAndBind) {
+  CrawlerConfig c;
   EXPECT_NO_THROW(c.validate());
   ParamTable t;
   c.bind(t);
-  t.set("three.power", "2.5");
+  t.set("crawler.power", "2.5");
   EXPECT_DOUBLE_EQ(c.power, 2.5);
-  t.set("three.mode", "pid");
+  t.set("crawler.mode", "pid");
   EXPECT_EQ(c.mode, ServoMode::pid);
   c.mass = 0;
-  EXPECT_THROW(c.validate(), InputError);
+  try {
+    c.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "crawler.mass: 0 is out of range (0, 100]");
+  }
   World w;
-  EXPECT_THROW(ThreeSegmentRobot(w, c), InputError);
+  EXPECT_THROW(Crawler(w, c), InputError);
 }
 
-TEST(ThreeSegmentRobot, LoopDoesNotAllocate) {
+TEST(Crawler, LoopDoesNotAllocate) {
   World w;
   w.add_ground();
-  ThreeSegmentRobot r(w);
+  Crawler r(w);
   std::array<double, 2> x{};
   Scene scene;
   w.export_scene(scene);

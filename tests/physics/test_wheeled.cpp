@@ -1,5 +1,5 @@
 // test_wheeled.cpp: the two-wheeled robot: sensors and motors, rest, wheel speed tracking,
-// driving forward, turning on the spot and a drop; and the user-side Crawler of docs/bodies.md.
+// driving forward, turning on the spot and a drop; and the user-side ArmCrawler of docs/bodies.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,14 +17,14 @@
 // [crawler]
 /// A user's own body: a flat box that drags itself along with two arms swinging about the
 /// lateral axis at its front corners. 2 motors, 2 sensors, main body the box.
-class Crawler : public playful::physics::ServoRobot {
+class ArmCrawler : public playful::physics::ServoRobot {
  public:
   /// builds the crawler at (at.x, at.y), at.z above the ground (0: lying on it), facing +x
-  Crawler(playful::physics::World& world, playful::Vec3 at) : ServoRobot(world, "crawler") {
+  ArmCrawler(playful::physics::World& world, playful::Vec3 at) : ServoRobot(world, "arm_crawler") {
     using namespace playful::physics;
     // the body: a box, mass 0.5 kg
     BodySpec body;
-    body.name = "crawler.body";
+    body.name = "arm_crawler.body";
     body.geom.shape = Shape::box(0.6, 0.3, 0.1);
     body.mass = 0.5;
     body.pose.position = {at[0], at[1], at[2] + 0.17};
@@ -40,7 +40,7 @@ class Crawler : public playful::physics::ServoRobot {
     for (double side : {1.0, -1.0}) {
       const playful::Vec3 shoulder{at[0] + 0.25, at[1] + side * 0.2, at[2] + 0.17};
       BodySpec arm;
-      arm.name = side > 0 ? "crawler.left_arm" : "crawler.right_arm";
+      arm.name = side > 0 ? "arm_crawler.left_arm" : "arm_crawler.right_arm";
       arm.geom.shape = Shape::capsule(0.04, 0.12);  // capsules lie along their local z: hanging
       arm.mass = 0.1;
       arm.pose.position = {shoulder[0], shoulder[1], shoulder[2] - 0.06};
@@ -192,7 +192,7 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-TEST(Crawler, TheUsersPageShowsThisCrawlerVerbatim) {
+TEST(ArmCrawler, TheUsersPageShowsThisCrawlerVerbatim) {
   const std::string self =
       read_text(std::string(PLAYFUL_SOURCE_DIR) + "/tests/physics/test_wheeled.cpp");
   const std::string page = read_text(std::string(PLAYFUL_SOURCE_DIR) + "/docs/bodies.md");
@@ -205,10 +205,10 @@ TEST(Crawler, TheUsersPageShowsThisCrawlerVerbatim) {
   EXPECT_NE(page.find(code), std::string::npos) << "docs/bodies.md lacks the crawler as tested";
 }
 
-TEST(Crawler, AUserSideBodyWorksLikeALibraryOne) {
+TEST(ArmCrawler, AUserSideBodyWorksLikeALibraryOne) {
   World world(world_config());
   world.add_ground();
-  Crawler crawler(world, {0, 0, 0});
+  ArmCrawler crawler(world, {0, 0, 0});
   EXPECT_EQ(crawler.motor_names(), (std::vector<std::string>{"left_arm", "right_arm"}));
   EXPECT_EQ(crawler.dof(), 2);
   EXPECT_NEAR(crawler.mass(), 0.7, 1e-9);
@@ -221,7 +221,7 @@ TEST(Crawler, AUserSideBodyWorksLikeALibraryOne) {
                        crawler.main_body().position()[1] - start[1]),
             0.01);
   // the arms follow their targets while it is held up in the air
-  Crawler lifted(world, {3, 0, 1});
+  ArmCrawler lifted(world, {3, 0, 1});
   lifted.hold(true);
   std::vector<double> x(2);
   run(world, lifted, {0.6, -0.6}, 2.0);
@@ -230,10 +230,10 @@ TEST(Crawler, AUserSideBodyWorksLikeALibraryOne) {
   EXPECT_NEAR(x[1], -0.6, 0.1);
 }
 
-TEST(Crawler, SwingingItsArmsDragsItAlong) {
+TEST(ArmCrawler, SwingingItsArmsDragsItAlong) {
   World world(world_config());
   world.add_ground();
-  Crawler crawler(world, {0, 0, 0});
+  ArmCrawler crawler(world, {0, 0, 0});
   run(world, crawler, {0, 0}, 1.0);
   const Vec3 start = crawler.main_body().position();
   for (int i = 0; i < 500; ++i) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/checkpoint.hpp"
 #include "playful/sim/experiment.hpp"
@@ -27,7 +27,7 @@ struct Rig {
     exp_cfg.bind(params);
     world = std::make_unique<physics::World>(world_cfg, 5);
     arena = std::make_unique<physics::WalledSquare>(*world, physics::WalledSquareConfig{});
-    robot = std::make_unique<physics::ThreeSegmentRobot>(*world, physics::ThreeSegmentConfig{});
+    robot = std::make_unique<physics::Crawler>(*world, physics::CrawlerConfig{});
     controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), brain);
     experiment =
         std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
@@ -45,7 +45,7 @@ struct Rig {
   ParamTable params;
   std::unique_ptr<physics::World> world;
   std::unique_ptr<physics::WalledSquare> arena;
-  std::unique_ptr<physics::ThreeSegmentRobot> robot;
+  std::unique_ptr<physics::Crawler> robot;
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<sim::Experiment> experiment;
 };

@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "playful/physics/bodies/test_robots.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
@@ -28,7 +28,7 @@ struct Rig {
   }
   physics::World world;
   physics::FlatFloor floor;
-  physics::ThreeSegmentRobot robot;
+  physics::Crawler robot;
   sim::BrainConfig brain;
   sim::ExperimentConfig cfg;
   std::unique_ptr<control::Controller> controller;
@@ -86,7 +86,7 @@ TEST(Experiment, HoldKeepsTheBodyThenReleases) {
 TEST(Experiment, MismatchedControllerThrows) {
   physics::World world;
   physics::FlatFloor floor(world);
-  physics::ThreeSegmentRobot robot(world);
+  physics::Crawler robot(world);
   control::ConstantController wrong(3, 2);
   EXPECT_THROW(sim::Experiment(world, robot, wrong, &floor, {}, 1), std::invalid_argument);
 }
@@ -129,10 +129,10 @@ TEST(Recorder, WritesHeaderAndRowsAtTheInterval) {
   std::ifstream is(path);
   std::string header, line;
   std::getline(is, header);
-  EXPECT_EQ(
-      header.rfind(
-          "t,x_three.hinge0,x_three.hinge1,y_three.hinge0,y_three.hinge1,E,xi_norm,feedback", 0),
-      0u)
+  EXPECT_EQ(header.rfind("t,x_crawler.hinge0,x_crawler.hinge1,y_crawler.hinge0,y_crawler.hinge1,E,"
+                         "xi_norm,feedback",
+                         0),
+            0u)
       << header;
   EXPECT_NE(header.find("C[0][0]"), std::string::npos);
   EXPECT_NE(header.find(",body_x,body_y,body_z,body_up_z,ring"), std::string::npos);

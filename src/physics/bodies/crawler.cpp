@@ -1,13 +1,11 @@
-// test_robots.cpp: the three-segment test robot.
-#include "playful/physics/bodies/test_robots.hpp"
+// crawler.cpp: the crawler: three capsules on two servo hinges.
+#include "playful/physics/bodies/crawler.hpp"
 
 namespace playful::physics {
 
-void ThreeSegmentConfig::validate(const std::string& prefix) const {
-  validate_bound(*this, prefix);
-}
+void CrawlerConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
 
-void ThreeSegmentConfig::bind(ParamTable& table, const std::string& prefix) {
+void CrawlerConfig::bind(ParamTable& table, const std::string& prefix) {
   table.real(prefix + ".radius", radius, Range::positive(1), "m", "capsule radius of each segment");
   table.real(prefix + ".length", length, Range::positive(5), "m",
              "straight length of each segment");
@@ -19,10 +17,12 @@ void ThreeSegmentConfig::bind(ParamTable& table, const std::string& prefix) {
                "servo kind: joint motor (velocity) or direct torque (pid)");
 }
 
-ThreeSegmentRobot::ThreeSegmentRobot(World& world, const ThreeSegmentConfig& config, double x,
-                                     double y, int group)
-    : ServoRobot(world, "three", group), cfg_(config) {
+Crawler::Crawler(World& world, const CrawlerConfig& config, Vec3 position, int group)
+    : ServoRobot(world, "crawler", group), cfg_(config) {
   cfg_.validate();
+  const double x = position[0];
+  const double y = position[1];
+  const double z = position[2] + cfg_.radius;
 
   // three capsules end to end along x (capsule axis z turned onto world x), resting on the ground
   const Mat3 along_x = {0, 0, 1, 0, 1, 0, -1, 0, 0};
@@ -30,10 +30,10 @@ ThreeSegmentRobot::ThreeSegmentRobot(World& world, const ThreeSegmentConfig& con
   Body* seg[3];
   for (int i = 0; i < 3; ++i) {
     BodySpec s;
-    s.name = "three.segment" + std::to_string(i);
+    s.name = "crawler.segment" + std::to_string(i);
     s.geom.shape = Shape::capsule(cfg_.radius, cfg_.length);
     s.mass = cfg_.mass;
-    s.pose = {{x + i * pitch, y, cfg_.radius}, along_x};
+    s.pose = {{x + i * pitch, y, z}, along_x};
     s.geom.colour = {0.9f, 0.5f - 0.15f * static_cast<float>(i), 0.2f, 1.0f};
     seg[i] = &add_body(s);
   }
@@ -46,9 +46,9 @@ ThreeSegmentRobot::ThreeSegmentRobot(World& world, const ThreeSegmentConfig& con
   sc.damping = cfg_.damping;
   sc.mode = cfg_.mode;
   for (int i = 0; i < 2; ++i) {
-    const Vec3 anchor = {x + (i + 0.5) * pitch, y, cfg_.radius};
+    const Vec3 anchor = {x + (i + 0.5) * pitch, y, z};
     Joint& j = add_hinge(*seg[i], seg[i + 1], anchor, {0, 0, 1});
-    add_servo("three.hinge" + std::to_string(i), j, 0, sc);
+    add_servo("crawler.hinge" + std::to_string(i), j, 0, sc);
   }
 }
 
