@@ -223,7 +223,8 @@ Servo& World::add_servo(Joint& joint, int axis, const ServoConfig& config) {
   if (axis < 0 || axis >= axes)
     throw std::invalid_argument("add_servo: axis " + std::to_string(axis) +
                                 " does not exist on this joint");
-  impl_->servos.push_back(std::unique_ptr<Servo>(new Servo(joint, axis, config, impl_->cfg.step)));
+  impl_->servos.push_back(
+      std::unique_ptr<Servo>(new Servo(joint, axis, config, impl_->cfg.timestep)));
   return *impl_->servos.back();
 }
 

@@ -45,8 +45,8 @@ void ServoConfig::bind(ParamTable& t, const std::string& p) {
   });
 }
 
-Servo::Servo(Joint& j, int axis, const ServoConfig& cfg, double step)
-    : joint_(&j), axis_(axis), cfg_(cfg), step_(step), inertia_(j.axis_inertia(axis)) {
+Servo::Servo(Joint& j, int axis, const ServoConfig& cfg, double timestep)
+    : joint_(&j), axis_(axis), cfg_(cfg), timestep_(timestep), inertia_(j.axis_inertia(axis)) {
   set_power(cfg_.power, cfg_.damping);
   // joint stops a margin beyond the range (hinge stops must stay within [-pi, pi])
   const double margin = cfg_.stop_margin * (cfg_.max - cfg_.min);
@@ -74,7 +74,7 @@ void Servo::set_power(double power, double damping) {
   cfg_.power = power;
   cfg_.damping = damping;
   // the pid damper's implicit factor, fixed until the damping changes
-  implicit_ = 1.0 + cfg_.damping * step_ / inertia_;
+  implicit_ = 1.0 + cfg_.damping * timestep_ / inertia_;
 }
 
 void Servo::update() {

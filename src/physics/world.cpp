@@ -86,7 +86,8 @@ void WorldConfig::validate(const std::string& prefix) const { validate_bound(*th
 void WorldConfig::bind(ParamTable& table, const std::string& prefix) {
   table.real(prefix + ".gravity", gravity, {0, 100}, "m/s^2",
              "downward gravitational acceleration");
-  table.real(prefix + ".step", step, {1e-4, 0.1}, "s", "physics step size");
+  table.real(prefix + ".timestep", timestep, {1e-4, 0.1}, "s", "physics step size");
+  table.renamed(prefix + ".step", prefix + ".timestep");
   table.real(prefix + ".erp", erp, {0, 1}, "-", "global error reduction parameter of the joints");
   table.real(prefix + ".cfm", cfm, {0, 1}, "-", "global constraint force mixing (softness)");
   table.choice(prefix + ".stepper", stepper, {{"step", Stepper::step}, {"quick", Stepper::quick}},
@@ -346,7 +347,7 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
 
   // the pair's surface: springs and dampers turned into erp and cfm for this step size
   const Material m = combine(ia.material, ib.material);
-  const double h = cfg.step;
+  const double h = cfg.timestep;
   const double denom = h * m.stiffness + m.damping;
   int mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
   if (m.bounce > 0) mode |= dContactBounce;
@@ -386,12 +387,12 @@ void World::step() {
 
   // integration
   if (w.cfg.stepper == Stepper::step)
-    dWorldStep(w.world, w.cfg.step);
+    dWorldStep(w.world, w.cfg.timestep);
   else
-    dWorldQuickStep(w.world, w.cfg.step);
+    dWorldQuickStep(w.world, w.cfg.timestep);
   dJointGroupEmpty(w.contacts);
   w.rand_state = dRandGetSeed();
-  w.time += w.cfg.step;
+  w.time += w.cfg.timestep;
   ++w.steps;
 
   // divergence

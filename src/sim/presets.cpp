@@ -5,7 +5,7 @@ namespace playful::sim {
 void dog_reference_setup(physics::WorldConfig& world, BrainConfig& brain,
                          ExperimentConfig& experiment) {
   world.gravity = 3.0;
-  world.step = 0.01;
+  world.timestep = 0.01;
   // the dog's torque servos add no solver rows: 10 QuickStep sweeps match dWorldStep
   world.stepper = physics::Stepper::quick;
   world.quick_iterations = 10;

@@ -29,11 +29,13 @@ expect_bad() {
 }
 
 expect_bad "nosuch.key" --set nosuch.key=1
-expect_bad "abc" --set world.step=abc
-expect_bad "world.step" --set world.step=5
-expect_bad "nan" --set world.step=nan
+expect_bad "abc" --set world.timestep=abc
+expect_bad "world.timestep" --set world.timestep=5
+expect_bad "nan" --set world.timestep=nan
 expect_bad "inf" --set world.gravity=inf
-expect_bad "world.step" --set world.step=
+expect_bad "world.timestep" --set world.timestep=
+# a renamed key names its new name
+expect_bad "world.step: renamed to world.timestep" --set world.step=0.01
 expect_bad "novalue" --set novalue
 expect_bad "1.5" --set world.quick_iterations=1.5
 expect_bad "maybe" --set experiment.learning=maybe
@@ -100,9 +102,10 @@ fi
 
 # --params lists the body's, the controller's, the world's and the experiment's parameters
 list=$("$prog" --params)
-for key in crawler.power controller.epsC controller.c0 world.step experiment.control_interval noise.strength render.width camera.mode; do
+for key in crawler.power controller.epsC controller.c0 world.timestep experiment.control_interval noise.strength render.width camera.mode; do
   grep -q "^$key = " <<<"$list" && passes=$((passes + 1)) || fail "--params lacks $key"
 done
+grep -q "^world.step = " <<<"$list" && fail "--params lists the renamed world.step" || passes=$((passes + 1))
 
 # a good run, into a folder whose name has spaces, quotes, $ and ;
 out="$scratch/run with 'quotes' \$HOME; and more"

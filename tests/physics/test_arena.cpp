@@ -29,7 +29,7 @@ Body& add_ball(World& w, double x, double y, const Vec3& velocity) {
 // runs `seconds` of physics and returns the largest x the ball reached
 double run_max_x(World& w, const Body& b, double seconds) {
   double max_x = b.position()[0];
-  const int steps = static_cast<int>(seconds / w.config().step);
+  const int steps = static_cast<int>(seconds / w.config().timestep);
   for (int i = 0; i < steps; ++i) {
     w.step();
     max_x = std::max(max_x, b.position()[0]);

@@ -16,7 +16,7 @@ namespace {
 WorldConfig reference_world(Stepper stepper = Stepper::quick) {
   WorldConfig w;
   w.gravity = 3;
-  w.step = 0.01;
+  w.timestep = 0.01;
   w.stepper = stepper;
   return w;
 }
@@ -24,7 +24,7 @@ WorldConfig reference_world(Stepper stepper = Stepper::quick) {
 // steps `seconds` of simulated time with constant motor values
 void run(World& world, Robot& robot, const std::vector<double>& y, double seconds) {
   robot.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
   for (int i = 0; i < n; ++i) world.step();
 }
 
@@ -199,7 +199,7 @@ std::pair<double, double> push_sideways(bool support_box, double force, double s
   const std::vector<double> zero(12, 0.0);
   run(world, dog, zero, 1.0);
   double lowest = 1;
-  const int push_steps = static_cast<int>(std::lround(seconds / world.config().step));
+  const int push_steps = static_cast<int>(std::lround(seconds / world.config().timestep));
   for (int i = 0; i < 500; ++i) {
     if (i < push_steps) {
       // the force acts at the top of the trunk, as a shove would
@@ -297,11 +297,11 @@ double time_to_get_up(int pattern, double f) {
   if (uprightness(dog) > 0.3) return -2;
   std::vector<double> y(12);
   for (int i = 0; i < 3000; ++i) {
-    agitate(pattern, f, i * world.config().step, y);
+    agitate(pattern, f, i * world.config().timestep, y);
     dog.act(y);
     world.step();
     if (uprightness(dog) > 0.9) {
-      const double t = i * world.config().step;
+      const double t = i * world.config().timestep;
       run(world, dog, std::vector<double>(12, 0.0), 3.0);
       if (uprightness(dog) > 0.9) return t;
     }

@@ -143,7 +143,7 @@ TEST(Divergence, AbsurdServoPowerIsReportedWithBodyName) {
   // a pid servo with an absurd stiffness on a tiny body blows up the explicit torque
   WorldConfig w;
   w.gravity = 0;
-  w.step = 0.1;
+  w.timestep = 0.1;
   World world(w);
   BodySpec s;
   s.name = "tiny.arm";
@@ -227,7 +227,7 @@ TEST(PidServo, StrongDamperBringsALightArmToRestWithoutReversing) {
   c.damping = 0.5;
   c.power = 100;
   Servo& s = arm.world.add_servo(*arm.joint, 0, c);
-  ASSERT_GT(c.damping * arm.world.config().step / arm.joint->axis_inertia(0), 2.0);
+  ASSERT_GT(c.damping * arm.world.config().timestep / arm.joint->axis_inertia(0), 2.0);
   s.set_target(s.sensor());
   arm.body->set_velocity({0, 0, -0.2}, {0, 2.0, 0});
   double last = arm.joint->velocity(0);

@@ -43,7 +43,7 @@ double distance(const Vec3& a, const Vec3& b) {
 // steps `seconds` with constant motor values
 void run(World& world, Snake& snake, const std::vector<double>& y, double seconds) {
   snake.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
   for (int i = 0; i < n; ++i) world.step();
 }
 

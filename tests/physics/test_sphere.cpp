@@ -33,7 +33,7 @@ double max_speed(const ServoRobot& robot) {
 // steps `seconds` with constant motor values
 void run(World& world, Sphere& sphere, const std::vector<double>& y, double seconds) {
   sphere.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
   for (int i = 0; i < n; ++i) world.step();
 }
 

@@ -64,7 +64,7 @@ WorldConfig world_config(Stepper stepper = Stepper::quick) {
 
 void run(World& world, Robot& robot, const std::vector<double>& y, double seconds) {
   robot.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().step));
+  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
   for (int i = 0; i < n; ++i) world.step();
 }
 
@@ -237,7 +237,7 @@ TEST(ArmCrawler, SwingingItsArmsDragsItAlong) {
   run(world, crawler, {0, 0}, 1.0);
   const Vec3 start = crawler.main_body().position();
   for (int i = 0; i < 500; ++i) {
-    const double y = std::sin(2 * std::numbers::pi * 2.0 * i * world.config().step);
+    const double y = std::sin(2 * std::numbers::pi * 2.0 * i * world.config().timestep);
     crawler.act(std::vector<double>{y, y});
     world.step();
   }

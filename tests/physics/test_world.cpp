@@ -351,12 +351,12 @@ TEST(World, HingeAngleFollowsAPoseSetBetweenSteps) {
 TEST(WorldConfig, ValidateNamesMemberAndValue) {
   WorldConfig c;
   EXPECT_NO_THROW(c.validate());
-  c.step = 0;
+  c.timestep = 0;
   try {
     c.validate();
     FAIL() << "no throw";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "world.step: 0 is out of range [1e-04, 0.1]");
+    EXPECT_STREQ(e.what(), "world.timestep: 0 is out of range [1e-04, 0.1]");
   }
   WorldConfig d;
   d.quick_iterations = 0;
@@ -394,21 +394,45 @@ TEST(WorldConfig, BindSetsMembers) {
   EXPECT_EQ(t.get("world.stepper"), "quick");
   t.set("world.stepper", "step");
   EXPECT_EQ(c.stepper, Stepper::step);
-  t.set("world.step", "0.005");
-  EXPECT_DOUBLE_EQ(c.step, 0.005);
+  t.set("world.timestep", "0.005");
+  EXPECT_DOUBLE_EQ(c.timestep, 0.005);
   t.set("world.quick_iterations", "12");
   EXPECT_EQ(c.quick_iterations, 12);
   t.set("world.quick_relaxation", "1");
   EXPECT_DOUBLE_EQ(c.quick_relaxation, 1.0);
   EXPECT_THROW(t.set("world.quick_relaxation", "0"), InputError);
-  EXPECT_THROW(t.set("world.step", "1"), InputError);
+  EXPECT_THROW(t.set("world.timestep", "1"), InputError);
   t.set("ground.friction", "0.3");
   EXPECT_DOUBLE_EQ(m.friction, 0.3);
   for (const char* n : {"world.gravity", "world.erp", "world.cfm", "world.max_contacts",
                         "world.max_speed", "world.max_angular_speed", "ground.stiffness",
                         "ground.damping", "ground.bounce", "ground.slip"})
     EXPECT_TRUE(t.has(n)) << n;
+  EXPECT_FALSE(t.has("world.step"));
   for (const auto& p : t.params()) EXPECT_FALSE(p.description.empty()) << p.name;
+}
+
+TEST(WorldConfig, TheOldStepKeyNamesTimestep) {
+  WorldConfig c;
+  ParamTable t;
+  c.bind(t);
+  try {
+    t.set("world.step", "0.02");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "world.step: renamed to world.timestep");
+  }
+  EXPECT_DOUBLE_EQ(c.timestep, 0.01);
+  // under another prefix the rename follows it
+  WorldConfig d;
+  ParamTable u;
+  d.bind(u, "sim.world");
+  try {
+    u.set("sim.world.step", "0.02");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "sim.world.step: renamed to sim.world.timestep");
+  }
 }
 
 TEST(World, TwoWorldsCoexist) {

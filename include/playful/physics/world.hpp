@@ -23,7 +23,7 @@ enum class Stepper { step, quick };
 /// Parameters of the world. All SI units.
 struct WorldConfig {
   double gravity = 9.81;             ///< downward acceleration, m/s^2
-  double step = 0.01;                ///< physics step, s
+  double timestep = 0.01;            ///< physics step size, s
   double erp = 0.3;                  ///< global error reduction parameter, -
   double cfm = 1e-5;                 ///< global constraint force mixing, -
   Stepper stepper = Stepper::quick;  ///< which ODE stepper advances the world
@@ -221,15 +221,15 @@ class Servo {
 
  private:
   friend class World;
-  Servo(Joint& j, int axis, const ServoConfig& cfg, double step);
+  Servo(Joint& j, int axis, const ServoConfig& cfg, double timestep);
   double to_position(double y) const;
   Joint* joint_;
   int axis_;
   ServoConfig cfg_;
   double target_ = 0;
-  double step_;      // physics step, s
+  double timestep_;  // physics step size, s
   double inertia_;   // the axis' inertia in the pose the servo was made in
-  double implicit_;  // the pid damper's implicit factor 1 + damping x step / inertia
+  double implicit_;  // the pid damper's implicit factor 1 + damping x timestep / inertia
 };
 
 /// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.

@@ -69,7 +69,7 @@ class Experiment {
   /// simulated time, s
   double time() const { return world_.time(); }
   /// duration of one control step, s
-  double control_period() const { return world_.config().step * cfg_.control_interval; }
+  double control_period() const { return world_.config().timestep * cfg_.control_interval; }
   /// control steps taken
   std::uint64_t control_steps() const { return steps_; }
   /// the sensor values of the last step, as the robot gave them (before noise)
