@@ -95,11 +95,12 @@ def in_windows(c):
 
 def window_line(names):
     summaries = [s for s in map(load, names) if s]
-    crossed = [s["metrics"].get("barrier_crossed_s", [None] * 3) for s in summaries]
+    # the paper's first three barriers (padded when an arena has fewer)
+    crossed = [s["metrics"].get("barrier_crossed_s", []) + [None] * 3 for s in summaries]
     both = sum(in_windows(c) for c in crossed)
     third = sum(c[2] is not None for c in crossed)
     third_hour = sum(c[2] is not None and c[2] <= 3600 for c in crossed)
-    activity = [s["metrics"]["mean_activity"] for s in summaries if "mean_activity" in s["metrics"]]
+    activity = [s["metrics"]["mean_activity"] for s in summaries if s["metrics"].get("mean_activity") is not None]
     spread = (f" Mean activity {sum(activity) / len(activity):.3f} ({min(activity):.3f}-{max(activity):.3f})."
               if activity else "")
     lines.append(f"First two barriers within the original's windows (3-14 min, 10-80 min): {both} of "
@@ -107,21 +108,26 @@ def window_line(names):
                  f"the first hour).{spread}\n")
 
 def barrier_table(title, names):
+    # a column per barrier, as many as the runs' arena has (arena.barrier_positions; 3 by default)
+    summaries = {n: load(n) for n in names}
+    count = max([len(s["metrics"].get("barrier_crossed_s", [])) for s in summaries.values() if s] or [3])
     lines.append(f"### {title}\n")
-    lines.append("| seed | status | left rest | barrier 1 crossed | barrier 2 crossed | barrier 3 crossed "
-                 "| final ring | max ring | falls / recoveries | longest fall | fallen | TLE (last min) | model error (last min) |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    lines.append("| seed | status | left rest | "
+                 + "".join(f"barrier {i + 1} crossed | " for i in range(count))
+                 + "final ring | max ring | falls / recoveries | longest fall | fallen | TLE (last min) | model error (last min) |")
+    lines.append("|---" * (count + 10) + "|")
     for n in names:
-        s = load(n)
+        s = summaries[n]
         if s is None:
-            lines.append(f"| {n} | missing | | | | | | | | | | | |")
+            lines.append(f"| {n} | missing |" + " |" * (count + 8))
             continue
         m = s["metrics"]
-        c = m.get("barrier_crossed_s", [None] * 3)
+        c = m.get("barrier_crossed_s", [])
+        c = c + [None] * (count - len(c))
         lines.append(
             f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} s "
-            f"| {fmt(c[0], 'min')} | {fmt(c[1], 'min')} | {fmt(c[2], 'min')} "
-            f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} | {fmt(m.get('falls'))} / {fmt(m.get('recoveries'))} "
+            + "".join(f"| {fmt(v, 'min')} " for v in c)
+            + f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} | {fmt(m.get('falls'))} / {fmt(m.get('recoveries'))} "
             f"| {fmt(m.get('longest_fall_s'))} s | {100 * (m.get('fallen_fraction') or 0):.1f} % "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")

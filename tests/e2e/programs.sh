@@ -77,6 +77,35 @@ done
 check_program sphere sphere $standard
 check_program wheeled wheeled $standard
 
+# the barrier arena's lists: five barriers from the command line give five crossing times and six
+# rings in summary.json; the old per-barrier keys name the list that replaced them, and lists of
+# different lengths are refused
+# array_length FILE KEY: the number of entries of the array KEY in FILE (one entry a line)
+array_length() {
+  awk -v key="\"$2\": [" 'index($0, key) { inside = 1; if ($0 ~ /\[\]/) exit; next }
+    inside && /^ *\]/ { exit } inside { n++ } END { print n + 0 }' "$1"
+}
+five=(--set arena.barrier_positions=2.1,3.1,4.1,5.1,6.1 --set arena.barrier_heights=0.06,0.13,0.21,0.28,0.36)
+"$bin/dog_barriers" --quiet --no-plots --simtime 2s --seed 3 --out "$scratch/dog5" "${five[@]}" >"$scratch/dog5.log" 2>&1
+code=$?
+if [ $code -eq 0 ] && check_summary "$scratch/dog5/summary.json" barrier_crossed_s time_in_ring_s; then pass
+else fail "dog_barriers with 5 barriers: exit $code ($(tail -n 2 "$scratch/dog5.log"))"; fi
+n_crossed=$(array_length "$scratch/dog5/summary.json" barrier_crossed_s)
+n_rings=$(array_length "$scratch/dog5/summary.json" time_in_ring_s)
+if [ "$n_crossed" = 5 ] && [ "$n_rings" = 6 ]; then pass
+else fail "5 barriers: $n_crossed barrier_crossed_s and $n_rings time_in_ring_s entries, expected 5 and 6"; fi
+n_default=$(array_length "$scratch/dog_barriers/summary.json" barrier_crossed_s)
+if [ "$n_default" = 3 ]; then pass; else fail "default arena: $n_default barrier_crossed_s entries"; fi
+err=$("$bin/dog_barriers" --quiet --simtime 1s --out "$scratch/bad" --set arena.barrier2_height=0.3 2>&1 >/dev/null)
+code=$?
+if [ $code -eq 2 ] && [ "$err" = "error: arena.barrier2_height: renamed to arena.barrier_heights" ]; then pass
+else fail "arena.barrier2_height -> $code $err"; fi
+rm -rf "$scratch/bad"
+err=$("$bin/dog_barriers" --quiet --simtime 1s --out "$scratch/bad" --set arena.barrier_positions=2.1,4.1 2>&1 >/dev/null)
+code=$?
+if [ $code -eq 2 ] && [[ $err == error:*arena.barrier_heights*"3 heights for 2 barriers"* ]]; then pass
+else fail "2 positions, 3 heights -> $code $err"; fi
+
 # the snake kinds really differ: the hurling snake has 2 motors, the 3D snake 18 (y_* columns)
 motors() { head -n 1 "$1" | tr , '\n' | grep -c '^y_'; }
 m_hurl=$(motors "$scratch/snake/series.csv")

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "playful/physics/arena.hpp"
 #include "playful/physics/world.hpp"
@@ -241,16 +243,33 @@ TEST(ArenaValidation, BarrierConfigNamesTheBadValue) {
   EXPECT_NO_THROW(ok.validate());
   BarrierArenaConfig c = ok;
   c.positions = {2.1, 2.0, 6.1};
-  EXPECT_TRUE(rejects(c, "arena.barrier2_position"));
+  EXPECT_TRUE(rejects(c, "arena.barrier_positions: barrier 2 at 2 is not beyond barrier 1"));
   c = ok;
   c.positions = {2.1, 4.1, 4.2};  // closer than the thickness
-  EXPECT_TRUE(rejects(c, "arena.barrier3_position"));
+  EXPECT_TRUE(rejects(c, "arena.barrier_positions: barrier 3 at 4.2 is not beyond barrier 2"));
+  c = ok;
+  c.positions = {0.05, 4.1, 6.1};
+  EXPECT_TRUE(rejects(c, "arena.barrier_positions: 0.05"));
   c = ok;
   c.heights[0] = 0;
-  EXPECT_TRUE(rejects(c, "arena.barrier1_height"));
+  EXPECT_TRUE(rejects(c, "arena.barrier_heights: 0 in"));
   c = ok;
   c.heights[2] = -1;
-  EXPECT_TRUE(rejects(c, "arena.barrier3_height"));
+  EXPECT_TRUE(rejects(c, "arena.barrier_heights: -1 in"));
+  // a height for every barrier, and at least one barrier
+  c = ok;
+  c.heights = {0.06, 0.21};
+  EXPECT_TRUE(rejects(c, "arena.barrier_heights: 2 heights for 3 barriers"));
+  c = ok;
+  c.positions = {2.1, 4.1, 6.1, 7.1};
+  EXPECT_TRUE(rejects(c, "arena.barrier_heights: 3 heights for 4 barriers"));
+  c = ok;
+  c.positions.clear();
+  c.heights.clear();
+  EXPECT_TRUE(rejects(c, "arena.barrier_positions"));
+  c = ok;
+  c.positions.assign(BarrierArenaConfig::max_barriers + 1, 1.0);
+  EXPECT_TRUE(rejects(c, "arena.barrier_positions"));
   c = ok;
   c.thickness = 0;
   EXPECT_TRUE(rejects(c, "arena.thickness"));
@@ -270,6 +289,71 @@ TEST(ArenaValidation, BarrierConfigNamesTheBadValue) {
   c = ok;
   c.heights[1] = 0;
   EXPECT_THROW(BarrierArena(w, c), InputError);
+}
+
+TEST(ArenaValidation, BarrierListsFromTheCommandLine) {
+  BarrierArenaConfig c;
+  ParamTable t;
+  c.bind(t, "arena");
+  EXPECT_EQ(t.get("arena.barrier_positions"), "2.1,4.1,6.1");
+  EXPECT_EQ(t.get("arena.barrier_heights"), "0.06,0.21,0.36");
+  // five barriers, the outer wall beyond the last
+  t.set("arena.barrier_positions", "1.1,2.1,3.1,4.1,5.1");
+  t.set("arena.barrier_heights", "0.05,0.1,0.15,0.2,0.25");
+  EXPECT_NO_THROW(t.validate());
+  EXPECT_EQ(c.positions, (std::vector<double>{1.1, 2.1, 3.1, 4.1, 5.1}));
+  World w;
+  const BarrierArena a(w, c);
+  EXPECT_EQ(a.barrier_count(), 5);
+  ASSERT_EQ(a.rings().size(), 6u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_DOUBLE_EQ(a.rings()[i].half_size, c.positions[i]);
+    EXPECT_DOUBLE_EQ(a.rings()[i].height, c.heights[i]);
+  }
+  EXPECT_EQ(a.ring({4.5, -0.3, 0}), 4);
+  EXPECT_EQ(a.ring({0, 7, 0}), 5);
+  EXPECT_TRUE(a.crossed(4, {5.8, 0, 0}));
+  EXPECT_THROW((void)a.crossed(5, {0, 0, 0}), std::out_of_range);
+  // the outer wall must lie beyond the last barrier
+  t.set("arena.barrier_positions", "2,4,6,8,10");
+  t.set("arena.barrier_heights", "0.1,0.2,0.3,0.4,0.5");
+  try {
+    t.validate();
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "arena.outer_position: 8.1 is not beyond the last barrier at 10 plus "
+                 "arena.thickness");
+  }
+  t.set("arena.outer_position", "12");
+  EXPECT_NO_THROW(t.validate());
+  // a list that is empty, too long or out of range is refused as it is set
+  EXPECT_THROW(t.set("arena.barrier_positions", ""), InputError);
+  EXPECT_THROW(t.set("arena.barrier_positions", "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17"),
+               InputError);
+  EXPECT_NO_THROW(t.set("arena.barrier_heights", "1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1"));
+  EXPECT_THROW(t.set("arena.barrier_heights", "0.1,0"), InputError);
+}
+
+TEST(ArenaValidation, TheOldBarrierKeysNameTheirLists) {
+  BarrierArenaConfig c;
+  ParamTable t;
+  c.bind(t, "arena");
+  for (const char* n : {"1", "2", "3"}) {
+    const std::string i(n);
+    for (const auto& [old_key, new_key] :
+         {std::pair<std::string, std::string>{"arena.barrier" + i + "_position",
+                                              "arena.barrier_positions"},
+          {"arena.barrier" + i + "_height", "arena.barrier_heights"}}) {
+      EXPECT_FALSE(t.has(old_key)) << old_key;
+      try {
+        t.set(old_key, "1");
+        ADD_FAILURE() << old_key << " accepted";
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), old_key + ": renamed to " + new_key);
+      }
+    }
+  }
 }
 
 TEST(ArenaValidation, WalledSquareConfigNamesTheBadValue) {

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include "playful/params.hpp"
+#include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/crawler.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
@@ -174,6 +176,55 @@ struct ArraySink : sim::MetricsSink {
   }
   std::map<std::string, std::vector<std::optional<double>>> arrays;
 };
+
+TEST(Metrics, FiveBarriersFromTheCommandLine) {
+  // the arena's lists set as --set sets them: barriers at 2, 4, .. 10, the outer wall at 12
+  physics::BarrierArenaConfig arena;
+  ParamTable t;
+  arena.bind(t, "arena");
+  t.set("arena.barrier_positions", "2,4,6,8,10");
+  t.set("arena.barrier_heights", "0.1,0.2,0.3,0.4,0.5");
+  t.set("arena.outer_position", "12");
+  physics::World world(physics::WorldConfig{}, 1);
+  physics::BarrierArena barriers(world, arena);
+  ASSERT_EQ(barriers.barrier_count(), 5);
+  physics::Crawler robot(world, {}, {0, 1, 0});
+  control::ConstantController brain(robot.sensor_count(), robot.motor_count());
+  sim::Experiment e(world, robot, brain, &barriers, {}, 1);
+  sim::BarrierMetrics m(barriers);
+  e.add_observer(m);
+  // carried outwards a ring at a time: ring k at y = 2k + 1, between barriers k and k + 1 (the
+  // crawler lies along x, from -0.3 to 1.5)
+  for (int k = 0; k <= 5; ++k) {
+    if (k > 0)
+      for (physics::Body* b : robot.bodies()) {
+        Pose p = b->pose();
+        p.position[1] += 2;
+        b->set_pose(p);
+      }
+    for (int i = 0; i < 20; ++i) e.step();
+    EXPECT_EQ(barriers.ring(robot.main_body().position()), k);
+  }
+  ArraySink sink;
+  m.report(sink);
+  const auto& crossed = sink.arrays.at("barrier_crossed_s");
+  const auto& rings = sink.arrays.at("time_in_ring_s");
+  ASSERT_EQ(crossed.size(), 5u);
+  ASSERT_EQ(rings.size(), 6u);
+  double last = 0, total = 0;
+  for (std::size_t i = 0; i < 5; ++i) {
+    ASSERT_TRUE(crossed[i]) << i;
+    EXPECT_GT(*crossed[i], last) << i;
+    last = *crossed[i];
+    EXPECT_EQ(m.crossed(static_cast<int>(i)), crossed[i]);
+  }
+  for (const auto& r : rings) {
+    ASSERT_TRUE(r);
+    EXPECT_GT(*r, 0);
+    total += *r;
+  }
+  EXPECT_NEAR(total, e.time(), 1e-9);
+}
 
 TEST(Metrics, BarrierMetricsAreSizedByTheArena) {
   // a flat floor has no barriers and one ring, which holds all the time

@@ -3,7 +3,6 @@
 // describes them (rings()) and says from them which ring of the floor a point is in.
 #pragma once
 
-#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -97,15 +96,19 @@ class WalledSquare : public Arena {
   std::string name() const override { return "walled_square"; }
 };
 
-/// Parameters of the concentric barrier arena (bodies.md): three square rings of barriers of
-/// increasing height around the start, and an optional outer wall.
+/// Parameters of the concentric barrier arena: N square rings of barriers around the start (the
+/// paper's three of increasing height by default), and an optional outer wall.
 struct BarrierArenaConfig {
-  std::array<double, 3> positions{2.1, 4.1, 6.1};   ///< barrier centre lines, max(|x|,|y|), m
-  std::array<double, 3> heights{0.06, 0.21, 0.36};  ///< barrier heights above the floor, m
-  double thickness = 0.2;                           ///< barrier and wall thickness, m
-  bool outer_wall = true;                           ///< build the outer boundary wall
-  double outer_position = 8.1;                      ///< outer wall centre line, m
-  double outer_height = 0.51;                       ///< outer wall height, m
+  /// the most barriers the lists may hold (docs/command-line.md says why)
+  static constexpr int max_barriers = 16;
+  /// barrier centre lines from the inside out, max(|x|,|y|), m; one per barrier
+  std::vector<double> positions{2.1, 4.1, 6.1};
+  /// barrier heights above the floor, m; one per barrier, as many as positions
+  std::vector<double> heights{0.06, 0.21, 0.36};
+  double thickness = 0.2;       ///< barrier and wall thickness, m
+  bool outer_wall = true;       ///< build the outer boundary wall
+  double outer_position = 8.1;  ///< outer wall centre line, m
+  double outer_height = 0.51;   ///< outer wall height, m
   double cross_margin =
       0.5;  ///< a barrier is crossed when the centre is this far beyond its outer face, m
   Material ground{.friction = 1.0};  ///< floor surface
@@ -116,8 +119,9 @@ struct BarrierArenaConfig {
   void bind(ParamTable& table, const std::string& prefix = "arena");
 };
 
-/// The paper's arena of concentric barrier squares (three by default) and an optional outer
-/// wall: ring() is 0 in the innermost square .. barrier_count() outside every barrier.
+/// The paper's arena of concentric barrier squares (three by default, as many as the config
+/// lists) and an optional outer wall: ring() is 0 in the innermost square .. barrier_count()
+/// outside every barrier.
 class BarrierArena : public Arena {
  public:
   /// adds the ground, the barriers and the outer wall to `world`

@@ -3,6 +3,7 @@
 #include "playful/physics/arena.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -93,12 +94,19 @@ void BarrierArenaConfig::validate(const std::string& prefix) const {
 }
 
 void BarrierArenaConfig::bind(ParamTable& t, const std::string& p) {
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = std::to_string(i + 1);
-    t.real(p + ".barrier" + n + "_position", positions[i], {0.1, 1000}, "m",
-           "barrier " + n + " centre line, max(|x|,|y|)");
-    t.real(p + ".barrier" + n + "_height", heights[i], Range::positive(100), "m",
-           "barrier " + n + " height above the floor");
+  // 1 to max_barriers (16) barriers: room for any staircase of rising rings, while each one
+  // adds four static boxes that every physics step tests against the robot, a square to the
+  // track plot and an entry to each of the summary's barrier and ring arrays
+  const Count barriers{1, max_barriers};
+  t.reals(p + ".barrier_positions", positions, {0.1, 1000}, barriers, "m",
+          "barrier centre lines from the inside out, max(|x|,|y|), comma-separated");
+  t.reals(p + ".barrier_heights", heights, Range::positive(100), barriers, "m",
+          "barrier heights above the floor, one per barrier position");
+  // the paper's three barriers were once three pairs of keys
+  for (int i = 1; i <= 3; ++i) {
+    const std::string n = std::to_string(i);
+    t.renamed(p + ".barrier" + n + "_position", p + ".barrier_positions");
+    t.renamed(p + ".barrier" + n + "_height", p + ".barrier_heights");
   }
   t.real(p + ".thickness", thickness, {0.01, 10}, "m", "barrier and wall thickness");
   t.flag(p + ".outer_wall", outer_wall, "build the outer boundary wall");
@@ -109,11 +117,16 @@ void BarrierArenaConfig::bind(ParamTable& t, const std::string& p) {
       "a barrier counts as crossed when the main body's centre is this far beyond its outer face");
   ground.bind(t, p + ".ground");
   wall.bind(t, p + ".wall");
-  // each barrier stands beyond the one inside it, and the outer wall beyond them all
+  // a height for every barrier, each barrier beyond the one inside it, and the outer wall
+  // beyond them all (the lists' own checks have run: neither is empty)
   t.check([this, p] {
+    if (heights.size() != positions.size())
+      throw InputError(p + ".barrier_heights: " + std::to_string(heights.size()) + " heights for " +
+                       std::to_string(positions.size()) + " barriers in " + p +
+                       ".barrier_positions");
     for (std::size_t i = 1; i < positions.size(); ++i)
       if (!(positions[i] > positions[i - 1] + thickness))
-        throw InputError(p + ".barrier" + std::to_string(i + 1) + "_position: " +
+        throw InputError(p + ".barrier_positions: barrier " + std::to_string(i + 1) + " at " +
                          format_real(positions[i]) + " is not beyond barrier " + std::to_string(i) +
                          " at " + format_real(positions[i - 1]) + " plus " + p + ".thickness");
     if (outer_wall && !(outer_position > positions.back() + thickness))
