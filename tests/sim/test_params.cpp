@@ -64,12 +64,12 @@ TEST(ParamTable, RealsRoundTripExactly) {
 TEST(ParamTable, MessagesNameTheValue) {
   double r = 1;
   ParamTable t;
-  t.real("world.step", r, {0, 2}, "s", "");
+  t.real("world.timestep", r, {0, 2}, "s", "");
   try {
-    t.set("world.step", "7");
+    t.set("world.timestep", "7");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("world.step"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("world.timestep"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("7"), std::string::npos);
   }
 }
