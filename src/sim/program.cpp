@@ -24,14 +24,15 @@ struct Flags {
 
 // the shared command line of every program
 void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
-  auto last = CLI::MultiOptionPolicy::TakeLast;
-  app.add_option("--simtime", f.simtime, "simulated duration: 90s, 10m, 1h or 5000steps")
-      ->capture_default_str()
-      ->multi_option_policy(last);
-  app.add_option("--seed", f.seed, "random seed (0 .. 2^64-1)")
-      ->capture_default_str()
-      ->multi_option_policy(last);
-  app.add_option("--out", f.out, "output folder")->capture_default_str()->multi_option_policy(last);
+  // an option that takes a value; given twice, the last one counts
+  auto value = [&app](const std::string& name, auto& target, const std::string& what) {
+    return app.add_option(name, target, what)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  };
+  value("--simtime", f.simtime, "simulated duration: 90s, 10m, 1h or 5000steps")
+      ->capture_default_str();
+  value("--seed", f.seed, "random seed (0 .. 2^64-1)")->capture_default_str();
+  value("--out", f.out, "output folder")->capture_default_str();
   app.add_option("--set", f.sets, "KEY=VALUE: set a parameter (repeatable; see --params)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -39,25 +40,19 @@ void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
                "list every parameter with its value, default, range, unit and description");
   app.add_flag("--frames", o.frames, "write frames/frame_%06d.png");
   app.add_flag("--video", o.video, "write video.mp4 (needs the ffmpeg program)");
-  app.add_option("--fps", o.fps, "frames per simulated second")
-      ->capture_default_str()
-      ->multi_option_policy(last);
-  app.add_option("--size", f.size, "frame size WxH (sets render.width and render.height)")
-      ->capture_default_str()
-      ->multi_option_policy(last);
-  app.add_option("--record-interval", o.record_interval,
-                 "simulated seconds between rows of series.csv (0: every control step)")
-      ->capture_default_str()
-      ->multi_option_policy(last);
+  value("--fps", o.fps, "frames per simulated second")->capture_default_str();
+  value("--size", f.size, "frame size WxH (sets render.width and render.height)")
+      ->capture_default_str();
+  value("--record-interval", o.record_interval,
+        "simulated seconds between rows of series.csv (0: every control step)")
+      ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress line and no closing line");
   app.add_flag("--no-plots", f.no_plots, "do not write plot.gp nor run gnuplot");
-  app.add_option("--checkpoint-every", f.checkpoint_every,
-                 "write checkpoint.json every so much simulated time (a duration as for --simtime)")
-      ->multi_option_policy(last);
-  app.add_option("--resume", f.resume,
-                 "continue the run saved in this checkpoint.json to --simtime (same program, "
-                 "--seed and --set)")
-      ->multi_option_policy(last);
+  value("--checkpoint-every", f.checkpoint_every,
+        "write checkpoint.json every so much simulated time (a duration as for --simtime)");
+  value("--resume", f.resume,
+        "continue the run saved in this checkpoint.json to --simtime (same program, --seed and "
+        "--set)");
 }
 
 // a seed is a whole number in 0 .. 2^64-1
