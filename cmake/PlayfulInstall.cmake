@@ -3,7 +3,7 @@
 include(CMakePackageConfigHelpers)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/playful DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS playful_control playful_physics playful_render playful_sim playful
+install(TARGETS playful_base playful_control playful_physics playful_render playful_sim playful
         EXPORT playfulTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(PLAYFUL_TEST_LAYERS control physics render sim)
+set(PLAYFUL_TEST_LAYERS base control physics render sim)
 foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   foreach(src IN LISTS tests)
@@ -12,6 +12,10 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
     target_link_libraries(${target} PRIVATE playful::${layer} GTest::gtest GTest::gtest_main)
     # a test may include its layer's internal headers as "<layer>/<header>"
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    # the base layer's tests include its internal JSON reader, which needs nlohmann-json
+    if(layer STREQUAL "base")
+      target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+    endif()
     target_compile_definitions(${target} PRIVATE
       PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -1,6 +1,8 @@
 // playful.hpp: the umbrella header: everything a user's simulation main needs.
 #pragma once
 
+#include "playful/base/files.hpp"
+#include "playful/base/process.hpp"
 #include "playful/control/controller.hpp"
 #include "playful/control/homeokinesis.hpp"
 #include "playful/control/noise.hpp"

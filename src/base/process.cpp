@@ -1,0 +1,181 @@
+// process.cpp: posix_spawnp with file actions for the working folder and the standard streams,
+// and waitpid retried on EINTR.
+#include "playful/base/process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <optional>
+#include <system_error>
+#include <utility>
+
+extern char** environ;
+
+namespace playful::base {
+
+namespace {
+
+// posix_spawn attributes and file actions, destroyed on scope exit
+struct SpawnSetup {
+  posix_spawnattr_t attributes;
+  posix_spawn_file_actions_t actions;
+  SpawnSetup() {
+    posix_spawnattr_init(&attributes);
+    posix_spawn_file_actions_init(&actions);
+  }
+  ~SpawnSetup() {
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+  }
+  SpawnSetup(const SpawnSetup&) = delete;
+  SpawnSetup& operator=(const SpawnSetup&) = delete;
+};
+
+// a pipe's two ends, closed on destruction unless released
+struct Pipe {
+  int ends[2] = {-1, -1};
+  Pipe() {
+    if (::pipe2(ends, O_CLOEXEC) != 0)
+      throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+  }
+  ~Pipe() {
+    for (int fd : ends)
+      if (fd >= 0) ::close(fd);
+  }
+  Pipe(const Pipe&) = delete;
+  Pipe& operator=(const Pipe&) = delete;
+};
+
+// the file action that gives the child's stream `target` its output
+void redirect(posix_spawn_file_actions_t& actions, const Output& output, int target) {
+  if (output.is_null())
+    posix_spawn_file_actions_addopen(&actions, target, "/dev/null", O_WRONLY, 0);
+  else if (!output.is_inherit())
+    posix_spawn_file_actions_adddup2(&actions, output.fd(), target);
+}
+
+}  // namespace
+
+ProgramNotFound::ProgramNotFound(const std::string& program)
+    : std::runtime_error(program + ": not found"), program_(program) {}
+
+Output Output::to(int fd) {
+  if (fd < 0)
+    throw std::invalid_argument("Output::to: no file descriptor (" + std::to_string(fd) + ")");
+  return Output(fd);
+}
+
+std::string ExitStatus::text() const {
+  return signal != 0 ? "signal " + std::to_string(signal) : "exit code " + std::to_string(code);
+}
+
+Process::Process(const std::vector<std::string>& args, const ProcessOptions& options) {
+  if (args.empty() || args[0].empty()) throw std::invalid_argument("Process: no program to start");
+  program_ = args[0];
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // the standard streams, then the working folder (the program is looked up after the chdir)
+  SpawnSetup setup;
+  std::optional<Pipe> input;
+  if (options.input == Input::pipe) {
+    input.emplace();
+    posix_spawn_file_actions_adddup2(&setup.actions, input->ends[0], STDIN_FILENO);
+  } else if (options.input == Input::null) {
+    posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  }
+  redirect(setup.actions, options.output, STDOUT_FILENO);
+  redirect(setup.actions, options.error, STDERR_FILENO);
+  const std::string dir = options.working_dir.string();
+  if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&setup.actions, dir.c_str());
+
+  // an empty signal mask and the default action for SIGPIPE in the child
+  sigset_t none;
+  sigemptyset(&none);
+  sigset_t pipe_default;
+  sigemptyset(&pipe_default);
+  sigaddset(&pipe_default, SIGPIPE);
+  posix_spawnattr_setsigmask(&setup.attributes, &none);
+  posix_spawnattr_setsigdefault(&setup.attributes, &pipe_default);
+  posix_spawnattr_setflags(&setup.attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+
+  pid_t pid = -1;
+  const int rc =
+      ::posix_spawnp(&pid, argv[0], &setup.actions, &setup.attributes, argv.data(), environ);
+  if (rc != 0) {
+    // glibc reports a failed file action with its errno too: a missing folder is not a missing
+    // program
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(options.working_dir, ec))
+      throw std::runtime_error("cannot start '" + program_ + "' in '" + dir +
+                               "': " + (ec ? ec.message() : std::strerror(ENOTDIR)));
+    if (rc == ENOENT) throw ProgramNotFound(program_);
+    throw std::runtime_error("cannot start '" + program_ + "': " + std::strerror(rc));
+  }
+  pid_ = pid;
+  if (input) {
+    input_fd_ = input->ends[1];
+    input->ends[1] = -1;
+  }
+}
+
+Process::~Process() { reap(); }
+
+Process::Process(Process&& other) noexcept
+    : program_(std::move(other.program_)),
+      pid_(std::exchange(other.pid_, -1)),
+      input_fd_(std::exchange(other.input_fd_, -1)) {}
+
+Process& Process::operator=(Process&& other) noexcept {
+  if (this != &other) {
+    reap();
+    program_ = std::move(other.program_);
+    pid_ = std::exchange(other.pid_, -1);
+    input_fd_ = std::exchange(other.input_fd_, -1);
+  }
+  return *this;
+}
+
+void Process::close_input() {
+  if (input_fd_ >= 0) ::close(input_fd_);
+  input_fd_ = -1;
+}
+
+ExitStatus Process::wait() {
+  if (pid_ < 0) throw std::logic_error("Process '" + program_ + "': already waited for");
+  close_input();
+  int status = 0;
+  pid_t r;
+  do {
+    r = ::waitpid(pid_, &status, 0);
+  } while (r < 0 && errno == EINTR);
+  const int e = errno;
+  pid_ = -1;
+  if (r < 0) throw std::runtime_error("waiting for '" + program_ + "' failed: " + std::strerror(e));
+  ExitStatus s;
+  if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
+  return s;
+}
+
+void Process::reap() noexcept {
+  close_input();
+  if (pid_ < 0) return;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+}
+
+ExitStatus run(const std::vector<std::string>& args, const ProcessOptions& options) {
+  return Process(args, options).wait();
+}
+
+}  // namespace playful::base

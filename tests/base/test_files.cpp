@@ -1,0 +1,149 @@
+// test_files.cpp: the atomic writer (part file, rename on commit, removal when abandoned or after
+// a failed write) and the whole-file reader with its kinds of failure.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "playful/base/files.hpp"
+#include "scratch.hpp"
+
+namespace {
+
+using namespace playful::base;
+namespace fs = std::filesystem;
+
+using test_support::slurp;
+using test_support::TempDir;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no std::runtime_error";
+  return {};
+}
+
+}  // namespace
+
+TEST(AtomicFile, WritesThePartFileAndRenamesOnCommit) {
+  TempDir dir("playful-files-commit");
+  const fs::path path = dir.path / "series.csv";
+  AtomicFile file(path);
+  EXPECT_EQ(file.path(), path);
+  EXPECT_EQ(file.part_path(), dir.path / "series.csv.part");
+  EXPECT_TRUE(file.is_open());
+  file.write("t,x\n");
+  const std::string block(70000, 'x');
+  file.write(block.data(), block.size());
+  EXPECT_TRUE(fs::exists(file.part_path()));
+  EXPECT_FALSE(fs::exists(path));
+  file.commit();
+  EXPECT_FALSE(file.is_open());
+  EXPECT_FALSE(fs::exists(file.part_path()));
+  EXPECT_EQ(slurp(path), "t,x\n" + block);
+  EXPECT_THROW(file.write("more"), std::logic_error);
+  EXPECT_THROW(file.commit(), std::logic_error);
+}
+
+TEST(AtomicFile, AnAbandonedFileLeavesTheOldOneAlone) {
+  TempDir dir("playful-files-abandon");
+  const fs::path path = dir.path / "summary.json";
+  write_file_atomically(path, "old\n");
+  {
+    AtomicFile file(path);
+    file.write("half of the new");
+  }
+  EXPECT_FALSE(fs::exists(dir.path / "summary.json.part"));
+  EXPECT_EQ(slurp(path), "old\n");
+}
+
+TEST(AtomicFile, MovesHandTheFileOver) {
+  TempDir dir("playful-files-move");
+  AtomicFile a(dir.path / "a.txt");
+  a.write("a");
+  AtomicFile b(std::move(a));
+  EXPECT_FALSE(a.is_open());  // NOLINT(bugprone-use-after-move): the moved-from state is defined
+  b.write("b");
+  AtomicFile c(dir.path / "c.txt");
+  c = std::move(b);
+  EXPECT_FALSE(fs::exists(dir.path / "c.txt.part"));
+  c.commit();
+  EXPECT_EQ(slurp(dir.path / "a.txt"), "ab");
+}
+
+TEST(AtomicFile, FailuresNameThePathAndTheReason) {
+  TempDir dir("playful-files-fail");
+  const fs::path nowhere = dir.path / "missing" / "x.json";
+  const std::string open = error_of([&] { AtomicFile file(nowhere); });
+  EXPECT_NE(open.find(nowhere.string() + ".part"), std::string::npos) << open;
+  EXPECT_NE(open.find("No such file or directory"), std::string::npos) << open;
+  const std::string text = error_of([&] { write_file_atomically(nowhere, "x"); });
+  EXPECT_NE(text.find("x.json"), std::string::npos) << text;
+}
+
+TEST(AtomicFile, AFailedWriteIsNeverCommitted) {
+  // a file size limit makes the write fail with EFBIG (SIGXFSZ ignored meanwhile)
+  TempDir dir("playful-files-efbig");
+  const fs::path path = dir.path / "big.csv";
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  struct sigaction ignore {
+  }, old_xfsz{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGXFSZ, &ignore, &old_xfsz);
+  rlimit small = old;
+  small.rlim_cur = 100;
+  setrlimit(RLIMIT_FSIZE, &small);
+  std::string first, again, commit;
+  {
+    AtomicFile file(path);
+    const std::string block(1000, 'y');
+    first = error_of([&] { file.write(block); });
+    again = error_of([&] { file.write("z"); });
+    commit = error_of([&] { file.commit(); });
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  sigaction(SIGXFSZ, &old_xfsz, nullptr);
+  EXPECT_NE(first.find("big.csv.part: File too large"), std::string::npos) << first;
+  EXPECT_EQ(again, first);
+  EXPECT_EQ(commit, first);
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(dir.path / "big.csv.part"));
+}
+
+TEST(ReadFile, ReadsWholeFiles) {
+  TempDir dir("playful-files-read");
+  std::string bytes = "a\0b\n";
+  bytes += std::string(100000, 'q');
+  write_file_atomically(dir.path / "f", bytes);
+  EXPECT_EQ(read_file(dir.path / "f"), bytes);
+  write_file_atomically(dir.path / "empty", "");
+  EXPECT_EQ(read_file(dir.path / "empty"), "");
+}
+
+TEST(ReadFile, FailuresSayWhy) {
+  TempDir dir("playful-files-read-fail");
+  auto reason_of = [](const fs::path& p) {
+    try {
+      read_file(p);
+    } catch (const ReadError& e) {
+      EXPECT_EQ(e.path(), p);
+      EXPECT_EQ(std::string(e.what()), "cannot read '" + p.string() + "': " + e.detail());
+      return e.reason();
+    }
+    ADD_FAILURE() << "no ReadError for " << p;
+    return ReadError::Reason::unreadable;
+  };
+  EXPECT_EQ(reason_of(dir.path / "none.json"), ReadError::Reason::missing);
+  EXPECT_EQ(reason_of(dir.path / "none" / "x.json"), ReadError::Reason::missing);
+  EXPECT_EQ(reason_of(dir.path), ReadError::Reason::not_a_file);
+  EXPECT_EQ(reason_of("/dev/null"), ReadError::Reason::not_a_file);
+}
