@@ -1,24 +1,20 @@
-// video.cpp: numbered PNG frames, and the ffmpeg pipe (posix_spawn with an argument vector, never a
-// shell, so any output path works).
+// video.cpp: numbered PNG frames, and the ffmpeg pipe (base::Process: posix_spawnp with an
+// argument vector, never a shell, so any output path works).
 #include "playful/render/video.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
+#include "playful/base/process.hpp"
 
 namespace playful::render {
 
@@ -45,11 +41,6 @@ class Fd {
 };
 
 std::string errno_text(int e) { return std::strerror(e); }
-
-bool is_executable_file(const std::filesystem::path& p) {
-  struct stat st {};
-  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
-}
 
 // blocks SIGPIPE in this thread while alive; a SIGPIPE raised meanwhile is consumed, not delivered
 class SigpipeBlock {
@@ -81,22 +72,6 @@ class SigpipeBlock {
   bool was_pending_ = false;
 };
 
-// posix_spawn attributes and file actions, destroyed on scope exit
-struct SpawnSetup {
-  posix_spawnattr_t attributes;
-  posix_spawn_file_actions_t actions;
-  SpawnSetup() {
-    posix_spawnattr_init(&attributes);
-    posix_spawn_file_actions_init(&actions);
-  }
-  ~SpawnSetup() {
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attributes);
-  }
-  SpawnSetup(const SpawnSetup&) = delete;
-  SpawnSetup& operator=(const SpawnSetup&) = delete;
-};
-
 std::string format_fps(double fps) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", fps);
@@ -104,27 +79,6 @@ std::string format_fps(double fps) {
 }
 
 }  // namespace
-
-std::optional<std::filesystem::path> find_program(const std::string& program) {
-  if (program.empty()) return std::nullopt;
-  if (program.find('/') != std::string::npos) {
-    if (is_executable_file(program)) return std::filesystem::path(program);
-    return std::nullopt;
-  }
-  const char* path_env = std::getenv("PATH");
-  std::string path = path_env ? path_env : "/usr/local/bin:/usr/bin:/bin";
-  // each entry of PATH in order; an empty entry means the current folder
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    std::size_t end = path.find(':', start);
-    if (end == std::string::npos) end = path.size();
-    std::string dir = path.substr(start, end - start);
-    std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / program;
-    if (is_executable_file(candidate)) return candidate;
-    start = end + 1;
-  }
-  return std::nullopt;
-}
 
 FrameWriter::FrameWriter(const std::filesystem::path& folder) : dir_(folder / "frames") {
   std::error_code ec;
@@ -175,14 +129,6 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   check_even_size(width, height, "video size");
   if (!kFrameRate.contains(fps))
     throw InputError("video fps: " + format_fps(fps) + " is out of range " + kFrameRate.text());
-  // find the program before spawning, to fail early and clearly
-  auto program = find_program(config.program);
-  if (!program) {
-    if (config.program == "ffmpeg")
-      throw std::runtime_error("ffmpeg not found: install ffmpeg or run without --video");
-    throw std::runtime_error("video encoder '" + config.program +
-                             "' not found: install ffmpeg or run without --video");
-  }
   // ffmpeg's error output goes to an anonymous temporary file, read back if it fails
   std::FILE* log = std::tmpfile();
   if (!log)
@@ -191,68 +137,30 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   std::fclose(log);
   if (log_fd.get() < 0) throw std::runtime_error("VideoWriter: dup failed: " + errno_text(errno));
   ::fcntl(log_fd.get(), F_SETFD, FD_CLOEXEC);
-  // the frame pipe; both ends close on exec, ffmpeg gets the read end as its stdin
-  int ends[2];
-  if (::pipe2(ends, O_CLOEXEC) != 0)
-    throw std::runtime_error("VideoWriter: pipe failed: " + errno_text(errno));
-  Fd read_end(ends[0]);
-  Fd write_end(ends[1]);
   // the argument vector: raw rgb24 frames on stdin, H.264 out; "file:" keeps odd names literal
-  std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::string rate = format_fps(fps);
-  std::string output = "file:" + path.string();
-  std::vector<std::string> args = {program->string(),
-                                   "-hide_banner",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-f",
-                                   "rawvideo",
-                                   "-pix_fmt",
-                                   "rgb24",
-                                   "-video_size",
-                                   size,
-                                   "-framerate",
-                                   rate,
-                                   "-i",
-                                   "pipe:0",
-                                   "-an",
-                                   "-c:v",
-                                   "libx264",
-                                   "-preset",
-                                   config.preset,
-                                   "-crf",
-                                   std::to_string(config.crf),
-                                   "-pix_fmt",
-                                   "yuv420p",
-                                   "-r",
-                                   rate,
-                                   "-movflags",
-                                   "+faststart",
-                                   output};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  // the child: stdin from the pipe, stdout to /dev/null, stderr to the log, default signals
-  SpawnSetup setup;
-  posix_spawn_file_actions_adddup2(&setup.actions, read_end.get(), 0);
-  posix_spawn_file_actions_addopen(&setup.actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&setup.actions, log_fd.get(), 2);
-  sigset_t none;
-  sigemptyset(&none);
-  sigset_t pipe_default;
-  sigemptyset(&pipe_default);
-  sigaddset(&pipe_default, SIGPIPE);
-  posix_spawnattr_setsigmask(&setup.attributes, &none);
-  posix_spawnattr_setsigdefault(&setup.attributes, &pipe_default);
-  posix_spawnattr_setflags(&setup.attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  pid_t pid = -1;
-  int rc = ::posix_spawn(&pid, argv[0], &setup.actions, &setup.attributes, argv.data(), environ);
-  if (rc != 0)
-    throw std::runtime_error("VideoWriter: cannot start '" + program->string() +
-                             "': " + errno_text(rc));
-  pid_ = pid;
-  pipe_fd_ = write_end.release();
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string rate = format_fps(fps);
+  std::vector<std::string> args = {config.program, "-hide_banner", "-loglevel", "error", "-y"};
+  args.insert(args.end(), {"-f", "rawvideo", "-pix_fmt", "rgb24", "-video_size", size, "-framerate",
+                           rate, "-i", "pipe:0"});
+  args.insert(args.end(), {"-an", "-c:v", "libx264", "-preset", config.preset, "-crf",
+                           std::to_string(config.crf), "-pix_fmt", "yuv420p", "-r", rate,
+                           "-movflags", "+faststart", "file:" + path.string()});
+  // the child: stdin from a pipe we write frames to, stdout to /dev/null, stderr to the log; a
+  // missing program fails here, early and clearly
+  base::ProcessOptions options;
+  options.input = base::Input::pipe;
+  options.error = base::Output::to(log_fd.get());
+  try {
+    encoder_ = std::make_unique<base::Process>(args, options);
+  } catch (const base::ProgramNotFound&) {
+    if (config.program == "ffmpeg")
+      throw std::runtime_error("ffmpeg not found: install ffmpeg or run without --video");
+    throw std::runtime_error("video encoder '" + config.program +
+                             "' not found: install ffmpeg or run without --video");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("VideoWriter: ") + e.what());
+  }
   log_fd_ = log_fd.release();
 }
 
@@ -280,8 +188,7 @@ std::string VideoWriter::error_output() const {
 }
 
 void VideoWriter::write(const Image& image) {
-  if (pipe_fd_ < 0)
-    throw std::runtime_error("VideoWriter '" + path_.string() + "': already closed");
+  if (!encoder_) throw std::runtime_error("VideoWriter '" + path_.string() + "': already closed");
   if (image.width != width_ || image.height != height_ ||
       image.rgb.size() != static_cast<std::size_t>(width_) * height_ * 3)
     throw std::runtime_error("VideoWriter '" + path_.string() + "': frame is " +
@@ -292,7 +199,7 @@ void VideoWriter::write(const Image& image) {
   const std::uint8_t* p = image.rgb.data();
   std::size_t left = image.rgb.size();
   while (left > 0) {
-    ssize_t n = ::write(pipe_fd_, p, left);
+    ssize_t n = ::write(encoder_->input_fd(), p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
       int e = errno;
@@ -307,26 +214,19 @@ void VideoWriter::write(const Image& image) {
 }
 
 void VideoWriter::close() {
-  if (pid_ < 0) return;
+  if (!encoder_) return;
   // end of stream, then wait for the encoder to finish the file
-  if (pipe_fd_ >= 0) {
-    ::close(pipe_fd_);
-    pipe_fd_ = -1;
+  const std::unique_ptr<base::Process> encoder = std::move(encoder_);
+  base::ExitStatus status;
+  try {
+    status = encoder->wait();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("VideoWriter: ") + e.what());
   }
-  int status = 0;
-  pid_t r;
-  do {
-    r = ::waitpid(pid_, &status, 0);
-  } while (r < 0 && errno == EINTR);
-  pid_ = -1;
-  if (r < 0)
-    throw std::runtime_error("VideoWriter: waiting for ffmpeg failed: " + errno_text(errno));
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
-  std::string how = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
-                                      : "signal " + std::to_string(WTERMSIG(status));
+  if (status.ok()) return;
   std::string detail = error_output();
-  throw std::runtime_error("ffmpeg failed (" + how + ") writing '" + path_.string() + "'" +
-                           (detail.empty() ? "" : ": " + detail));
+  throw std::runtime_error("ffmpeg failed (" + status.text() + ") writing '" + path_.string() +
+                           "'" + (detail.empty() ? "" : ": " + detail));
 }
 
 }  // namespace playful::render

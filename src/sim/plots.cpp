@@ -1,54 +1,29 @@
 #include "plots.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <sstream>
 
-#include "playful/sim/recorder.hpp"
+#include "playful/base/files.hpp"
+#include "playful/base/process.hpp"
 
 namespace playful::sim {
 
-std::filesystem::path find_program(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream ss(path ? path : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (dir.empty()) continue;
-    const auto candidate = std::filesystem::path(dir) / name;
-    if (access(candidate.c_str(), X_OK) == 0 && std::filesystem::is_regular_file(candidate))
-      return candidate;
-  }
-  return {};
-}
-
 int run_program(const std::filesystem::path& program, const std::vector<std::string>& args,
                 const std::filesystem::path& cwd) {
-  // build argv before forking: the child only calls async-signal-safe functions
   std::vector<std::string> all{program.string()};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string dir = cwd.string();
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    const int null = open("/dev/null", O_RDWR);
-    if (null >= 0) {
-      dup2(null, STDIN_FILENO);
-      dup2(null, STDOUT_FILENO);
-      dup2(null, STDERR_FILENO);
-    }
-    if (chdir(dir.c_str()) != 0) _exit(127);
-    execv(argv[0], argv.data());
-    _exit(127);
+  base::ProcessOptions options;
+  options.working_dir = cwd;
+  try {
+    const base::ExitStatus status = base::run(all, options);
+    return status.signal == 0 ? status.code : -1;
+  } catch (const std::runtime_error&) {
+    // not installed (base::ProgramNotFound), or it could not be started
+    return -1;
   }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool run_gnuplot(const std::filesystem::path& dir) {
+  return run_program("gnuplot", {"plot.gp"}, dir) == 0;
 }
 
 namespace {
@@ -134,10 +109,8 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
   gp << "plot 'series.csv' using " << col(body_x) << ":" << col(body_x + 1)
      << " with lines lc rgb '#2060c0' title 'track'\n";
 
-  write_file_atomically(dir / "plot.gp", gp.str());
-  const auto gnuplot = find_program("gnuplot");
-  if (gnuplot.empty()) return false;
-  return run_program(gnuplot, {"plot.gp"}, dir) == 0;
+  base::write_file_atomically(dir / "plot.gp", gp.str());
+  return run_gnuplot(dir);
 }
 
 }  // namespace playful::sim

@@ -16,12 +16,19 @@ namespace playful::sim {
 bool write_plots(const std::filesystem::path& dir, const std::vector<std::string>& columns,
                  std::size_t n, std::size_t m, const physics::Arena* arena);
 
-/// Finds a program on the PATH; empty when missing.
-std::filesystem::path find_program(const std::string& name);
+/// Runs `gnuplot plot.gp` in `dir`, its output to /dev/null; false when gnuplot is not
+/// installed (not in PATH), could not be started or failed.
+bool run_gnuplot(const std::filesystem::path& dir);
 
-/// Runs a program with an argument vector (no shell) in folder `cwd`, its output to /dev/null;
-/// returns its exit status, or -1 when it could not be started.
+/// Runs a program (a name searched in PATH, or a path) with an argument vector (no shell) in
+/// folder `cwd`, its input and output on /dev/null; returns its exit code, or -1 when it is not
+/// installed, could not be started or was killed by a signal.
 int run_program(const std::filesystem::path& program, const std::vector<std::string>& args,
                 const std::filesystem::path& cwd);
+
+/// Transitional, for src/sim/program.cpp only until it calls run_gnuplot: returns `name`
+/// itself, never empty, since run_program lets posix_spawnp search PATH. No code of the library
+/// searches PATH any more; remove this with that call.
+inline std::filesystem::path find_program(const std::string& name) { return name; }
 
 }  // namespace playful::sim

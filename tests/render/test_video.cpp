@@ -1,18 +1,16 @@
 // test_video.cpp: numbered PNG frames, and H.264 video through ffmpeg (skipped without ffmpeg):
 // ffprobe accepts the file, odd paths work, a missing or dying ffmpeg gives a clear error.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <optional>
 
+#include "playful/base/process.hpp"
 #include "playful/render/image.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/render/video.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -30,33 +28,36 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// runs a program (argument vector, no shell) and returns its standard output, or nothing if it
-// fails to start or exits with an error
+// runs a program (argument vector, no shell) and returns its standard output (through a
+// temporary file), or nothing if it fails to start or exits with an error
 std::optional<std::string> run(const std::vector<std::string>& args) {
-  int fds[2];
-  if (::pipe(fds) != 0) return std::nullopt;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  std::vector<std::string> copy = args;
-  std::vector<char*> argv;
-  for (auto& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
+  std::FILE* file = std::tmpfile();
+  if (!file) return std::nullopt;
+  base::ProcessOptions options;
+  options.output = base::Output::to(fileno(file));
+  bool ok = false;
+  try {
+    ok = base::run(args, options).ok();
+  } catch (const std::runtime_error&) {
+  }
   std::string out;
+  std::rewind(file);
   char buf[4096];
-  ssize_t n;
-  while ((n = ::read(fds[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  ::close(fds[0]);
-  if (rc != 0) return std::nullopt;
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, file)) > 0) out.append(buf, n);
+  std::fclose(file);
+  if (!ok) return std::nullopt;
   return out;
+}
+
+// true when `program` is in PATH (it starts, whatever it makes of -version)
+bool have(const std::string& program) {
+  try {
+    base::run({program, "-version"});
+    return true;
+  } catch (const base::ProgramNotFound&) {
+    return false;
+  }
 }
 
 // a frame with a bright square moving with i
@@ -91,11 +92,11 @@ void make_video(const fs::path& file, int frames) {
   video.close();
 }
 
-bool have_ffmpeg() { return find_program("ffmpeg").has_value(); }
+bool have_ffmpeg() { return have("ffmpeg"); }
 
 TEST(Video, FfprobeAcceptsTheFile) {
   if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed (not in PATH)";
-  if (!find_program("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (not in PATH)";
+  if (!have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (not in PATH)";
   TempDir dir("playful-video");
   fs::path file = dir.path / "video.mp4";
   make_video(file, 12);
@@ -115,7 +116,7 @@ TEST(Video, PathWithSpacesQuotesDollarAndSemicolon) {
   EXPECT_GT(fs::file_size(file), 100u);
   // nothing was created next to it by a shell
   EXPECT_EQ(std::distance(fs::directory_iterator(odd), fs::directory_iterator()), 1);
-  if (find_program("ffprobe")) {
+  if (have("ffprobe")) {
     EXPECT_EQ(probe(file), "h264,96,64,yuv420p,5");
   }
 }
@@ -154,16 +155,26 @@ TEST(Video, MissingFfmpegIsAClearError) {
     ::setenv("PATH", old.c_str(), 1);
     EXPECT_STREQ(e.what(), "ffmpeg not found: install ffmpeg or run without --video");
   }
-  EXPECT_FALSE(find_program("definitely-not-a-program-xyz"));
+  // another encoder, by name or by path
+  VideoConfig config;
+  for (const std::string program : {"definitely-not-a-program-xyz", "/no/such/encoder"}) {
+    config.program = program;
+    try {
+      VideoWriter video(dir.path / "v.mp4", 64, 48, 25, config);
+      FAIL() << "no exception for " << program;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "video encoder '" + program + "' not found: install ffmpeg or run without --video");
+    }
+  }
 }
 
 TEST(Video, DyingEncoderIsAnErrorNotACrash) {
   // "false" exits at once without reading: writes hit a closed pipe (SIGPIPE must not kill us)
-  auto f = find_program("false");
-  if (!f) GTEST_SKIP() << "no 'false' program in PATH";
+  if (!have("false")) GTEST_SKIP() << "no 'false' program in PATH";
   TempDir dir("playful-video-dies");
   VideoConfig config;
-  config.program = f->string();
+  config.program = "false";
   VideoWriter video(dir.path / "v.mp4", 640, 480, 25, config);
   Image frame = test_frame(640, 480, 0);
   bool threw = false;

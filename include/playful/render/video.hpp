@@ -1,20 +1,18 @@
 // video.hpp: frames as numbered PNG files, and H.264 video through the ffmpeg program.
 #pragma once
 
-#include <sys/types.h>
-
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <string>
 
 #include "playful/params.hpp"
 #include "playful/render/image.hpp"
 
-namespace playful::render {
+namespace playful::base {
+class Process;
+}  // namespace playful::base
 
-/// The full path of `program` found like execvp would (a name with a '/' is taken as a path;
-/// otherwise each PATH entry is tried), or nothing when it is not an executable file.
-std::optional<std::filesystem::path> find_program(const std::string& program);
+namespace playful::render {
 
 /// Writes frames as `<folder>/frames/frame_%06d.png`, numbered from 0.
 class FrameWriter {
@@ -87,9 +85,8 @@ class VideoWriter {
   int width_;
   int height_;
   long frames_ = 0;
-  int pipe_fd_ = -1;
+  std::unique_ptr<base::Process> encoder_;  // null once closed
   int log_fd_ = -1;
-  pid_t pid_ = -1;
 };
 
 }  // namespace playful::render
