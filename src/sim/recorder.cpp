@@ -5,8 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
+
+#include "playful/base/files.hpp"
 
 namespace playful::sim {
 
@@ -107,10 +108,7 @@ char* format_number(char* out, double v) {
 
 SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path,
                                double interval)
-    : path_(path),
-      part_(path.string() + ".part"),
-      interval_(interval),
-      next_time_(e.time() + interval) {
+    : interval_(interval), next_time_(e.time() + interval) {
   if (!(interval >= 0)) throw std::invalid_argument("recorder: negative interval");
   // the columns: time, sensors, motors, inspectables, body pose, ring
   columns_.push_back("t");
@@ -123,13 +121,12 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
   // one row can take up to 32 bytes per column
   buffer_.assign(kBlock + 32 * columns_.size() + 64, '\0');
 
-  file_ = std::fopen(part_.c_str(), "wb");
-  if (!file_)
-    throw std::runtime_error("cannot write " + part_.string() + ": " + std::strerror(errno));
+  // the file under its part name until finish()
+  file_ = std::make_unique<base::AtomicFile>(path);
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
   header += '\n';
-  std::fwrite(header.data(), 1, header.size(), file_);
+  file_->write(header);
 }
 
 SeriesRecorder::~SeriesRecorder() {
@@ -174,31 +171,20 @@ void SeriesRecorder::record(const Experiment& e) {
 }
 
 void SeriesRecorder::flush_buffer() {
-  if (used_ && std::fwrite(buffer_.data(), 1, used_, file_) != used_)
-    throw std::runtime_error("cannot write " + part_.string() + ": " + std::strerror(errno));
+  if (used_) file_->write(buffer_.data(), used_);
   used_ = 0;
 }
 
 void SeriesRecorder::finish() {
   if (!file_) return;
+  // a failed write is reported again here; the part file goes with the recorder
   flush_buffer();
-  const bool ok = std::fflush(file_) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error("cannot write " + part_.string());
-  std::filesystem::rename(part_, path_);
+  const std::unique_ptr<base::AtomicFile> file = std::move(file_);
+  file->commit();
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = std::filesystem::path(path.string() + ".part");
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw std::runtime_error("cannot write " + tmp.string());
-    os << text;
-    os.flush();
-    if (!os) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  base::write_file_atomically(path, text);
 }
 
 }  // namespace playful::sim

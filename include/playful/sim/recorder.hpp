@@ -2,19 +2,23 @@
 // sensor and motor by name, the controller's inspectables, the main body's position and the ring.
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "playful/sim/experiment.hpp"
 
+namespace playful::base {
+class AtomicFile;
+}  // namespace playful::base
+
 namespace playful::sim {
 
-/// Writes series.csv. The file is written under "<name>.part" and renamed when finished, so a
-/// crash never leaves a truncated file that looks complete. Rows are formatted into a buffer
-/// sized once; the file is written in large blocks.
+/// Writes series.csv. The file is written under "<name>.part" (a base::AtomicFile) and renamed
+/// when finished, so a crash never leaves a truncated file that looks complete. Rows are formatted
+/// into a buffer sized once; the file is written in large blocks.
 class SeriesRecorder : public StepObserver {
  public:
   /// opens `path` (as path + ".part") and writes the header; `interval` in s (0: every step).
@@ -42,8 +46,7 @@ class SeriesRecorder : public StepObserver {
  private:
   void append(double v);
   void flush_buffer();
-  std::filesystem::path path_, part_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<base::AtomicFile> file_;  // null once finished
   double interval_;
   double next_time_ = 0;
   std::vector<std::string> columns_;
@@ -58,8 +61,9 @@ class SeriesRecorder : public StepObserver {
 /// for the magnitudes a series holds. Needs 32 bytes at `first`; returns the end of the text.
 char* format_number(char* first, double v);
 
-/// Writes `text` to `path` atomically: to a temporary name in the same folder, then renamed.
-/// Throws std::runtime_error on failure.
+/// Writes `text` to `path` atomically: to "<path>.part", then renamed. Throws
+/// std::runtime_error with the path and strerror on failure. Kept for src/sim/program.cpp: the
+/// one implementation is base::write_file_atomically in "playful/base/files.hpp".
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace playful::sim
