@@ -1,10 +1,10 @@
 // saving and restoring the homeokinetic brain as JSON: parameters (as exact text through the
 // ParamTable), learned matrices, history buffers and step count. Doubles are written by
 // nlohmann-json in shortest round-trip form, so a restored brain continues bit-identically.
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "base/json_reader.hpp"
+#include "playful/base/files.hpp"
 #include "playful/control/homeokinesis.hpp"
 
 namespace playful::control {
@@ -32,66 +32,21 @@ json to_json_vector(const Eigen::VectorXd& a) {
   return out;
 }
 
-// reads one member of the state, with errors that name the file and the member
-class Reader {
- public:
-  Reader(const json& root, std::string source) : root_(root), source_(std::move(source)) {}
+// a matrix and a vector of the state from the reader's row-major values
+Eigen::MatrixXd matrix(const base::JsonReader& r, const std::string& key, Eigen::Index rows,
+                       Eigen::Index cols) {
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const std::vector<double> v =
+      r.matrix(key, static_cast<std::size_t>(rows), static_cast<std::size_t>(cols));
+  return Eigen::Map<const RowMajor>(v.data(), rows, cols);
+}
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError("homeokinesis state " + source_ + ": " + what);
-  }
+Eigen::VectorXd vector(const base::JsonReader& r, const std::string& key, Eigen::Index size) {
+  const std::vector<double> v = r.reals(key, static_cast<std::size_t>(size));
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
+}
 
-  const json& member(const std::string& key) const {
-    if (!root_.is_object()) fail("not a JSON object");
-    auto it = root_.find(key);
-    if (it == root_.end()) fail("missing '" + key + "'");
-    return *it;
-  }
-
-  double real(const json& j, const std::string& key) const {
-    if (!j.is_number()) fail("'" + key + "' is not a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail("'" + key + "' is not finite");
-    return v;
-  }
-
-  double real(const std::string& key) const { return real(member(key), key); }
-
-  std::uint64_t count(const std::string& key) const {
-    const json& j = member(key);
-    if (!j.is_number_unsigned() && !(j.is_number_integer() && j.get<long long>() >= 0))
-      fail("'" + key + "' is not a non-negative integer");
-    return j.get<std::uint64_t>();
-  }
-
-  Eigen::MatrixXd matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
-    const json& j = member(key);
-    const std::string shape = std::to_string(rows) + " x " + std::to_string(cols);
-    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows)
-      fail("'" + key + "' is not " + shape);
-    Eigen::MatrixXd a(rows, cols);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      const json& row = j[static_cast<std::size_t>(i)];
-      if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols)
-        fail("'" + key + "' is not " + shape);
-      for (Eigen::Index c = 0; c < cols; ++c) a(i, c) = real(row[static_cast<std::size_t>(c)], key);
-    }
-    return a;
-  }
-
-  Eigen::VectorXd vector(const std::string& key, Eigen::Index size) const {
-    const json& j = member(key);
-    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != size)
-      fail("'" + key + "' does not have " + std::to_string(size) + " entries");
-    Eigen::VectorXd a(size);
-    for (Eigen::Index i = 0; i < size; ++i) a(i) = real(j[static_cast<std::size_t>(i)], key);
-    return a;
-  }
-
- private:
-  const json& root_;
-  std::string source_;
-};
+std::string prefix(const std::string& source) { return "homeokinesis state " + source + ": "; }
 
 }  // namespace
 
@@ -130,83 +85,65 @@ std::string Homeokinesis::state_json() const {
 }
 
 void Homeokinesis::save_state(const std::filesystem::path& file) const {
-  const std::string text = state_json();
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw InputError("homeokinesis state " + file.string() + ": cannot be opened for writing");
-  out << text << '\n';
-  out.close();
-  if (!out) throw InputError("homeokinesis state " + file.string() + ": write failed");
+  try {
+    base::write_file_atomically(file, state_json() + "\n");
+  } catch (const std::runtime_error& e) {
+    throw InputError(prefix(file.string()) + e.what());
+  }
 }
 
 Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError("homeokinesis state " + source + ": not valid JSON (" + e.what() + ")");
-  }
-  Reader r(root, source);
+  const json root = base::JsonReader::parse(text, prefix(source));
+  const base::JsonReader r(root, prefix(source));
 
   // header and shape
-  const json& format = r.member("format");
-  if (!format.is_string() || format.get<std::string>() != kFormat)
-    r.fail("not a homeokinesis state (format)");
-  const json& version = r.member("version");
-  if (!version.is_number_integer() || version.get<int>() != kVersion) r.fail("unsupported version");
+  r.check_header(kFormat, kVersion, "homeokinesis state");
   const std::uint64_t n = r.count("n");
   const std::uint64_t m = r.count("m");
   if (n == 0 || m == 0 || n > 100000 || m > 100000)
-    r.fail("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
+    r.fail_plain("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
 
   // parameters, range-checked by the parameter table
   HomeokinesisConfig cfg;
   {
     ParamTable table;
     cfg.bind(table);
-    const json& params = r.member("config");
-    if (!params.is_object()) r.fail("'config' is not an object");
+    const auto params = r.text_members("config");
+    const base::JsonReader config = r.object("config");
     for (const auto& p : table.params())
-      if (!params.contains(p.name)) r.fail("config misses '" + p.name + "'");
-    for (auto it = params.begin(); it != params.end(); ++it) {
-      if (!it.value().is_string()) r.fail("config '" + it.key() + "' is not a string");
+      if (!config.value().contains(p.name)) config.fail_at(p.name, "is missing");
+    for (const auto& [name, value] : params) {
       try {
-        table.set(it.key(), it.value().get<std::string>());
+        table.set(name, value);
       } catch (const InputError& e) {
-        r.fail(std::string("config: ") + e.what());
+        r.fail_plain(std::string("config: ") + e.what());
       }
     }
   }
 
-  // the matrices sized by n and m must be in the text before anything is allocated for them
-  auto check_shape = [&](const std::string& key, std::uint64_t rows, std::uint64_t cols) {
-    const json& j = r.member(key);
-    const std::string shape = std::to_string(rows) + " x " + std::to_string(cols);
-    if (!j.is_array() || j.size() != rows) r.fail("'" + key + "' is not " + shape);
-    for (const auto& row : j)
-      if (!row.is_array() || row.size() != cols) r.fail("'" + key + "' is not " + shape);
-  };
-  check_shape("C", m, n);
-  check_shape("S", n, n);
+  // the matrices sized by n and m are read (their shape checked against the text) before the
+  // brain allocates anything for them
+  const auto ni = static_cast<Eigen::Index>(n);
+  const auto mi = static_cast<Eigen::Index>(m);
+  Eigen::MatrixXd C = matrix(r, "C", mi, ni);
+  Eigen::MatrixXd S = matrix(r, "S", ni, ni);
 
   Homeokinesis brain(static_cast<std::size_t>(n), static_cast<std::size_t>(m), cfg);
-  const Eigen::Index ni = brain.n_;
-  const Eigen::Index mi = brain.m_;
   const auto slots = static_cast<Eigen::Index>(brain.buffer_size_);
 
   // learned state, history and monitors
   brain.t_ = r.count("t");
-  brain.C_ = r.matrix("C", mi, ni);
-  brain.h_ = r.vector("h", mi);
-  brain.A_ = r.matrix("A", ni, mi);
-  brain.S_ = r.matrix("S", ni, ni);
-  brain.b_ = r.vector("b", ni);
-  brain.A0_ = r.matrix("A0", ni, mi);
-  brain.S0_ = r.matrix("S0", ni, ni);
-  brain.b0_ = r.vector("b0", ni);
-  brain.v_avg_ = r.vector("v_avg", ni);
-  brain.x_buf_ = r.matrix("x_buffer", ni, slots);
-  brain.y_buf_ = r.matrix("y_buffer", mi, slots);
+  brain.C_ = std::move(C);
+  brain.h_ = vector(r, "h", mi);
+  brain.A_ = matrix(r, "A", ni, mi);
+  brain.S_ = std::move(S);
+  brain.b_ = vector(r, "b", ni);
+  brain.A0_ = matrix(r, "A0", ni, mi);
+  brain.S0_ = matrix(r, "S0", ni, ni);
+  brain.b0_ = vector(r, "b0", ni);
+  brain.v_avg_ = vector(r, "v_avg", ni);
+  brain.x_buf_ = matrix(r, "x_buffer", ni, slots);
+  brain.y_buf_ = matrix(r, "y_buffer", mi, slots);
   brain.E_ = r.real("E");
   brain.xi_norm_ = r.real("xi_norm");
   brain.feedback_ = r.real("feedback");
@@ -225,11 +162,13 @@ void Homeokinesis::restore_state_json(const std::string& text) {
 }
 
 Homeokinesis Homeokinesis::load_state(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("homeokinesis state " + file.string() + ": cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_state_json(text.str(), file.string());
+  std::string text;
+  try {
+    text = base::read_file(file);
+  } catch (const base::ReadError& e) {
+    throw InputError(prefix(file.string()) + "cannot be read (" + e.detail() + ")");
+  }
+  return from_state_json(text, file.string());
 }
 
 }  // namespace playful::control

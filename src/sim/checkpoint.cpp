@@ -1,10 +1,10 @@
 // checkpoint.cpp: a run's state to and from JSON, checked member by member on reading.
 #include "playful/sim/checkpoint.hpp"
 
-#include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "base/json_reader.hpp"
+#include "playful/base/files.hpp"
 
 namespace playful::sim {
 
@@ -15,99 +15,7 @@ using nlohmann::json;
 constexpr const char* kFormat = "playful.checkpoint";
 constexpr int kVersion = 1;
 
-// reads members of one JSON object, with errors naming the file and the member's path
-class Reader {
- public:
-  Reader(const json& j, std::string source, std::string path)
-      : j_(j), source_(std::move(source)), path_(std::move(path)) {
-    if (!j_.is_object()) fail("is not an object");
-  }
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError("--resume '" + source_ +
-                     "': " + (path_.empty() ? "the file" : "'" + path_ + "'") + " " + what);
-  }
-
-  const json& member(const std::string& key) const {
-    auto it = j_.find(key);
-    if (it == j_.end()) Reader(j_, source_, join(key)).fail("is missing");
-    return *it;
-  }
-
-  Reader object(const std::string& key) const { return Reader(member(key), source_, join(key)); }
-
-  std::string text(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_string()) at(key).fail("is not a string");
-    return v.get<std::string>();
-  }
-
-  bool boolean(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_boolean()) at(key).fail("is not true or false");
-    return v.get<bool>();
-  }
-
-  std::uint64_t count(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_number_unsigned()) at(key).fail("is not a non-negative integer");
-    return v.get<std::uint64_t>();
-  }
-
-  double real(const std::string& key) const { return real_of(member(key), join(key)); }
-
-  std::vector<double> reals(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_array()) at(key).fail("is not an array");
-    std::vector<double> out;
-    out.reserve(v.size());
-    for (const auto& e : v) out.push_back(real_of(e, join(key)));
-    return out;
-  }
-
-  template <std::size_t N>
-  std::array<double, N> fixed(const std::string& key) const {
-    const auto v = reals(key);
-    if (v.size() != N) at(key).fail("does not have " + std::to_string(N) + " numbers");
-    std::array<double, N> a{};
-    std::copy(v.begin(), v.end(), a.begin());
-    return a;
-  }
-
-  std::vector<std::string> texts(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_array()) at(key).fail("is not an array");
-    std::vector<std::string> out;
-    for (const auto& e : v) {
-      if (!e.is_string()) at(key).fail("has an entry that is not a string");
-      out.push_back(e.get<std::string>());
-    }
-    return out;
-  }
-
-  const json& array(const std::string& key) const {
-    const json& v = member(key);
-    if (!v.is_array()) at(key).fail("is not an array");
-    return v;
-  }
-
-  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  Reader at(const std::string& key) const { return Reader(json::object(), source_, join(key)); }
-
-  double real_of(const json& v, const std::string& path) const {
-    if (!v.is_number())
-      Reader(json::object(), source_, path).fail("has an entry that is not a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d))
-      Reader(json::object(), source_, path).fail("has an entry that is not finite");
-    return d;
-  }
-
-  const json& j_;
-  std::string source_, path_;
-};
+std::string prefix(const std::string& source) { return "--resume '" + source + "': "; }
 
 json body_json(const physics::BodyState& b) {
   return {{"name", b.name},
@@ -171,35 +79,26 @@ std::string checkpoint_json(const Checkpoint& c) {
 }
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
-  json root = json::parse(text, nullptr, false);
-  if (root.is_discarded())
-    throw InputError("--resume '" + source + "': not a checkpoint (not valid JSON, or truncated)");
-  Reader r(root, source, "");
-  if (r.text("format") != kFormat) r.fail("is not a playful checkpoint (format)");
-  if (r.count("version") != static_cast<std::uint64_t>(kVersion))
-    r.fail("has an unsupported version");
+  const json root = base::JsonReader::parse(text, prefix(source));
+  const base::JsonReader r(root, prefix(source));
+  r.check_header(kFormat, kVersion, "playful checkpoint");
 
   // the run
   Checkpoint c;
   c.program = r.text("program");
   c.seed = r.count("seed");
-  for (const auto& p : r.array("parameters")) {
-    if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string())
-      Reader(json::object(), source, "parameters").fail("has an entry that is not [name, value]");
-    c.parameters.emplace_back(p[0].get<std::string>(), p[1].get<std::string>());
-  }
-  const Reader robot = r.object("robot");
+  c.parameters = r.text_pairs("parameters");
+  const base::JsonReader robot = r.object("robot");
   c.robot = robot.text("name");
   c.sensors = robot.texts("sensors");
   c.motors = robot.texts("motors");
 
   // the world
-  const Reader world = r.object("world");
+  const base::JsonReader world = r.object("world");
   c.world.time = world.real("time");
   c.world.steps = world.count("steps");
   c.world.rand_state = world.count("rand_state");
-  for (const auto& b : world.array("bodies")) {
-    const Reader body(b, source, world.join("bodies[]"));
+  for (const base::JsonReader& body : world.objects("bodies")) {
     physics::BodyState s;
     s.name = body.text("name");
     s.position = body.fixed<3>("position");
@@ -210,15 +109,11 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     c.world.bodies.push_back(std::move(s));
   }
   c.world.servo_targets = world.reals("servo_targets");
-  for (const auto& g : world.array("geom_order")) {
-    if (!g.is_number_unsigned() || g.get<std::uint64_t>() > 1000000)
-      Reader(json::object(), source, world.join("geom_order"))
-          .fail("has an entry that is not a geom index");
-    c.world.geom_order.push_back(static_cast<int>(g.get<std::uint64_t>()));
-  }
+  for (const std::uint64_t g : world.counts("geom_order", 1000000))
+    c.world.geom_order.push_back(static_cast<int>(g));
 
   // the loop, the controller, the recorder
-  const Reader ex = r.object("experiment");
+  const base::JsonReader ex = r.object("experiment");
   c.experiment.control_steps = ex.count("control_steps");
   c.experiment.holding = ex.boolean("holding");
   c.experiment.noise_rng = ex.text("noise_rng");
@@ -226,33 +121,30 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.experiment.x = ex.reals("x");
   c.experiment.x_noisy = ex.reals("x_noisy");
   c.experiment.y = ex.reals("y");
-  const json& controller = r.member("controller");
-  if (!controller.is_object())
-    Reader(json::object(), source, "controller").fail("is not an object");
-  c.controller = controller.dump();
-  const Reader recorder = r.object("recorder");
+  c.controller = r.object("controller").value().dump();
+  const base::JsonReader recorder = r.object("recorder");
   c.next_record = recorder.real("next_time");
   c.row_at_checkpoint = recorder.boolean("row_at_checkpoint");
   return c;
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw InputError("--resume '" + file.string() + "': no such file");
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError("--resume '" + file.string() + "': is not a file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("--resume '" + file.string() + "': cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("--resume '" + file.string() + "': cannot be read");
-  return parse_checkpoint(text.str(), file.string());
+  std::string text;
+  try {
+    text = base::read_file(file);
+  } catch (const base::ReadError& e) {
+    using Reason = base::ReadError::Reason;
+    const std::string head = prefix(file.string());
+    if (e.reason() == Reason::missing) throw InputError(head + "no such file");
+    if (e.reason() == Reason::not_a_file) throw InputError(head + "is not a file");
+    throw InputError(head + "cannot be read (" + e.detail() + ")");
+  }
+  return parse_checkpoint(text, file.string());
 }
 
 void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::uint64_t seed,
                           const ParamTable& params, const std::string& source) {
-  const std::string head = "--resume '" + source + "': ";
+  const std::string head = prefix(source);
   if (c.program != program)
     throw InputError(head + "written by '" + c.program + "', not by '" + program + "'");
   if (c.seed != seed)
@@ -275,7 +167,7 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
 }
 
 void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& source) {
-  const std::string head = "--resume '" + source + "': ";
+  const std::string head = prefix(source);
   const auto& robot = e.robot();
   if (c.robot != robot.name())
     throw InputError(head + "the robot is '" + c.robot + "', here '" + robot.name() + "'");

@@ -138,7 +138,7 @@ TEST(State, BadFilesThrowInputError) {
             std::string::npos);
   EXPECT_NE(expect_input_error("hello world").find("not valid JSON"), std::string::npos);
   EXPECT_FALSE(expect_input_error("").empty());
-  EXPECT_NE(expect_input_error("[1, 2, 3]").find("not a JSON object"), std::string::npos);
+  EXPECT_NE(expect_input_error("[1, 2, 3]").find("the file is not an object"), std::string::npos);
   EXPECT_NE(expect_input_error("{\"format\": \"something else\"}").find("format"),
             std::string::npos);
 
@@ -161,7 +161,7 @@ TEST(State, BadFilesThrowInputError) {
       std::string::npos);
   EXPECT_NE(expect_input_error(replaced("\"controller.epsC\"", "\"controller.epsX\"")).find("epsC"),
             std::string::npos);
-  EXPECT_NE(expect_input_error(replaced("\"b\":", "\"bb\":")).find("missing 'b'"),
+  EXPECT_NE(expect_input_error(replaced("\"b\":", "\"bb\":")).find("'b' is missing"),
             std::string::npos);
 
   // files: missing, and a truncated one on disk

@@ -206,7 +206,8 @@ class Homeokinesis : public Controller {
   /// continues from state_json() text of a brain with the same n and m (config included);
   /// throws InputError on malformed text or other sizes
   void restore_state_json(const std::string& text) override;
-  /// writes state_json() to a file; throws InputError when it cannot be written
+  /// writes state_json() to a file atomically (under "<file>.part", then renamed); throws
+  /// InputError naming the file and strerror when it cannot be written
   void save_state(const std::filesystem::path& file) const;
   /// rebuilds a controller from state_json() text; throws InputError on malformed or wrong-shape
   /// input
