@@ -10,7 +10,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -36,27 +35,47 @@ struct SpawnSetup {
   SpawnSetup& operator=(const SpawnSetup&) = delete;
 };
 
-// a pipe's two ends, closed on destruction unless released
-struct Pipe {
-  int ends[2] = {-1, -1};
-  Pipe() {
-    if (::pipe2(ends, O_CLOEXEC) != 0)
-      throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+// a file descriptor closed on destruction unless released
+class OwnedFd {
+ public:
+  explicit OwnedFd(int fd = -1) : fd_(fd) {}
+  ~OwnedFd() {
+    if (fd_ >= 0) ::close(fd_);
   }
-  ~Pipe() {
-    for (int fd : ends)
-      if (fd >= 0) ::close(fd);
+  OwnedFd(const OwnedFd&) = delete;
+  OwnedFd& operator=(const OwnedFd&) = delete;
+  int get() const { return fd_; }
+  int release() { return std::exchange(fd_, -1); }
+  void reset(int fd) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = fd;
   }
-  Pipe(const Pipe&) = delete;
-  Pipe& operator=(const Pipe&) = delete;
+
+ private:
+  int fd_;
 };
 
-// the file action that gives the child's stream `target` its output
-void redirect(posix_spawn_file_actions_t& actions, const Output& output, int target) {
-  if (output.is_null())
+[[noreturn]] void fail_errno(const std::string& what) {
+  throw std::runtime_error(what + ": " + std::strerror(errno));
+}
+
+// the file action that gives the child's stream `target` its output. A caller's descriptor 0-2
+// could be replaced by the action for another stream before it is duplicated, so the child
+// duplicates a copy above 2 (kept open in `copy` until the spawn) instead.
+void redirect(posix_spawn_file_actions_t& actions, const Output& output, int target,
+              OwnedFd& copy) {
+  if (output.is_inherit()) return;
+  if (output.is_null()) {
     posix_spawn_file_actions_addopen(&actions, target, "/dev/null", O_WRONLY, 0);
-  else if (!output.is_inherit())
-    posix_spawn_file_actions_adddup2(&actions, output.fd(), target);
+    return;
+  }
+  int source = output.fd();
+  if (source <= STDERR_FILENO) {
+    copy.reset(::fcntl(source, F_DUPFD_CLOEXEC, STDERR_FILENO + 1));
+    if (copy.get() < 0) fail_errno("cannot duplicate file descriptor " + std::to_string(source));
+    source = copy.get();
+  }
+  posix_spawn_file_actions_adddup2(&actions, source, target);
 }
 
 }  // namespace
@@ -84,15 +103,19 @@ Process::Process(const std::vector<std::string>& args, const ProcessOptions& opt
 
   // the standard streams, then the working folder (the program is looked up after the chdir)
   SpawnSetup setup;
-  std::optional<Pipe> input;
+  OwnedFd read_end, write_end;
   if (options.input == Input::pipe) {
-    input.emplace();
-    posix_spawn_file_actions_adddup2(&setup.actions, input->ends[0], STDIN_FILENO);
+    int ends[2];
+    if (::pipe2(ends, O_CLOEXEC) != 0) fail_errno("cannot make a pipe");
+    read_end.reset(ends[0]);
+    write_end.reset(ends[1]);
+    posix_spawn_file_actions_adddup2(&setup.actions, read_end.get(), STDIN_FILENO);
   } else if (options.input == Input::null) {
     posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
-  redirect(setup.actions, options.output, STDOUT_FILENO);
-  redirect(setup.actions, options.error, STDERR_FILENO);
+  OwnedFd output_copy, error_copy;
+  redirect(setup.actions, options.output, STDOUT_FILENO, output_copy);
+  redirect(setup.actions, options.error, STDERR_FILENO, error_copy);
   const std::string dir = options.working_dir.string();
   if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&setup.actions, dir.c_str());
 
@@ -120,10 +143,7 @@ Process::Process(const std::vector<std::string>& args, const ProcessOptions& opt
     throw std::runtime_error("cannot start '" + program_ + "': " + std::strerror(rc));
   }
   pid_ = pid;
-  if (input) {
-    input_fd_ = input->ends[1];
-    input->ends[1] = -1;
-  }
+  input_fd_ = write_end.release();
 }
 
 Process::~Process() { reap(); }

@@ -117,6 +117,22 @@ TEST(Process, InputFromAPipeOutputsToDescriptors) {
   EXPECT_EQ(err.text(), "oops\n");
 }
 
+TEST(Process, ADescriptorBelowThreeIsNotLostToAnotherStream) {
+  // the child's stderr to our stdout (here a file) while its stdout goes to /dev/null: the
+  // action for stdout must not replace what stderr is to get
+  TempFile file;
+  std::fflush(stdout);
+  const int saved = ::dup(STDOUT_FILENO);
+  ::dup2(file.fd(), STDOUT_FILENO);
+  ProcessOptions o;
+  o.error = Output::to(STDOUT_FILENO);
+  const ExitStatus s = run({"sh", "-c", "echo out; echo err >&2"}, o);
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  EXPECT_TRUE(s.ok());
+  EXPECT_EQ(file.text(), "err\n");
+}
+
 TEST(Process, InputAndOutputsDefaultToDevNull) {
   TempFile out;
   ProcessOptions o;
