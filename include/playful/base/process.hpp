@@ -77,12 +77,13 @@ struct ExitStatus {
 };
 
 /// A running program. The child starts with an empty signal mask and SIGPIPE at its default
-/// action, whatever this process blocks or ignores, and inherits no file descriptor but its
-/// three standard streams (when this process opened its own with close-on-exec, as playful
-/// does). Move-only. A process not waited for is waited for by the destructor, after its input
-/// pipe is closed: the children this library runs end by themselves at the end of their input
-/// (ffmpeg finishes the video it was sent; a kill would leave a broken file), and a destructor
-/// that kills could hit an unrelated process once the pid is reused elsewhere.
+/// action, whatever this process blocks or ignores; besides its three standard streams it
+/// inherits the descriptors of this process that are not close-on-exec (playful opens all of
+/// its own close-on-exec). Move-only. A process not waited for is waited for, not killed, by
+/// the destructor, after its input pipe is closed: the children run here end by themselves at
+/// the end of their input or script, and what they were doing is kept (ffmpeg finishes the
+/// video it was sent, where a kill would leave a broken file). The price: a child that never
+/// ends blocks the destructor.
 class Process {
  public:
   /// Starts args[0] with the arguments `args` (args[0] is also the child's argv[0]): a name
