@@ -23,6 +23,11 @@ int close_fd(int fd) { return ::close(fd) == 0 || errno == EINTR ? 0 : errno; }
 
 }  // namespace
 
+void UniqueFd::reset(int fd) noexcept {
+  if (fd_ >= 0 && fd_ != fd) ::close(fd_);
+  fd_ = fd;
+}
+
 AtomicFile::AtomicFile(const std::filesystem::path& path)
     : path_(path), part_(path.string() + ".part") {
   fd_ = ::open(part_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
@@ -106,16 +111,12 @@ ReadError::ReadError(const std::filesystem::path& path, Reason reason, int errno
 
 std::string read_file(const std::filesystem::path& path) {
   using Reason = ReadError::Reason;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const UniqueFd file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  const int fd = file.get();
   if (fd < 0) {
     const int e = errno;
     throw ReadError(path, e == ENOENT || e == ENOTDIR ? Reason::missing : Reason::unreadable, e);
   }
-  // the descriptor is closed on every way out
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw ReadError(path, Reason::unreadable, errno);
   if (!S_ISREG(st.st_mode)) throw ReadError(path, Reason::not_a_file, 0);

@@ -13,6 +13,8 @@
 #include <system_error>
 #include <utility>
 
+#include "playful/base/files.hpp"
+
 extern char** environ;
 
 namespace playful::base {
@@ -35,26 +37,6 @@ struct SpawnSetup {
   SpawnSetup& operator=(const SpawnSetup&) = delete;
 };
 
-// a file descriptor closed on destruction unless released
-class OwnedFd {
- public:
-  explicit OwnedFd(int fd = -1) : fd_(fd) {}
-  ~OwnedFd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  OwnedFd(const OwnedFd&) = delete;
-  OwnedFd& operator=(const OwnedFd&) = delete;
-  int get() const { return fd_; }
-  int release() { return std::exchange(fd_, -1); }
-  void reset(int fd) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = fd;
-  }
-
- private:
-  int fd_;
-};
-
 [[noreturn]] void fail_errno(const std::string& what) {
   throw std::runtime_error(what + ": " + std::strerror(errno));
 }
@@ -63,7 +45,7 @@ class OwnedFd {
 // could be replaced by the action for another stream before it is duplicated, so the child
 // duplicates a copy above 2 (kept open in `copy` until the spawn) instead.
 void redirect(posix_spawn_file_actions_t& actions, const Output& output, int target,
-              OwnedFd& copy) {
+              UniqueFd& copy) {
   if (output.is_inherit()) return;
   if (output.is_null()) {
     posix_spawn_file_actions_addopen(&actions, target, "/dev/null", O_WRONLY, 0);
@@ -103,7 +85,7 @@ Process::Process(const std::vector<std::string>& args, const ProcessOptions& opt
 
   // the standard streams, then the working folder (the program is looked up after the chdir)
   SpawnSetup setup;
-  OwnedFd read_end, write_end;
+  UniqueFd read_end, write_end;
   if (options.input == Input::pipe) {
     int ends[2];
     if (::pipe2(ends, O_CLOEXEC) != 0) fail_errno("cannot make a pipe");
@@ -113,7 +95,7 @@ Process::Process(const std::vector<std::string>& args, const ProcessOptions& opt
   } else if (options.input == Input::null) {
     posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
-  OwnedFd output_copy, error_copy;
+  UniqueFd output_copy, error_copy;
   redirect(setup.actions, options.output, STDOUT_FILENO, output_copy);
   redirect(setup.actions, options.error, STDERR_FILENO, error_copy);
   const std::string dir = options.working_dir.string();

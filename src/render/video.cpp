@@ -14,31 +14,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "playful/base/files.hpp"
 #include "playful/base/process.hpp"
 
 namespace playful::render {
 
 namespace {
-
-// a file descriptor closed on destruction
-class Fd {
- public:
-  explicit Fd(int fd = -1) : fd_(fd) {}
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  int get() const { return fd_; }
-  int release() {
-    int f = fd_;
-    fd_ = -1;
-    return f;
-  }
-
- private:
-  int fd_;
-};
 
 std::string errno_text(int e) { return std::strerror(e); }
 
@@ -133,7 +114,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   std::FILE* log = std::tmpfile();
   if (!log)
     throw std::runtime_error("VideoWriter: cannot create a temporary file: " + errno_text(errno));
-  Fd log_fd(::dup(fileno(log)));
+  base::UniqueFd log_fd(::dup(fileno(log)));
   std::fclose(log);
   if (log_fd.get() < 0) throw std::runtime_error("VideoWriter: dup failed: " + errno_text(errno));
   ::fcntl(log_fd.get(), F_SETFD, FD_CLOEXEC);

@@ -1,5 +1,6 @@
 // test_files.cpp: the atomic writer (part file, rename on commit, removal when abandoned or after
-// a failed write) and the whole-file reader with its kinds of failure.
+// a failed write), the whole-file reader with its kinds of failure, and the owned descriptor.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -146,4 +147,26 @@ TEST(ReadFile, FailuresSayWhy) {
   EXPECT_EQ(reason_of(dir.path / "none" / "x.json"), ReadError::Reason::missing);
   EXPECT_EQ(reason_of(dir.path), ReadError::Reason::not_a_file);
   EXPECT_EQ(reason_of("/dev/null"), ReadError::Reason::not_a_file);
+}
+
+TEST(UniqueFd, ClosesReleasesAndMoves) {
+  auto is_open = [](int fd) { return ::fcntl(fd, F_GETFD) != -1; };
+  int raw = -1;
+  {
+    UniqueFd fd(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+    raw = fd.get();
+    ASSERT_GE(raw, 0);
+    UniqueFd moved(std::move(fd));
+    EXPECT_EQ(fd.get(), -1);  // NOLINT(bugprone-use-after-move): the moved-from state is defined
+    EXPECT_EQ(moved.get(), raw);
+    EXPECT_TRUE(is_open(raw));
+  }
+  EXPECT_FALSE(is_open(raw));
+  UniqueFd kept(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+  const int released = kept.release();
+  EXPECT_EQ(kept.get(), -1);
+  EXPECT_TRUE(is_open(released));
+  kept.reset(released);
+  kept = UniqueFd();
+  EXPECT_FALSE(is_open(released));
 }

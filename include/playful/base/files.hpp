@@ -1,5 +1,5 @@
-// files.hpp: files written atomically (under "<path>.part", renamed when complete) and whole
-// files read into a string. Standard library and POSIX only.
+// files.hpp: files written atomically (under "<path>.part", renamed when complete), whole files
+// read into a string, and an owned file descriptor. Standard library and POSIX only.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +9,38 @@
 #include <string_view>
 
 namespace playful::base {
+
+/// An open file descriptor, closed when destroyed or reset. Move-only.
+class UniqueFd {
+ public:
+  /// Owns `fd` (-1: nothing).
+  explicit UniqueFd(int fd = -1) noexcept : fd_(fd) {}
+  /// Closes the descriptor, if any.
+  ~UniqueFd() { reset(); }
+  /// Takes over `other`'s descriptor.
+  UniqueFd(UniqueFd&& other) noexcept : fd_(other.release()) {}
+  /// Closes this one's descriptor, then takes over `other`'s.
+  UniqueFd& operator=(UniqueFd&& other) noexcept {
+    reset(other.release());
+    return *this;
+  }
+  UniqueFd(const UniqueFd&) = delete;
+  UniqueFd& operator=(const UniqueFd&) = delete;
+
+  /// The descriptor, or -1.
+  int get() const noexcept { return fd_; }
+  /// Gives the descriptor up without closing it, leaving -1.
+  int release() noexcept {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
+  /// Closes the descriptor, if any, and owns `fd` instead.
+  void reset(int fd = -1) noexcept;
+
+ private:
+  int fd_;
+};
 
 /// A file written under "<path>.part" and renamed to `path` by commit(), so that `path` never
 /// holds a partly written file, whatever happens to the writer. Destroyed uncommitted (an
