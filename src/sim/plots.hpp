@@ -17,15 +17,11 @@ bool write_plots(const std::filesystem::path& dir, const std::vector<std::string
                  std::size_t n, std::size_t m, const physics::Arena* arena);
 
 /// Writes `dir`/plot.gp with a program's own gnuplot commands and runs it in `dir` when gnuplot
-/// is on the PATH. Returns false when gnuplot is missing or failed.
+/// is installed. Returns false when gnuplot is missing or failed.
 bool write_plot_script(const std::filesystem::path& dir, const std::string& script);
 
-/// Finds a program on the PATH; empty when missing.
-std::filesystem::path find_program(const std::string& name);
-
-/// Runs a program with an argument vector (no shell) in folder `cwd`, its output to /dev/null;
-/// returns its exit status, or -1 when it could not be started.
-int run_program(const std::filesystem::path& program, const std::vector<std::string>& args,
-                const std::filesystem::path& cwd);
+/// Runs `gnuplot plot.gp` in `dir`, its output to /dev/null; false when gnuplot is not
+/// installed (not in PATH), could not be started or failed.
+bool run_gnuplot(const std::filesystem::path& dir);
 
 }  // namespace playful::sim

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "frames.hpp"
+#include "playful/base/files.hpp"
 #include "playful/sim/program.hpp"
 #include "playful/sim/recorder.hpp"
 #include "plots.hpp"
@@ -55,7 +56,7 @@ int Run::execute(Experiment& e) {
   auto write_checkpoint = [&] {
     const auto c = capture_checkpoint(e, program_, opts_.seed, params_, series.next_time(),
                                       series.last_row_time() == e.time());
-    write_file_atomically(opts_.out / "checkpoint.json", checkpoint_json(c));
+    base::write_file_atomically(opts_.out / "checkpoint.json", checkpoint_json(c));
   };
   const bool progress = !opts_.quiet && isatty(STDERR_FILENO);
   RunLoop loop(e, program_, end_s, CheckpointSchedule(every, e.time()), write_checkpoint, progress);
@@ -106,7 +107,7 @@ int Run::write_outputs(const std::vector<std::string>& columns,
     }
     csv += '\n';
   }
-  write_file_atomically(opts_.out / "series.csv", csv);
+  base::write_file_atomically(opts_.out / "series.csv", csv);
 
   // the summary, as for a run with a world
   const Outcome outcome;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "playful/base/files.hpp"
 #include "playful/sim/recorder.hpp"
 
 namespace playful::sim {
@@ -127,7 +128,7 @@ MetricsSink& Summary::metrics() { return *impl_; }
 void Summary::write(const std::filesystem::path& folder) const {
   nlohmann::json j = impl_->root;
   j["metrics"] = impl_->metrics;
-  write_file_atomically(folder / "summary.json", j.dump(2) + "\n");
+  base::write_file_atomically(folder / "summary.json", j.dump(2) + "\n");
 }
 
 }  // namespace playful::sim
