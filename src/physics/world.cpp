@@ -102,6 +102,8 @@ void WorldConfig::bind(ParamTable& table, const std::string& prefix) {
              "a body faster than this counts as diverged");
   table.real(prefix + ".max_angular_speed", max_angular_speed, Range::positive(1e9), "rad/s",
              "a body spinning faster than this counts as diverged");
+  table.real(prefix + ".bounce_velocity", bounce_velocity, {0, 100}, "m/s",
+             "slower contacts do not bounce");
 }
 
 void Material::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
@@ -359,7 +361,7 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
     s.soft_erp = h * m.stiffness / denom;
     s.soft_cfm = 1.0 / denom;
     s.bounce = m.bounce;
-    s.bounce_vel = 0.01;
+    s.bounce_vel = cfg.bounce_velocity;
     s.slip1 = m.slip;
     s.slip2 = m.slip;
     dJointID c = dJointCreateContact(world, contacts, &contact[i]);

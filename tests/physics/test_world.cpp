@@ -101,6 +101,40 @@ TEST(World, FreeFallFollowsGravity) {
   EXPECT_NEAR(b.linear_velocity()[2], -9.81, 1e-9);
 }
 
+namespace {
+// the highest the ball gets after its first landing, dropped from 1 m onto a bouncy floor
+double rebound_height(double bounce_velocity) {
+  WorldConfig c;
+  c.bounce_velocity = bounce_velocity;
+  World w(c);
+  // a stiff, heavily damped surface whose spring does not rebound: a bounce is ODE's
+  // restitution alone
+  Material bouncy;
+  bouncy.bounce = 0.8;
+  bouncy.stiffness = 1e7;
+  bouncy.damping = 1e6;
+  w.add_ground(bouncy);
+  BodySpec spec = sphere_spec(0.1, 1.0);
+  spec.geom.material = bouncy;
+  Body& ball = w.add_body(spec);
+  double top = 0;
+  bool landed = false;
+  for (int i = 0; i < 300; ++i) {
+    w.step();
+    landed = landed || ball.position()[2] < 0.11;
+    if (landed) top = std::max(top, ball.position()[2]);
+  }
+  return top;
+}
+}  // namespace
+
+TEST(World, BounceVelocityDecidesWhichContactsBounce) {
+  // the ball lands at about 4.4 m/s: with restitution 0.8 it rebounds to about 0.64 m under the
+  // default threshold, and not at all when contacts slower than 10 m/s may not bounce
+  EXPECT_GT(rebound_height(0.01), 0.4);
+  EXPECT_LT(rebound_height(10), 0.12);
+}
+
 TEST(World, BoxOnSlopeStaysWithHighFriction) { EXPECT_LT(slide_distance(1.0), 0.01); }
 
 TEST(World, BoxOnSlopeSlidesWithLowFriction) { EXPECT_GT(slide_distance(0.1), 0.5); }

@@ -33,6 +33,7 @@ struct WorldConfig {
   int max_contacts = 8;           ///< contact points per colliding pair
   double max_speed = 200;         ///< divergence bound on any body's linear speed, m/s
   double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
+  double bounce_velocity = 0.01;    ///< a bouncy contact slower than this does not bounce, m/s
   /// throws InputError naming the first bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "world") const;
   /// declares every member in `table` under "<prefix>.<member>"
