@@ -1,6 +1,7 @@
 // fuzz target: the command line's parsers. Each line of the input is given to the parameter
 // table (bound to the real configs of the programs), to Duration::parse and to parse_size. Bad
-// input may only ever throw InputError; after any accepted assignment every config validates.
+// input may only ever throw InputError; after any accepted assignment every value is within
+// its declared range.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -54,19 +55,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
     }
     try {
+      // the syntax only; the range is render.width's and render.height's, as --size does it
       const auto [w, h] = sim::parse_size(line);
-      if (w < 16 || h < 16 || w > 8192 || h > 8192) __builtin_trap();
+      if (w < 1 || h < 1 || w > 1000000 || h > 1000000) __builtin_trap();
+      table.set("render.width", std::to_string(w));
+      table.set("render.height", std::to_string(h));
     } catch (const InputError&) {
     }
   }
 
-  // whatever the table accepted is within the documented ranges
-  world.validate();
-  body.validate();
-  brain.validate();
-  experiment.validate();
-  render.validate();
-  camera.validate();
-  video.validate();
+  // whatever the table accepted is within its declared range (a throw here is a crash); the
+  // checks across members may still reject a combination, but only with InputError
+  for (const auto& p : table.params()) p.check();
+  try {
+    table.validate();
+    world.validate();
+    body.validate();
+    brain.validate();
+    experiment.validate();
+    render.validate();
+    camera.validate();
+    video.validate();
+  } catch (const InputError&) {
+  }
   return 0;
 }
