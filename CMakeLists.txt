@@ -44,6 +44,7 @@ endif()
 
 if(PLAYFUL_BUILD_SIMULATIONS)
   add_subdirectory(simulations)
+  add_subdirectory(tools)
 endif()
 
 if(PLAYFUL_BUILD_TESTS)

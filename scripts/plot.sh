@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# (Re)makes the PNG plots of a run from its series.csv, with gnuplot and the plot.gp script that
-# every run writes into its output folder (sensors.png, motors.png, learning.png, track.png; the
-# one_dim program writes one_dim.png).
+# (Re)makes the PNG plots of a run from its series.csv, as the run draws them: the series is
+# reduced to the same time bins, plot.gp is written again and gnuplot draws sensors.png,
+# motors.png, learning.png and track.png (the one_dim program's plot.gp draws one_dim.png).
+# Uses the playful-plot program named by $PLAYFUL_PLOT, else the build's (build/bin/), else the
+# one on PATH.
 #   scripts/plot.sh RUN_DIR
 # Exit status: 0 plots written; 1 gnuplot is missing or failed; 2 a bad argument or run folder.
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 fail() {
   local code=$1
@@ -19,15 +22,14 @@ dir=$1
 [ -e "$dir" ] || fail 2 "'$dir' does not exist"
 [ -d "$dir" ] || fail 2 "'$dir' is not a folder"
 [ -f "$dir/series.csv" ] || fail 2 "'$dir' holds no series.csv: not the output folder of a run"
-if [ ! -f "$dir/plot.gp" ]; then
-  fail 2 "'$dir' holds no plot.gp: the run was made with --no-plots; run it again without --no-plots to get plot.gp"
-fi
 [ -w "$dir" ] || fail 2 "'$dir' is not writable: the plots are written next to series.csv"
 command -v gnuplot >/dev/null 2>&1 || fail 1 "gnuplot not found: install it (Debian: sudo apt-get install gnuplot-nox)"
+plot=${PLAYFUL_PLOT:-$root/build/bin/playful-plot}
+[ -x "$plot" ] || plot=$(command -v playful-plot || true)
+[ -n "$plot" ] || fail 1 "playful-plot not found: build playful (scripts/build.sh) or install it"
 
-# plot.gp names its files relative to the run folder
 before=$(date +%s)
-(cd -- "$dir" && gnuplot plot.gp) || fail 1 "gnuplot failed on '$dir/plot.gp'"
+"$plot" "$dir" || exit $?
 
 made=()
 for f in "$dir"/*.png; do

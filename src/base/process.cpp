@@ -3,6 +3,7 @@
 #include "playful/base/process.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -143,6 +144,57 @@ Process& Process::operator=(Process&& other) noexcept {
     input_fd_ = std::exchange(other.input_fd_, -1);
   }
   return *this;
+}
+
+namespace {
+
+// blocks SIGPIPE in this thread while alive; a SIGPIPE raised meanwhile is consumed, not delivered
+class SigpipeBlock {
+ public:
+  SigpipeBlock() {
+    sigemptyset(&pipe_set_);
+    sigaddset(&pipe_set_, SIGPIPE);
+    sigset_t pending;
+    sigpending(&pending);
+    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
+    pthread_sigmask(SIG_BLOCK, &pipe_set_, &old_);
+  }
+  ~SigpipeBlock() {
+    sigset_t pending;
+    sigpending(&pending);
+    if (!was_pending_ && sigismember(&pending, SIGPIPE) == 1) {
+      timespec zero{0, 0};
+      while (sigtimedwait(&pipe_set_, nullptr, &zero) == -1 && errno == EINTR) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  SigpipeBlock(const SigpipeBlock&) = delete;
+  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
+
+ private:
+  sigset_t pipe_set_;
+  sigset_t old_;
+  bool was_pending_ = false;
+};
+
+}  // namespace
+
+int Process::write_input(const void* data, std::size_t size) {
+  if (input_fd_ < 0) return EBADF;
+  // a child that has gone makes the write fail with EPIPE instead of killing this process
+  SigpipeBlock no_sigpipe;
+  const auto* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(input_fd_, p, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return 0;
 }
 
 void Process::close_input() {

@@ -3,14 +3,12 @@
 #include "playful/render/video.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <stdexcept>
 #include <vector>
 
@@ -22,36 +20,6 @@ namespace playful::render {
 namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
-
-// blocks SIGPIPE in this thread while alive; a SIGPIPE raised meanwhile is consumed, not delivered
-class SigpipeBlock {
- public:
-  SigpipeBlock() {
-    sigemptyset(&pipe_set_);
-    sigaddset(&pipe_set_, SIGPIPE);
-    sigset_t pending;
-    sigpending(&pending);
-    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
-    pthread_sigmask(SIG_BLOCK, &pipe_set_, &old_);
-  }
-  ~SigpipeBlock() {
-    sigset_t pending;
-    sigpending(&pending);
-    if (!was_pending_ && sigismember(&pending, SIGPIPE) == 1) {
-      timespec zero{0, 0};
-      while (sigtimedwait(&pipe_set_, nullptr, &zero) == -1 && errno == EINTR) {
-      }
-    }
-    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
-  }
-  SigpipeBlock(const SigpipeBlock&) = delete;
-  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
-
- private:
-  sigset_t pipe_set_;
-  sigset_t old_;
-  bool was_pending_ = false;
-};
 
 std::string format_fps(double fps) {
   char buf[32];
@@ -176,20 +144,10 @@ void VideoWriter::write(const Image& image) {
                              std::to_string(image.width) + "x" + std::to_string(image.height) +
                              ", the video is " + std::to_string(width_) + "x" +
                              std::to_string(height_));
-  SigpipeBlock no_sigpipe;
-  const std::uint8_t* p = image.rgb.data();
-  std::size_t left = image.rgb.size();
-  while (left > 0) {
-    ssize_t n = ::write(encoder_->input_fd(), p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      int e = errno;
-      std::string detail = error_output();
-      throw std::runtime_error("ffmpeg stopped accepting frames for '" + path_.string() + "' (" +
-                               errno_text(e) + ")" + (detail.empty() ? "" : ": " + detail));
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  if (const int e = encoder_->write_input(image.rgb.data(), image.rgb.size()); e != 0) {
+    std::string detail = error_output();
+    throw std::runtime_error("ffmpeg stopped accepting frames for '" + path_.string() + "' (" +
+                             errno_text(e) + ")" + (detail.empty() ? "" : ": " + detail));
   }
   ++frames_;
 }

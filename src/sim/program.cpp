@@ -131,6 +131,7 @@ Program::Program(std::string name, std::string description, std::string default_
       default_simtime_(std::move(default_simtime)) {}
 
 int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
+  const auto started = std::chrono::steady_clock::now();
   // the renderer's and the metrics' parameters are bound last so that a program can change their
   // defaults first
   if (!render_bound_) {
@@ -209,6 +210,7 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
     const OutputFolder folder(opts.out);
     Run run(name_, opts, params_, render_, camera_, video_, metrics_);
     run.resume_ = std::move(resume);
+    run.started_ = started;
     try {
       return body(run);
     } catch (const InputError&) {

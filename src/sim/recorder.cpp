@@ -120,6 +120,7 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
     if (c.find(',') != std::string::npos) throw std::logic_error("column name with a comma: " + c);
   // one row can take up to 32 bytes per column
   buffer_.assign(kBlock + 32 * columns_.size() + 64, '\0');
+  row_.assign(columns_.size(), 0.0);
 
   // the file under its part name until finish()
   file_ = std::make_unique<base::AtomicFile>(path);
@@ -153,18 +154,21 @@ void SeriesRecorder::append(double v) {
 
 void SeriesRecorder::record(const Experiment& e) {
   if (!file_) return;
-  // format the row into the buffer
-  append(e.time());
-  for (double v : e.sensors()) append(v);
-  for (double v : e.motors()) append(v);
-  for (double v : e.inspectables()) append(v);
+  // the row's values, then formatted into the buffer
+  double* v = row_.data();
+  *v++ = e.time();
+  for (double x : e.sensors()) *v++ = x;
+  for (double y : e.motors()) *v++ = y;
+  for (double i : e.inspectables()) *v++ = i;
   const auto pose = e.robot().main_body().pose();
-  append(pose.position[0]);
-  append(pose.position[1]);
-  append(pose.position[2]);
-  append(pose.rotation[8]);
-  append(e.arena() ? e.arena()->ring(pose.position) : 0);
+  *v++ = pose.position[0];
+  *v++ = pose.position[1];
+  *v++ = pose.position[2];
+  *v++ = pose.rotation[8];
+  *v++ = e.arena() ? e.arena()->ring(pose.position) : 0;
+  for (double x : row_) append(x);
   buffer_[used_ - 1] = '\n';
+  if (listener_) listener_(row_);
   ++rows_;
   last_row_time_ = e.time();
   if (used_ >= kBlock) flush_buffer();

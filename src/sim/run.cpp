@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "frames.hpp"
 #include "playful/base/files.hpp"
@@ -17,15 +19,23 @@ namespace playful::sim {
 
 namespace {
 
-// the line a run ends with on stdout (unless --quiet), and its error on stderr
+// the line a run ends with on stdout (unless --quiet): the whole run's wall time, what the user
+// waited for, beside the loop's own; and its error on stderr
 void print_closing(const std::string& program, const RunOptions& o, double simulated_s,
-                   double wall_s, const Outcome& outcome) {
+                   double wall_s, double loop_s, const Outcome& outcome) {
+  auto factor = [simulated_s](double s) { return s > 0 ? simulated_s / s : 0.0; };
   if (!o.quiet)
-    std::printf("%s: %s simulated in %.2f s (%.0fx real time), status %s, outputs in %s\n",
-                program.c_str(), format_seconds(simulated_s).c_str(), wall_s,
-                wall_s > 0 ? simulated_s / wall_s : 0.0, outcome.status.c_str(),
-                o.out.string().c_str());
+    std::printf(
+        "%s: %s simulated in %.2f s (%.0fx real time; the loop %.2f s, %.0fx), status %s, "
+        "outputs in %s\n",
+        program.c_str(), format_seconds(simulated_s).c_str(), wall_s, factor(wall_s), loop_s,
+        factor(loop_s), outcome.status.c_str(), o.out.string().c_str());
   if (outcome.code != exit_code::ok) std::fprintf(stderr, "error: %s\n", outcome.message.c_str());
+}
+
+// wall-clock seconds since `start`
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
@@ -48,6 +58,15 @@ int Run::execute(Experiment& e) {
   if (opts_.frames || opts_.video) {
     frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_);
     e.add_observer(*frames);
+  }
+  // the plots: the rows reduced as they are recorded, gnuplot started now so that its start-up
+  // overlaps the run
+  std::optional<PlotData> plot;
+  std::optional<Gnuplot> gnuplot;
+  if (opts_.plots) {
+    plot.emplace(series.columns());
+    series.set_listener([&plot](std::span<const double> row) { plot->add_row(row); });
+    gnuplot.emplace(opts_.out);
   }
   // the first row; a resumed run writes it only where the saved run wrote one
   if (!resume_ || resume_->row_at_checkpoint) series.record(e);
@@ -73,9 +92,14 @@ int Run::execute(Experiment& e) {
   };
   close([&] { series.finish(); });
   if (frames) close([&] { frames->finish(); });
+  PlotContext context{program_, {}};
+  if (e.arena()) context.rings.assign(e.arena()->rings().begin(), e.arena()->rings().end());
+  if (plot) write_plot_script(opts_.out, plot_scripts(*plot, context), &*gnuplot);
+  // the summary last, so that its wall time is the whole run's
   Summary summary(program_, opts_, params_);
   summary.outcome(outcome);
-  summary.times(e.time(), end_s, loop.wall_s(), e.control_steps(), e.world().steps());
+  const double wall_s = since(started_);
+  summary.times(e.time(), end_s, wall_s, loop.wall_s(), e.control_steps(), e.world().steps());
   summary.robot(e.robot());
   summary.arena(e.arena());
   if (resume_) summary.resumed(opts_.resume.string(), resume_->world.time);
@@ -83,10 +107,7 @@ int Run::execute(Experiment& e) {
   for (auto* m : metrics_) m->report(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
   summary.write(opts_.out);
-  if (opts_.plots)
-    write_plots(opts_.out, series.columns(), e.robot().sensor_count(), e.robot().motor_count(),
-                e.arena());
-  print_closing(program_, opts_, e.time(), loop.wall_s(), outcome);
+  print_closing(program_, opts_, e.time(), wall_s, loop.wall_s(), outcome);
   return outcome.code;
 }
 
@@ -109,17 +130,18 @@ int Run::write_outputs(const std::vector<std::string>& columns,
   }
   base::write_file_atomically(opts_.out / "series.csv", csv);
 
-  // the summary, as for a run with a world
+  // the plot, then the summary, as for a run with a world
+  if (opts_.plots) write_plot_script(opts_.out, {plot_script});
   const Outcome outcome;
   Summary summary(program_, opts_, params_);
   summary.outcome(outcome);
-  summary.times(simulated_s, simulated_s, wall_s, steps, 0);
+  const double whole_s = since(started_);
+  summary.times(simulated_s, simulated_s, whole_s, wall_s, steps, 0);
   summary.arena(nullptr);
   if (metrics) metrics(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
   summary.write(opts_.out);
-  if (opts_.plots) write_plot_script(opts_.out, plot_script);
-  print_closing(program_, opts_, simulated_s, wall_s, outcome);
+  print_closing(program_, opts_, simulated_s, whole_s, wall_s, outcome);
   return outcome.code;
 }
 

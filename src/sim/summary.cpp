@@ -94,13 +94,15 @@ void Summary::outcome(const Outcome& outcome) {
     j["message"] = outcome.message;
 }
 
-void Summary::times(double simulated_s, double requested_s, double wall_s,
+void Summary::times(double simulated_s, double requested_s, double wall_s, double loop_wall_s,
                     std::uint64_t control_steps, std::uint64_t physics_steps) {
   auto& j = impl_->root;
   j["simulated_s"] = simulated_s;
   j["requested_s"] = requested_s;
   j["wall_s"] = wall_s;
   j["realtime_factor"] = wall_s > 0 ? simulated_s / wall_s : 0.0;
+  j["loop_wall_s"] = loop_wall_s;
+  j["loop_realtime_factor"] = loop_wall_s > 0 ? simulated_s / loop_wall_s : 0.0;
   j["control_steps"] = control_steps;
   j["physics_steps"] = physics_steps;
 }
@@ -115,6 +117,15 @@ void Summary::robot(const physics::Robot& r) {
 
 void Summary::arena(const physics::Arena* arena) {
   impl_->root["arena"] = arena ? arena->name() : "none";
+  // its walls, from the inside out, for the track plot (scripts/plot.sh reads them back)
+  auto rings = nlohmann::json::array();
+  if (arena)
+    for (const auto& r : arena->rings())
+      rings.push_back({{"half_size", r.half_size},
+                       {"thickness", r.thickness},
+                       {"height", r.height},
+                       {"barrier", r.barrier}});
+  impl_->root["arena_rings"] = rings;
 }
 
 void Summary::resumed(const std::string& checkpoint, double from_s) {

@@ -35,12 +35,14 @@ class Summary {
   Summary& operator=(const Summary&) = delete;
   /// the outcome
   void outcome(const Outcome& outcome);
-  /// the simulated time reached and asked for, s, the wall time, s, and the steps taken
-  void times(double simulated_s, double requested_s, double wall_s, std::uint64_t control_steps,
-             std::uint64_t physics_steps);
+  /// the simulated time reached and asked for, s; the wall time of the whole run (from the
+  /// start of the program to its outputs, what the user waited for) and of the loop alone, s;
+  /// and the steps taken
+  void times(double simulated_s, double requested_s, double wall_s, double loop_wall_s,
+             std::uint64_t control_steps, std::uint64_t physics_steps);
   /// the robot's name, sensors, motors, mass and degrees of freedom
   void robot(const physics::Robot& robot);
-  /// the arena's name, or "none"
+  /// the arena's name, or "none", and its walls ("arena_rings", from the inside out)
   void arena(const physics::Arena* arena);
   /// a resumed run: the checkpoint and the time it continued from, s
   void resumed(const std::string& checkpoint, double from_s);

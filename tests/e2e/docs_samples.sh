@@ -81,13 +81,18 @@ grep -q '"forward_m"' out/my_robot/summary.json || fail "my_robot: no forward_m 
 [ -f out/by_hand/brain.json ] || fail "by_hand: no brain.json"
 
 # scripts/plot.sh: remakes the plots (with gnuplot), rejects what is not a run folder
+# (with the installed playful-plot, the one this build made), also without the run's plot.gp
 plot=$source/scripts/plot.sh
+export PLAYFUL_PLOT=$scratch/prefix/bin/playful-plot
 weird="$scratch/a run 'with' \"quotes\" \$HOME"
 cp -r out/my_robot "$weird"
-rm -f "$weird"/*.png
+rm -f "$weird"/*.png "$weird/plot.gp"
 if command -v gnuplot >/dev/null 2>&1; then
   bash "$plot" "$weird" >/dev/null || fail "plot.sh on a folder with quotes and spaces"
-  [ -f "$weird/learning.png" ] && [ -f "$weird/track.png" ] || fail "plot.sh wrote no plots"
+  for f in sensors motors learning track; do
+    [ -f "$weird/$f.png" ] || fail "plot.sh wrote no $f.png"
+  done
+  [ -f "$weird/plot.gp" ] || fail "plot.sh wrote no plot.gp"
 fi
 expect_bad() {
   local needle=$1 code err
@@ -96,8 +101,6 @@ expect_bad() {
   [ "$code" -eq 2 ] || { fail "plot.sh $* -> exit $code, expected 2"; return; }
   case "$err" in error:*"$needle"*) ;; *) fail "plot.sh $* -> '$err' does not say '$needle'" ;; esac
 }
-rm "$weird/plot.gp"
-expect_bad "no plot.gp" "$weird"
 expect_bad "does not exist" "$scratch/no such folder"
 expect_bad "not a folder" "$scratch/project/main.cpp"
 expect_bad "no series.csv" "$scratch/project"

@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -104,8 +105,13 @@ class Process {
   /// The child's process id, or -1 once waited for.
   pid_t pid() const { return pid_; }
   /// The write end of the child's input pipe (Input::pipe), or -1 (no pipe, or closed). Writes
-  /// to it raise SIGPIPE when the child has gone: block or ignore it around the writes.
+  /// to it raise SIGPIPE when the child has gone: write through write_input() instead.
   int input_fd() const { return input_fd_; }
+  /// Writes all of `data` (`size` bytes) to the input pipe, retrying on EINTR, with SIGPIPE
+  /// blocked in this thread meanwhile: a child that has gone makes it fail rather than kill
+  /// this process. Returns 0, or the errno of the failed write (EPIPE: the child has gone;
+  /// EBADF: no input pipe).
+  int write_input(const void* data, std::size_t size);
   /// Closes the input pipe, so that the child reads end-of-file. Calling it again does nothing.
   void close_input();
   /// Closes the input pipe, waits for the child (retrying on EINTR) and returns how it ended.

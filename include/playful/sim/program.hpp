@@ -7,6 +7,7 @@
 //   return program.main(argc, argv, [&](playful::sim::Run& run) { ...; run.execute(experiment); });
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -110,6 +111,7 @@ class Run {
   std::vector<Metric*> metrics_;
   std::vector<std::function<void(MetricsSink&)>> metric_functions_;
   std::optional<Checkpoint> resume_;
+  std::chrono::steady_clock::time_point started_;  // when the program's main began
 };
 
 /// An experiment program's command line and driver.

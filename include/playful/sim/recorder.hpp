@@ -3,8 +3,10 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,11 @@ class SeriesRecorder : public StepObserver {
   void set_next_time(double t) { next_time_ = t; }
   /// the simulated time of the last row written, s (NaN before the first)
   double last_row_time() const { return last_row_time_; }
+  /// calls `listener` with every row written from now on, its values in the columns' order
+  /// (the plots reduce the rows as they are recorded); it must not allocate
+  void set_listener(std::function<void(std::span<const double>)> listener) {
+    listener_ = std::move(listener);
+  }
 
  private:
   void append(double v);
@@ -51,6 +58,8 @@ class SeriesRecorder : public StepObserver {
   double next_time_ = 0;
   std::vector<std::string> columns_;
   std::vector<char> buffer_;
+  std::vector<double> row_;  // the row's values, sized once
+  std::function<void(std::span<const double>)> listener_;
   std::size_t used_ = 0;
   std::size_t rows_ = 0;
   double last_row_time_ = std::numeric_limits<double>::quiet_NaN();

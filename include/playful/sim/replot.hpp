@@ -1,0 +1,15 @@
+// replot.hpp: the plots of a finished run, remade from what it wrote.
+#pragma once
+
+#include <filesystem>
+
+namespace playful::sim {
+
+/// Remakes the plots of a run's output folder from its series (series.csv) and summary.json,
+/// exactly as the run draws them: the series is reduced to the same time bins and plot.gp is
+/// written again. A series without a body (one_dim's) is drawn by the plot.gp the run wrote.
+/// Returns false when gnuplot is not installed or failed; throws InputError when `run_dir` is not
+/// a run's output folder (no series, unreadable, malformed).
+bool remake_plots(const std::filesystem::path& run_dir);
+
+}  // namespace playful::sim
