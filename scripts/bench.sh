@@ -3,7 +3,11 @@
 # run of 10 simulated minutes, and prints one table: per item the median time, the x-real-time
 # factor where it applies, and the ratios full loop / bare ODE and controller / physics.
 # Usage: scripts/bench.sh [build folder]   (default build/)
+# A second table times the whole process of dog_barriers with its default flags (the plots
+# drawn) and with --no-plots, in alternating pairs, at each length of PLOT_LENGTHS, and gives the
+# median of each and of the pairs' ratios: what the plots cost at every run length.
 # Environment: MIN_TIME (s per benchmark repetition, default 0.1), REPS (repetitions, default 3),
+# PLOT_LENGTHS (default "1m 10m 1h 6h"), PAIRS (pairs per length, default 3),
 # SIMTIME (the whole run's simulated time, default 10m), RUN_ARGS (more options for that run, e.g.
 # "--set world.quick_iterations=30 --set dog.servo_mode=velocity --set dog.damping_factor=1",
 # the earlier setting).
@@ -17,6 +21,8 @@ build=${1:-$root/build}
 min_time=${MIN_TIME:-0.1}
 reps=${REPS:-3}
 simtime=${SIMTIME:-10m}
+plot_lengths=${PLOT_LENGTHS:-1m 10m 1h 6h}
+pairs=${PAIRS:-3}
 read -r -a run_args <<<"${RUN_ARGS:-}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -104,3 +110,27 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
       if (v["bare " cfg] > 0) row("ratio controller n = m = 12 / physics (" cfg ")", sprintf("%.3f", c12 / v["bare " cfg]), "")
     }
   }' "$work/results.tsv"
+
+# the plots' cost: whole processes with and without them, in alternating pairs
+wall_of() {  # wall_of ARGS...: the whole process' wall time in seconds
+  local start end
+  start=$(date +%s%N)
+  "$build/bin/dog_barriers" --quiet --seed 1 "$@" >/dev/null
+  end=$(date +%s%N)
+  awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f\n", (b - a) / 1e9 }'
+}
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+printf '\n| %-10s | %16s | %16s | %14s |\n' "simulated" "with plots (s)" "--no-plots (s)" "ratio"
+printf '|%s|%s|%s|%s|\n' "------------" "------------------" "------------------" "----------------"
+for length in $plot_lengths; do
+  : >"$work/with" && : >"$work/without" && : >"$work/ratio"
+  for _ in $(seq "$pairs"); do
+    a=$(wall_of --simtime "$length" --out "$work/plots" "${run_args[@]}")
+    b=$(wall_of --simtime "$length" --no-plots --out "$work/noplots" "${run_args[@]}")
+    echo "$a" >>"$work/with"
+    echo "$b" >>"$work/without"
+    awk -v a="$a" -v b="$b" 'BEGIN { printf "%.4f\n", a / b }' >>"$work/ratio"
+  done
+  printf '| %-10s | %16s | %16s | %14s |\n' "$length" "$(median <"$work/with")" \
+    "$(median <"$work/without")" "$(median <"$work/ratio")"
+done

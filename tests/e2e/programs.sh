@@ -47,6 +47,18 @@ check_program() {
   if [ -s "$scratch/$name.log" ]; then fail "$name: --quiet printed: $(head -n 2 "$scratch/$name.log")"; else pass; fi
   if check_csv "$out/series.csv"; then pass; else fail "$name: series.csv malformed or missing"; fi
   if check_summary "$out/summary.json" "${metrics[@]}"; then pass; else fail "$name: summary.json"; fi
+  # the four plots, when gnuplot is there, and remade the same from series.csv alone
+  if command -v gnuplot >/dev/null 2>&1; then
+    local f missing=""
+    for f in sensors motors learning track; do [ -s "$out/$f.png" ] || missing+=" $f.png"; done
+    if [ -z "$missing" ]; then pass; else fail "$name: no$missing"; fi
+    local before after
+    before=$(cd "$out" && md5sum sensors.png motors.png learning.png track.png)
+    rm -f "$out"/*.png "$out/plot.gp"
+    "$bin/playful-plot" "$out" >/dev/null 2>&1
+    after=$(cd "$out" && md5sum sensors.png motors.png learning.png track.png 2>/dev/null)
+    if [ "$before" = "$after" ]; then pass; else fail "$name: playful-plot drew other plots"; fi
+  fi
 
   # the parameter listing names the body's, the controller's and the arena's parameters
   local listing
