@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   g++ make cmake pkg-config
   libode-dev libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0
-  libgtest-dev libbenchmark-dev libpng-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox clang-format-14
 )
 

@@ -12,9 +12,10 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
     target_link_libraries(${target} PRIVATE playful::${layer} GTest::gtest GTest::gtest_main)
     # a test may include its layer's internal headers as "<layer>/<header>"
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    # the base layer's tests include its internal JSON reader, which needs nlohmann-json
+    # the base layer's tests include its internal JSON reader, which needs nlohmann-json, and
+    # read gzip files back with zlib's own reader
     if(layer STREQUAL "base")
-      target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+      target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
     endif()
     target_compile_definitions(${target} PRIVATE
       PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -19,6 +19,7 @@ constexpr Range kRecordInterval{0, 1e6};
 struct Flags {
   std::vector<std::string> sets;
   std::string simtime, seed = "1", size = "640x480", out, checkpoint_every, resume;
+  std::string series_format = "csv";
   bool list_params = false, no_plots = false;
 };
 
@@ -45,6 +46,8 @@ void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
       ->capture_default_str();
   value("--record-interval", o.record_interval,
         "simulated seconds between rows of series.csv (0: every control step)")
+      ->capture_default_str();
+  value("--series-format", f.series_format, "csv, or csv.gz: series.csv.gz, gzip-compressed")
       ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress line and no closing line");
   app.add_flag("--no-plots", f.no_plots, "do not write plot.gp nor run gnuplot");
@@ -170,6 +173,10 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
     if (!kRecordInterval.contains(opts.record_interval))
       throw InputError("--record-interval: " + format_real(opts.record_interval) +
                        " is out of range " + kRecordInterval.text());
+    const auto format = parse_series_format(flags.series_format);
+    if (!format)
+      throw InputError("--series-format: '" + flags.series_format + "' is not one of csv|csv.gz");
+    opts.series_format = *format;
     opts.out = flags.out;
     opts.plots = !flags.no_plots;
 

@@ -14,6 +14,11 @@ namespace playful::sim {
 namespace {
 constexpr std::size_t kBlock = 1 << 16;  // bytes written to the file at once
 
+// series.csv.gz: zlib's fastest level, compressed in a thread of its own so that the step loop
+// only copies its blocks (docs/performance.md, "Series compression", has the measurements)
+constexpr base::GzipOptions kSeriesGzip{.level = 1, .strategy = base::GzipStrategy::standard,
+                                        .background = true};
+
 // the powers of ten that are exact doubles, and the digit pairs "00" to "99"
 constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
@@ -106,8 +111,31 @@ char* format_number(char* out, double v) {
   return out + 4;
 }
 
+std::string_view series_format_name(SeriesFormat format) {
+  return format == SeriesFormat::csv_gz ? "csv.gz" : "csv";
+}
+
+std::optional<SeriesFormat> parse_series_format(std::string_view name) {
+  for (const auto f : {SeriesFormat::csv, SeriesFormat::csv_gz})
+    if (name == series_format_name(f)) return f;
+  return std::nullopt;
+}
+
+std::filesystem::path series_path(const std::filesystem::path& csv_path, SeriesFormat format) {
+  return format == SeriesFormat::csv_gz ? std::filesystem::path(csv_path.string() + ".gz")
+                                        : csv_path;
+}
+
+void write_series_file(const std::filesystem::path& csv_path, SeriesFormat format,
+                       std::string_view csv) {
+  if (format == SeriesFormat::csv_gz)
+    base::write_gzip_file_atomically(series_path(csv_path, format), csv);
+  else
+    base::write_file_atomically(csv_path, csv);
+}
+
 SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path,
-                               double interval)
+                               double interval, SeriesFormat format)
     : interval_(interval), next_time_(e.time() + interval) {
   if (!(interval >= 0)) throw std::invalid_argument("recorder: negative interval");
   // the columns: time, sensors, motors, inspectables, body pose, ring
@@ -122,11 +150,14 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
   buffer_.assign(kBlock + 32 * columns_.size() + 64, '\0');
 
   // the file under its part name until finish()
-  file_ = std::make_unique<base::AtomicFile>(path);
+  if (format == SeriesFormat::csv_gz)
+    gzip_ = std::make_unique<base::GzipFile>(series_path(path, format), kSeriesGzip);
+  else
+    file_ = std::make_unique<base::AtomicFile>(path);
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
   header += '\n';
-  file_->write(header);
+  write_out(header.data(), header.size());
 }
 
 SeriesRecorder::~SeriesRecorder() {
@@ -152,7 +183,7 @@ void SeriesRecorder::append(double v) {
 }
 
 void SeriesRecorder::record(const Experiment& e) {
-  if (!file_) return;
+  if (!file_ && !gzip_) return;
   // format the row into the buffer
   append(e.time());
   for (double v : e.sensors()) append(v);
@@ -170,17 +201,28 @@ void SeriesRecorder::record(const Experiment& e) {
   if (used_ >= kBlock) flush_buffer();
 }
 
+void SeriesRecorder::write_out(const char* data, std::size_t size) {
+  if (gzip_)
+    gzip_->write(data, size);
+  else
+    file_->write(data, size);
+}
+
 void SeriesRecorder::flush_buffer() {
-  if (used_) file_->write(buffer_.data(), used_);
+  if (used_) write_out(buffer_.data(), used_);
   used_ = 0;
 }
 
 void SeriesRecorder::finish() {
-  if (!file_) return;
+  if (!file_ && !gzip_) return;
   // a failed write is reported again here; the part file goes with the recorder
   flush_buffer();
   const std::unique_ptr<base::AtomicFile> file = std::move(file_);
-  file->commit();
+  const std::unique_ptr<base::GzipFile> gzip = std::move(gzip_);
+  if (gzip)
+    gzip->commit();
+  else
+    file->commit();
 }
 
 }  // namespace playful::sim

@@ -38,7 +38,7 @@ int Run::execute(Experiment& e) {
   if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
 
   // the observers: the series, the standard metrics, the program's metrics, the frames
-  SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval);
+  SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval, opts_.series_format);
   if (resume_) series.set_next_time(resume_->next_record);
   StandardMetrics standard(e, metrics_config_);
   e.add_observer(series);
@@ -107,7 +107,7 @@ int Run::write_outputs(const std::vector<std::string>& columns,
     }
     csv += '\n';
   }
-  base::write_file_atomically(opts_.out / "series.csv", csv);
+  write_series_file(opts_.out / "series.csv", opts_.series_format, csv);
 
   // the summary, as for a run with a world
   const Outcome outcome;

@@ -73,6 +73,7 @@ Summary::Summary(const std::string& program, const RunOptions& o, const ParamTab
   j["seed"] = o.seed;
   j["options"] = {{"simtime", o.simtime.text()},
                   {"record_interval", o.record_interval},
+                  {"series_format", std::string(series_format_name(o.series_format))},
                   {"frames", o.frames},
                   {"video", o.video},
                   {"fps", o.fps},

@@ -4,7 +4,9 @@
 #   of the uninterrupted run after 5 s;
 # - a bad checkpoint (missing, truncated, garbage, another program, other parameters or seed,
 #   wrong shapes) gives exit 2, one line "error: ..." and no output;
-# - SIGTERM ends a long run cleanly: exit 130, status "interrupted", complete series.csv;
+# - a resumed run writes its series in the format asked for (--series-format csv.gz);
+# - SIGTERM ends a long run cleanly: exit 130, status "interrupted", complete series.csv (and a
+#   whole series.csv.gz with --series-format csv.gz);
 # - absurd servo power blows the world up: exit 3, time and body named, outputs complete.
 #   checkpoint.sh BIN_DIR SCRATCH_DIR
 set -uo pipefail
@@ -50,6 +52,11 @@ if [ -n "$line" ] && cmp -s <(tail -n +"$line" full/series.csv) <(tail -n +2 res
 else fail "the resumed series differs from the full run after 5 s"; fi
 [ "$(wc -l < resumed/series.csv)" -gt 50 ] && pass || fail "resumed series too short"
 grep -q '"resumed"' resumed/summary.json && pass || fail "summary does not say resumed"
+# resumed with --series-format csv.gz: the same rows, gzip-compressed, and no series.csv
+"$prog" "${run[@]}" --simtime 10s --resume first/checkpoint.json --series-format csv.gz --out resumed_gz; code=$?
+[ $code -eq 0 ] && [ ! -e resumed_gz/series.csv ] && pass || fail "resumed csv.gz run -> exit $code"
+zcat resumed_gz/series.csv.gz 2>/dev/null | cmp -s - resumed/series.csv && pass ||
+  fail "the resumed series.csv.gz differs from the resumed series.csv"
 
 # bad checkpoints: exit 2, one line naming the problem, no output
 expect_bad() {
@@ -99,6 +106,16 @@ wait $pid; code=$?
 grep -q '"status": "interrupted"' long/summary.json 2>/dev/null && pass || fail "summary status not interrupted"
 complete long
 [ "$(wc -l < long/series.csv)" -gt 2 ] && pass || fail "interrupted series has no rows"
+# SIGTERM during a csv.gz run: the stream is ended, a whole gzip file, no .part
+"$prog" --quiet --seed 1 --no-plots --simtime 1h --series-format csv.gz --out long_gz & pid=$!
+for _ in $(seq 1 300); do [ -e long_gz/series.csv.gz.part ] && break; sleep 0.1; done
+sleep 1
+kill -TERM $pid
+wait $pid; code=$?
+[ $code -eq 130 ] && pass || fail "SIGTERM (csv.gz) -> exit $code, expected 130"
+[ -z "$(find long_gz -name '*.part')" ] && gzip -t long_gz/series.csv.gz 2>/dev/null && pass ||
+  fail "interrupted csv.gz run: series.csv.gz missing, damaged or left as .part"
+[ "$(zcat long_gz/series.csv.gz | wc -l)" -gt 2 ] && pass || fail "interrupted series.csv.gz has no rows"
 # the interrupted run saved where it stopped, and that checkpoint can be resumed
 [ -s long/checkpoint.json ] && pass || fail "the interrupted run wrote no checkpoint"
 "$prog" --quiet --seed 1 --no-plots --simtime 0s --resume long/checkpoint.json --out long_resumed && pass ||

@@ -80,6 +80,10 @@ expect_bad "--checkpoint-every" --checkpoint-every 0
 expect_bad "-1s" --checkpoint-every -1s
 expect_bad "--resume" --resume ""
 expect_bad "nowhere.json" --resume nowhere.json
+expect_bad "error: --series-format: 'x' is not one of csv|csv.gz" --series-format x
+expect_bad "--series-format: 'CSV' is not one of csv|csv.gz" --series-format CSV
+expect_bad "--series-format: 'gz' is not one of" --series-format gz
+expect_bad "--series-format: '' is not one of" --series-format ""
 
 # the output folder: a file in the way, a folder under a file
 touch "$scratch/a_file"

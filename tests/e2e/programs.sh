@@ -2,7 +2,7 @@
 # The experiment programs, each seen from outside: a short quiet run exits 0 and writes a
 # series.csv whose rows all have the header's column count and a summary.json with status ok
 # and the standard metrics; --params lists the body's, the controller's and the arena's
-# parameters; a bad --set exits 2.
+# parameters; a bad --set exits 2; --series-format csv.gz writes the same series gzip-compressed.
 #   programs.sh BIN_DIR SCRATCH_DIR
 set -uo pipefail
 bin=$1 scratch=$2
@@ -123,6 +123,27 @@ code=$?
 if [ $code -eq 0 ] && check_csv "$scratch/one_dim/series.csv" &&
    check_summary "$scratch/one_dim/summary.json" mean_tle_last_min mean_model_error_last_min; then pass
 else fail "one_dim: exit $code or bad outputs"; fi
+
+# --series-format csv.gz: series.csv.gz and no series.csv, which decompressed is byte for byte the
+# series.csv of the same run (dog_barriers and one_dim as run above: the recorder and the table)
+check_gzip() {
+  local name=$1 csv=$2; shift 2
+  local out=$scratch/${name}_gz code
+  "$bin/$name" "$@" --no-plots --series-format csv.gz --out "$out" >"$out.log" 2>&1
+  code=$?
+  if [ $code -ne 0 ]; then fail "$name csv.gz: exit $code ($(tail -n 2 "$out.log"))"; return; fi
+  if [ -s "$out/series.csv.gz" ] && [ ! -e "$out/series.csv" ] &&
+     [ -z "$(find "$out" -name '*.part')" ]; then pass
+  else fail "$name csv.gz: $(ls "$out" | tr '\n' ' ') instead of series.csv.gz alone"; fi
+  if zcat "$out/series.csv.gz" | cmp -s - "$csv"; then pass
+  else fail "$name csv.gz: zcat series.csv.gz differs from the csv run's series.csv"; fi
+  if grep -q '^    "series_format": "csv.gz",$' "$out/summary.json"; then pass
+  else fail "$name csv.gz: summary.json options lack series_format csv.gz"; fi
+}
+check_gzip dog_barriers "$scratch/dog_barriers/series.csv" --quiet --simtime 5s --seed 3
+check_gzip one_dim "$scratch/one_dim/series.csv" --quiet --simtime 50s
+if grep -q '^    "series_format": "csv",$' "$scratch/dog_barriers/summary.json"; then pass
+else fail "summary.json options lack series_format csv"; fi
 
 echo "programs: $passes passed, $failures failed"
 [ $failures -eq 0 ]

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "playful/base/files.hpp"
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/crawler.hpp"
@@ -145,6 +146,44 @@ TEST(Recorder, WritesHeaderAndRowsAtTheInterval) {
     ++rows;
   }
   EXPECT_EQ(rows, 20);
+}
+
+TEST(Recorder, CsvGzIsTheSameTextCompressed) {
+  // the same run recorded both ways: series.csv.gz (under its part name until finished)
+  // decompresses to series.csv, byte for byte
+  const auto dir = std::filesystem::temp_directory_path() / "playful_test_recorder_gz";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "csv");
+  std::filesystem::create_directories(dir / "gz");
+  for (auto format : {sim::SeriesFormat::csv, sim::SeriesFormat::csv_gz}) {
+    const bool gz = format == sim::SeriesFormat::csv_gz;
+    const auto path = dir / (gz ? "gz" : "csv") / "series.csv";
+    Rig rig(1);
+    sim::SeriesRecorder rec(*rig.experiment, path, 0, format);
+    rig.experiment->add_observer(rec);
+    for (int i = 0; i < 2000; ++i) rig.experiment->step();  // 40 s, a row every step
+    EXPECT_TRUE(std::filesystem::exists(sim::series_path(path, format).string() + ".part"));
+    rec.finish();
+    EXPECT_EQ(rec.rows(), 2000u);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "gz" / "series.csv"));
+  const std::string csv = base::read_file(dir / "csv" / "series.csv");
+  const std::string gz = base::read_file(dir / "gz" / "series.csv.gz");
+  EXPECT_GT(csv.size(), 1u << 17);  // more than a block
+  EXPECT_EQ(gz.substr(0, 2), "\x1f\x8b");
+  EXPECT_LT(gz.size(), csv.size() / 2);
+  EXPECT_EQ(base::read_text(dir / "gz" / "series.csv.gz"), csv);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Recorder, SeriesFormatNames) {
+  EXPECT_EQ(sim::series_format_name(sim::SeriesFormat::csv), "csv");
+  EXPECT_EQ(sim::series_format_name(sim::SeriesFormat::csv_gz), "csv.gz");
+  EXPECT_EQ(sim::parse_series_format("csv.gz"), sim::SeriesFormat::csv_gz);
+  EXPECT_EQ(sim::parse_series_format("csv"), sim::SeriesFormat::csv);
+  EXPECT_EQ(sim::parse_series_format("gz"), std::nullopt);
+  EXPECT_EQ(sim::series_path("out/series.csv", sim::SeriesFormat::csv_gz), "out/series.csv.gz");
+  EXPECT_EQ(sim::series_path("out/series.csv", sim::SeriesFormat::csv), "out/series.csv");
 }
 
 TEST(Metrics, LeftRestOnlyWhenMoving) {

@@ -1,9 +1,11 @@
-// files.hpp: files written atomically (under "<path>.part", renamed when complete), whole files
-// read into a string, and an owned file descriptor. Standard library and POSIX only.
+// files.hpp: files written atomically (under "<path>.part", renamed when complete), plain or
+// gzip-compressed; whole files read into a string, gzip ones decompressed; and an owned file
+// descriptor. Standard library, POSIX and zlib.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -89,6 +91,74 @@ class AtomicFile {
 /// std::runtime_error with the path and strerror on failure (and leaves no part file).
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
 
+/// What zlib's compressor looks for (its `strategy`); every one writes standard gzip.
+enum class GzipStrategy {
+  standard,  ///< repeated strings at any distance, then Huffman codes (Z_DEFAULT_STRATEGY)
+  runs,      ///< only runs of one byte, then Huffman codes (Z_RLE): fast on text without long
+             ///< repeats, such as a series' digits
+  huffman,   ///< Huffman codes alone (Z_HUFFMAN_ONLY)
+};
+
+/// How a GzipFile compresses.
+struct GzipOptions {
+  /// zlib's compression level, 1 (fastest) to 9 (smallest); docs/performance.md has the
+  /// measurements behind the defaults
+  int level = 1;
+  /// what the compressor looks for
+  GzipStrategy strategy = GzipStrategy::standard;
+  /// compress in a thread of the file's own: write() copies into one of four 64 KB blocks
+  /// (allocated once) and hands each full one over, waiting only when all four are taken
+  bool background = false;
+};
+
+/// A gzip file (RFC 1952, one member, no name and no time stamp in its header) written through
+/// an AtomicFile: the same part file "<path>.part", renamed by commit(), removed when abandoned
+/// or after a failed write. Compresses with zlib as it is written (or, with
+/// GzipOptions::background, in a thread of its own), into an output buffer of 64 KB allocated
+/// once; the compressor's own state is allocated once too. Give it large blocks. Not for use
+/// from two threads at once. Move-only.
+class GzipFile {
+ public:
+  /// Creates (or truncates) "<path>.part". Throws std::runtime_error "cannot write <part>:
+  /// <strerror>" when it cannot, std::invalid_argument for a level outside 1 .. 9.
+  explicit GzipFile(const std::filesystem::path& path, const GzipOptions& options = {});
+  /// Removes the part file unless committed (ending the background thread first); never throws.
+  ~GzipFile();
+  /// Takes over `other`'s file; `other` is left committed (it removes nothing).
+  GzipFile(GzipFile&& other) noexcept;
+  /// Drops this object's file (as the destructor does), then takes over `other`'s.
+  GzipFile& operator=(GzipFile&& other) noexcept;
+  GzipFile(const GzipFile&) = delete;
+  GzipFile& operator=(const GzipFile&) = delete;
+
+  /// Compresses and appends `size` bytes. Throws std::runtime_error "cannot write <part>: <why>";
+  /// after such a failure every write and commit() throws it again (in the background, a
+  /// failed write is reported by a later write() or by commit()). Throws std::logic_error after
+  /// commit().
+  void write(const char* data, std::size_t size);
+  /// Appends `text`; as write(data, size).
+  void write(std::string_view text) { write(text.data(), text.size()); }
+  /// Compresses what is left (waiting for the background thread), ends the stream, closes the
+  /// part file and renames it to `path`, as AtomicFile::commit() does (and throws as it does).
+  void commit();
+
+  /// True until commit() (or a move from this object).
+  bool is_open() const;
+  /// The final name.
+  const std::filesystem::path& path() const;
+  /// The name written until commit(): path() + ".part".
+  const std::filesystem::path& part_path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes `text` to `path` gzip-compressed and atomically, as GzipFile does. Throws
+/// std::runtime_error with the path and the reason on failure (and leaves no part file).
+void write_gzip_file_atomically(const std::filesystem::path& path, std::string_view text,
+                                const GzipOptions& options = {});
+
 /// Why read_file failed. what() is "cannot read '<path>': <detail()>".
 class ReadError : public std::runtime_error {
  public:
@@ -96,11 +166,13 @@ class ReadError : public std::runtime_error {
   enum class Reason {
     missing,     ///< no such file (or a folder on the way is missing)
     not_a_file,  ///< a folder, a device, a FIFO: anything but a regular file
-    unreadable,  ///< opening or reading failed otherwise (permissions, I/O)
+    unreadable,  ///< opening or reading failed otherwise (permissions, I/O, damaged gzip data)
   };
   /// The failure to read `path`, with strerror(`errno_value`) as the detail (but for
   /// not_a_file).
   ReadError(const std::filesystem::path& path, Reason reason, int errno_value);
+  /// The failure to read `path`, with `detail` saying what went wrong.
+  ReadError(const std::filesystem::path& path, Reason reason, std::string detail);
   /// The kind of failure.
   Reason reason() const { return reason_; }
   /// The file that could not be read.
@@ -117,5 +189,12 @@ class ReadError : public std::runtime_error {
 /// The whole content of the regular file `path`. Throws ReadError when it is missing, is not a
 /// regular file or cannot be read.
 std::string read_file(const std::filesystem::path& path);
+
+/// The whole text of the regular file `path`: decompressed when the file is gzip (it starts
+/// with gzip's magic bytes 1f 8b, whatever its name; concatenated members are read as one, as
+/// zcat does), else as read_file returns it. Throws ReadError as read_file does, with the reason
+/// unreadable and a detail "damaged gzip data: <zlib's message>" when the data do not decompress
+/// (a truncated file included).
+std::string read_text(const std::filesystem::path& path);
 
 }  // namespace playful::base

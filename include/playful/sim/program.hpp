@@ -22,6 +22,7 @@
 #include "playful/sim/duration.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
+#include "playful/sim/recorder.hpp"
 
 namespace playful::sim {
 
@@ -50,7 +51,9 @@ struct RunOptions {
   int height = 480;               ///< frame height, pixels (render.height, or --size)
   bool quiet = false;             ///< --quiet: no progress line, no closing line
   double record_interval = 0.05;  ///< --record-interval, s of simulated time between rows
-  bool plots = true;              ///< write plot.gp and, with gnuplot, the PNG plots
+  /// --series-format: series.csv as text (csv) or gzip-compressed as series.csv.gz (csv.gz)
+  SeriesFormat series_format = SeriesFormat::csv;
+  bool plots = true;                         ///< write plot.gp and, with gnuplot, the PNG plots
   std::optional<Duration> checkpoint_every;  ///< --checkpoint-every; none: no checkpoints
   std::filesystem::path resume;              ///< --resume FILE; empty: a fresh run
 };
@@ -80,8 +83,9 @@ class Run {
   /// total simulated time.
   int execute(Experiment& experiment);
   /// For programs without a physics world (one_dim): writes `columns` and `rows` as
-  /// series.csv, summary.json (with the metrics of `metrics`), and plot.gp with `plot_script`
-  /// (gnuplot commands run in the output folder); returns the exit status (0).
+  /// series.csv (series.csv.gz with --series-format csv.gz), summary.json (with the metrics of
+  /// `metrics`), and plot.gp with `plot_script` (gnuplot commands run in the output folder);
+  /// returns the exit status (0).
   int write_outputs(const std::vector<std::string>& columns,
                     const std::vector<std::vector<double>>& rows, double simulated_s,
                     std::uint64_t steps, double wall_s,

@@ -1,29 +1,57 @@
-// recorder.hpp: writes series.csv, one row per record interval of simulated time: time, every
-// sensor and motor by name, the controller's inspectables, the main body's position and the ring.
+// recorder.hpp: writes series.csv (or series.csv.gz), one row per record interval of simulated
+// time: time, every sensor and motor by name, the controller's inspectables, the main body's
+// position and the ring.
 #pragma once
 
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "playful/sim/experiment.hpp"
 
 namespace playful::base {
 class AtomicFile;
+class GzipFile;
 }  // namespace playful::base
 
 namespace playful::sim {
 
-/// Writes series.csv. The file is written under "<name>.part" (a base::AtomicFile) and renamed
-/// when finished, so a crash never leaves a truncated file that looks complete. Rows are formatted
-/// into a buffer sized once; the file is written in large blocks.
+/// How a series is stored (--series-format).
+enum class SeriesFormat {
+  csv,     ///< plain text, series.csv
+  csv_gz,  ///< the same text gzip-compressed, series.csv.gz (zcat, Python's gzip and pandas read
+           ///< it)
+};
+
+/// The format's name on the command line and in summary.json: "csv" or "csv.gz".
+std::string_view series_format_name(SeriesFormat format);
+
+/// The format named `name` ("csv" or "csv.gz"), or none.
+std::optional<SeriesFormat> parse_series_format(std::string_view name);
+
+/// The file a series of `format` is written to, given its csv name: `csv_path` itself for csv,
+/// `csv_path` + ".gz" for csv.gz.
+std::filesystem::path series_path(const std::filesystem::path& csv_path, SeriesFormat format);
+
+/// Writes the whole text `csv` to series_path(`csv_path`, `format`), atomically (one_dim's
+/// table). Throws std::runtime_error with the path and the reason on failure.
+void write_series_file(const std::filesystem::path& csv_path, SeriesFormat format,
+                       std::string_view csv);
+
+/// Writes series.csv, or series.csv.gz. The file is written under "<name>.part" (a
+/// base::AtomicFile, or a base::GzipFile on one) and renamed when finished, so a crash never
+/// leaves a truncated file that looks complete. Rows are formatted into a buffer sized once; the
+/// file is written in large blocks.
 class SeriesRecorder : public StepObserver {
  public:
-  /// opens `path` (as path + ".part") and writes the header; `interval` in s (0: every step).
-  /// Throws std::runtime_error if the file cannot be opened.
-  SeriesRecorder(const Experiment& experiment, const std::filesystem::path& path, double interval);
+  /// opens series_path(`path`, `format`) (as that + ".part") and writes the header; `interval`
+  /// in s (0: every step). Throws std::runtime_error if the file cannot be opened.
+  SeriesRecorder(const Experiment& experiment, const std::filesystem::path& path, double interval,
+                 SeriesFormat format = SeriesFormat::csv);
   ~SeriesRecorder() override;
   SeriesRecorder(const SeriesRecorder&) = delete;
   SeriesRecorder& operator=(const SeriesRecorder&) = delete;
@@ -46,7 +74,9 @@ class SeriesRecorder : public StepObserver {
  private:
   void append(double v);
   void flush_buffer();
-  std::unique_ptr<base::AtomicFile> file_;  // null once finished
+  void write_out(const char* data, std::size_t size);
+  std::unique_ptr<base::AtomicFile> file_;  // csv; null once finished
+  std::unique_ptr<base::GzipFile> gzip_;    // csv.gz; null once finished
   double interval_;
   double next_time_ = 0;
   std::vector<std::string> columns_;
