@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# (Re)makes the PNG plots of a run from its series.csv, as the run draws them: the series is
+# (Re)makes the PNG plots of a run from its series.csv (or series.csv.gz), as the run draws them: the series is
 # reduced to the same time bins, plot.gp is written again and gnuplot draws sensors.png,
 # motors.png, learning.png and track.png (the one_dim program's plot.gp draws one_dim.png).
 # Uses the playful-plot program named by $PLAYFUL_PLOT, else the build's (build/bin/), else the
@@ -21,7 +21,8 @@ dir=$1
 [ -n "$dir" ] || fail 2 "the run folder is an empty path"
 [ -e "$dir" ] || fail 2 "'$dir' does not exist"
 [ -d "$dir" ] || fail 2 "'$dir' is not a folder"
-[ -f "$dir/series.csv" ] || fail 2 "'$dir' holds no series.csv: not the output folder of a run"
+[ -f "$dir/series.csv" ] || [ -f "$dir/series.csv.gz" ] ||
+  fail 2 "'$dir' holds no series.csv nor series.csv.gz: not the output folder of a run"
 [ -w "$dir" ] || fail 2 "'$dir' is not writable: the plots are written next to series.csv"
 command -v gnuplot >/dev/null 2>&1 || fail 1 "gnuplot not found: install it (Debian: sudo apt-get install gnuplot-nox)"
 plot=${PLAYFUL_PLOT:-$root/build/bin/playful-plot}

@@ -61,14 +61,16 @@ int main(int argc, char** argv) {
       m.number("mean_tle_last_min", e_sum / in_window);
       m.number("mean_model_error_last_min", xi_sum / in_window);
     };
+    const std::string series = run.series_source();
     const std::string plot =
         "set datafile separator ','\nset terminal pngcairo size 1000,600 noenhanced\nset grid\n"
         "set output 'one_dim.png'\nset title 'one-dimensional loop: feedback c and amplitude of "
         "x'\n"
         "set xlabel 'step'\nset ylabel 'c'\nset y2label 'RMS of x'\nset y2tics\n"
-        "plot 'series.csv' using 1:3 with lines lw 2 title 'c', "
-        "'series.csv' using 1:5 axes x1y2 with lines title 'RMS x', "
-        "'series.csv' using 1:6 axes x1y2 with lines title 'RMS noise'\n";
+        "plot " +
+        series + " using 1:3 with lines lw 2 title 'c', " + series +
+        " using 1:5 axes x1y2 with lines title 'RMS x', " + series +
+        " using 1:6 axes x1y2 with lines title 'RMS noise'\n";
     return run.write_outputs({"step", "t", "c", "h", "amplitude_rms", "noise_rms", "E", "xi_norm"},
                              rows, total, loop.steps, wall, metrics, plot);
   });

@@ -44,13 +44,16 @@ std::vector<std::string_view> split(std::string_view line) {
 }  // namespace
 
 bool remake_plots(const std::filesystem::path& dir) {
-  const auto file = dir / "series.csv";
+  // series.csv, or the series.csv.gz of a --series-format csv.gz run
   std::error_code ec;
+  auto file = dir / "series.csv";
+  if (!std::filesystem::exists(file, ec)) file += ".gz";
   if (!std::filesystem::exists(file, ec))
-    throw InputError("'" + dir.string() + "' holds no series.csv: not the output folder of a run");
+    throw InputError("'" + dir.string() +
+                     "' holds no series.csv nor series.csv.gz: not the output folder of a run");
   std::string text;
   try {
-    text = base::read_file(file);
+    text = base::read_text(file);
   } catch (const base::ReadError& e) {
     throw InputError(e.what());
   }

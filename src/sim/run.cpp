@@ -48,7 +48,7 @@ int Run::execute(Experiment& e) {
   if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
 
   // the observers: the series, the standard metrics, the program's metrics, the frames
-  SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval);
+  SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval, opts_.series_format);
   if (resume_) series.set_next_time(resume_->next_record);
   StandardMetrics standard(e, metrics_config_);
   e.add_observer(series);
@@ -111,6 +111,11 @@ int Run::execute(Experiment& e) {
   return outcome.code;
 }
 
+std::string Run::series_source() const {
+  return opts_.series_format == SeriesFormat::csv_gz ? "'< gzip -dc series.csv.gz'"
+                                                     : "'series.csv'";
+}
+
 int Run::write_outputs(const std::vector<std::string>& columns,
                        const std::vector<std::vector<double>>& rows, double simulated_s,
                        std::uint64_t steps, double wall_s,
@@ -128,7 +133,7 @@ int Run::write_outputs(const std::vector<std::string>& columns,
     }
     csv += '\n';
   }
-  base::write_file_atomically(opts_.out / "series.csv", csv);
+  write_series_file(opts_.out / "series.csv", opts_.series_format, csv);
 
   // the plot, then the summary, as for a run with a world
   if (opts_.plots) write_plot_script(opts_.out, {plot_script});

@@ -5,7 +5,8 @@
 
 namespace playful::sim {
 
-/// Remakes the plots of a run's output folder from its series (series.csv) and summary.json,
+/// Remakes the plots of a run's output folder from its series (series.csv, or
+/// series.csv.gz) and summary.json,
 /// exactly as the run draws them: the series is reduced to the same time bins and plot.gp is
 /// written again. A series without a body (one_dim's) is drawn by the plot.gp the run wrote.
 /// Returns false when gnuplot is not installed or failed; throws InputError when `run_dir` is not
