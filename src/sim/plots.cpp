@@ -97,20 +97,20 @@ void heat_maps(std::string& gp, const Envelope& env, std::size_t first,
         quoted(what + ": each channel over time, one column per time bin") + "\n";
   gp += "set lmargin 16\nset rmargin 12\nset ytics (" + tics + ")\nset yrange [" +
         std::to_string(n) + "-0.5:-0.5]\nset xlabel 't [" + u.name + "]'\n";
-  // a bin's column index to the time of its centre
-  std::string x("(");
-  x += text(env.start()) + " + ($1 + 0.5) * " + text(env.width()) + ") / " + text(u.seconds);
+  // the matrices' column indices on the hidden x2 axis, spanning exactly the time axis below: no
+  // expression evaluated per pixel
   const double end = env.start() + env.width() * static_cast<double>(env.bins());
   gp += "set xrange [" + text(env.start() / u.seconds) + ":" + text(end / u.seconds) + "]\n";
+  gp += "set x2range [-0.5:" + text(static_cast<double>(env.bins()) - 0.5) + "]\nunset x2tics\n";
   gp +=
       "set title 'mean within each bin'\nset cbrange [-1:1]\n"
       "set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', "
       "1 '#b2182b')\n";
-  gp += "plot $" + what + "_mean matrix using " + x + ":2:3 with image notitle\n";
+  gp += "plot $" + what + "_mean matrix using 1:2:3 axes x2y1 with image notitle\n";
   gp +=
       "set title 'range (max - min) within each bin: how much it moves'\nset cbrange [0:2]\n"
       "set palette defined (0 '#ffffff', 0.5 '#6baed6', 2 '#08306b')\n";
-  gp += "plot $" + what + "_range matrix using " + x + ":2:3 with image notitle\n";
+  gp += "plot $" + what + "_range matrix using 1:2:3 axes x2y1 with image notitle\n";
   gp += "unset multiplot\n";
 }
 
