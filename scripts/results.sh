@@ -68,7 +68,7 @@ printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 # the tables and the pictures
 mkdir -p "$root/docs/images/results"
 python3 - "$out" "$root/docs/results.md" <<'PY'
-import json, os, sys
+import json, os, shutil, sys
 out, doc = sys.argv[1], sys.argv[2]
 
 def load(name):
@@ -170,7 +170,7 @@ motion_table("Snakes on a flat floor (5 simulated minutes)",
 motion_table("Sphere and wheeled robot in a walled square (5 simulated minutes)",
              [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in (1, 2, 3)])
 
-# the pictures: copied (scaled down when ffmpeg is there) into docs/images/results
+# the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results
 pictures = [("dog_s1", "track.png", "dog, seed 1: track over the barrier rings"),
             ("dog_s1", "learning.png", "dog, seed 1: feedback strength, TLE and model error"),
             ("hippodog_s1", "track.png", "hippodog, seed 1: track"),
@@ -185,8 +185,7 @@ for run, png, caption in pictures:
         continue
     dst_name = f"{run}_{png}"
     dst = os.path.join(images, dst_name)
-    if os.system(f"ffmpeg -loglevel error -y -i '{src}' -vf scale=500:-1 '{dst}' 2>/dev/null") != 0:
-        os.system(f"cp '{src}' '{dst}'")
+    shutil.copyfile(src, dst)
     lines.append(f"![{caption}](images/results/{dst_name})\n")
 
 begin, end = "<!-- results:begin -->", "<!-- results:end -->"

@@ -432,4 +432,101 @@ std::string read_text(const std::filesystem::path& path) {
   return text;
 }
 
+// the open file (plain or gzip: zlib's gzread reads both) and the block read ahead
+struct LineReader::Impl {
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;  // bytes read at once
+  std::filesystem::path path;
+  gzFile file = nullptr;
+  std::vector<char> buffer = std::vector<char>(kBlock);
+  std::size_t begin = 0, end = 0;  // the bytes not yet handed out
+  bool at_end = false;
+  ~Impl() {
+    if (file) gzclose(file);
+  }
+  // reads more after the bytes kept (moved to the front, the buffer grown for a long line)
+  void fill() {
+    const std::size_t kept = end - begin;
+    std::memmove(buffer.data(), buffer.data() + begin, kept);
+    begin = 0;
+    end = kept;
+    if (end == buffer.size()) buffer.resize(2 * buffer.size());
+    const std::size_t want = std::min(buffer.size() - end, kZlibChunk);
+    const int n = gzread(file, buffer.data() + end, static_cast<unsigned>(want));
+    if (n < 0) {
+      int code = 0;
+      const char* why = gzerror(file, &code);
+      if (code == Z_ERRNO) throw ReadError(path, ReadError::Reason::unreadable, errno);
+      throw ReadError(path, ReadError::Reason::unreadable,
+                      std::string("damaged gzip data: ") + (why ? why : "invalid data"));
+    }
+    if (n == 0) {
+      // the end of the input: zlib says Z_BUF_ERROR when it came inside a gzip member
+      int code = 0;
+      gzerror(file, &code);
+      if (code == Z_BUF_ERROR)
+        throw ReadError(path, ReadError::Reason::unreadable,
+                        std::string("damaged gzip data: unexpected end of file"));
+      at_end = true;
+    }
+    end += static_cast<std::size_t>(n);
+  }
+};
+
+LineReader::LineReader(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
+  using Reason = ReadError::Reason;
+  impl_->path = path;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    throw ReadError(path, e == ENOENT || e == ENOTDIR ? Reason::missing : Reason::unreadable, e);
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw ReadError(path, Reason::unreadable, e);
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw ReadError(path, Reason::not_a_file, 0);
+  }
+  // the file descriptor is the gzFile's from here on (gzclose closes it)
+  impl_->file = gzdopen(fd, "rb");
+  if (!impl_->file) {
+    ::close(fd);
+    throw ReadError(path, Reason::unreadable, std::string("cannot start zlib"));
+  }
+  gzbuffer(impl_->file, Impl::kBlock);
+}
+
+LineReader::~LineReader() = default;
+LineReader::LineReader(LineReader&& other) noexcept = default;
+LineReader& LineReader::operator=(LineReader&& other) noexcept = default;
+
+bool LineReader::next(std::string_view& line) {
+  Impl& r = *impl_;
+  std::size_t scanned = r.begin;
+  for (;;) {
+    // a whole line in the bytes read ahead
+    const char* data = r.buffer.data();
+    const void* nl = std::memchr(data + scanned, '\n', r.end - scanned);
+    if (nl) {
+      const std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(nl) - data);
+      line = std::string_view(data + r.begin, stop - r.begin);
+      r.begin = stop + 1;
+      ++line_;
+      return true;
+    }
+    if (r.at_end) {
+      if (r.begin == r.end) return false;
+      line = std::string_view(data + r.begin, r.end - r.begin);
+      r.begin = r.end;
+      ++line_;
+      return true;
+    }
+    scanned = r.end - r.begin;
+    r.fill();
+  }
+}
+
 }  // namespace playful::base

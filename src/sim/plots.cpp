@@ -14,6 +14,7 @@
 
 #include "playful/base/files.hpp"
 #include "playful/base/process.hpp"
+#include "playful/sim/recorder.hpp"
 
 namespace playful::sim {
 
@@ -281,9 +282,21 @@ PlotData::PlotData(const std::vector<std::string>& header, std::size_t max_bins)
       values_(picked_.size(), 0.0),
       env_(picked_.size(), max_bins) {}
 
+namespace {
+// `v` as series.csv holds it: written with the recorder's digits and read back
+double as_recorded(double v) {
+  char text[32];
+  char* end = format_number(text, v);
+  double back = v;
+  std::from_chars(text, end, back);
+  return back;
+}
+}  // namespace
+
 void PlotData::add_row(std::span<const double> row) {
-  for (std::size_t k = 0; k < picked_.size(); ++k) values_[k] = row[picked_[k]];
-  env_.add(row[0], values_);
+  // the values as series.csv holds them, so that the plots remade from it are these, bit for bit
+  for (std::size_t k = 0; k < picked_.size(); ++k) values_[k] = as_recorded(row[picked_[k]]);
+  env_.add(as_recorded(row[0]), values_);
 }
 
 long PlotData::channel(long column) const {

@@ -43,7 +43,8 @@ class PlotData {
  public:
   /// bins for a series with this header (column 0 is the time)
   explicit PlotData(const std::vector<std::string>& header, std::size_t max_bins = 1024);
-  /// adds one row of the series (every column, in the header's order)
+  /// adds one row of the series (every column, in the header's order), each value rounded as
+  /// series.csv holds it
   void add_row(std::span<const double> row);
   /// the columns drawn
   const PlotColumns& columns() const { return cols_; }

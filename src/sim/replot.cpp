@@ -51,53 +51,42 @@ bool remake_plots(const std::filesystem::path& dir) {
   if (!std::filesystem::exists(file, ec))
     throw InputError("'" + dir.string() +
                      "' holds no series.csv nor series.csv.gz: not the output folder of a run");
-  std::string text;
   try {
-    text = base::read_text(file);
+    // the header names the columns
+    base::LineReader reader(file);
+    std::string_view line;
+    if (!reader.next(line)) throw InputError("'" + file.string() + "' has no header line");
+    std::vector<std::string> header;
+    for (auto f : split(line)) header.emplace_back(f);
+    if (!PlotColumns::find(header).drawable()) {
+      // not a body's series: its own plot.gp draws it
+      if (!std::filesystem::exists(dir / "plot.gp", ec))
+        throw InputError("'" + dir.string() + "' holds no plot.gp for its series");
+      return write_plot_script(dir, {base::read_file(dir / "plot.gp")});
+    }
+    if (header[0] != "t")
+      throw InputError("'" + file.string() + "' does not start with a time column t");
+
+    // every row into the reduction, parsed as the recorder wrote it, read in blocks
+    PlotData data(header);
+    std::vector<double> row(header.size(), 0.0);
+    while (reader.next(line)) {
+      if (line.empty()) continue;
+      const char* p = line.data();
+      const char* stop = p + line.size();
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        auto [q, err] = std::from_chars(p, stop, row[c]);
+        if (err != std::errc() || (c + 1 < row.size() ? (q == stop || *q != ',') : q != stop))
+          throw InputError("'" + file.string() + "' line " + std::to_string(reader.line_number()) +
+                           ": not " + std::to_string(row.size()) + " numbers");
+        p = q + 1;
+      }
+      data.add_row(row);
+    }
+    return write_plot_script(dir, plot_scripts(data, context_of(dir)));
   } catch (const base::ReadError& e) {
     throw InputError(e.what());
   }
-
-  // the header names the columns
-  const std::string_view all(text);
-  std::size_t end = all.find('\n');
-  if (end == std::string_view::npos) throw InputError("'" + file.string() + "' has no header line");
-  std::vector<std::string> header;
-  for (auto f : split(all.substr(0, end))) header.emplace_back(f);
-  if (!PlotColumns::find(header).drawable()) {
-    // not a body's series: its own plot.gp draws it
-    std::vector<std::string> script;
-    if (std::filesystem::exists(dir / "plot.gp", ec))
-      script.push_back(base::read_file(dir / "plot.gp"));
-    else
-      throw InputError("'" + dir.string() + "' holds no plot.gp for its series");
-    return write_plot_script(dir, script);
-  }
-
-  if (header[0] != "t")
-    throw InputError("'" + file.string() + "' does not start with a time column t");
-
-  // every row into the reduction, parsed as the recorder wrote it
-  PlotData data(header);
-  std::vector<double> row(header.size(), 0.0);
-  std::size_t line = 1;
-  for (std::size_t start = end + 1; start < all.size(); start = end + 1) {
-    end = all.find('\n', start);
-    if (end == std::string_view::npos) end = all.size();
-    ++line;
-    if (end == start) continue;
-    const char* p = all.data() + start;
-    const char* stop = all.data() + end;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      auto [q, err] = std::from_chars(p, stop, row[c]);
-      if (err != std::errc() || (c + 1 < row.size() ? (q == stop || *q != ',') : q != stop))
-        throw InputError("'" + file.string() + "' line " + std::to_string(line) + ": not " +
-                         std::to_string(row.size()) + " numbers");
-      p = q + 1;
-    }
-    data.add_row(row);
-  }
-  return write_plot_script(dir, plot_scripts(data, context_of(dir)));
 }
 
 }  // namespace playful::sim

@@ -1,6 +1,7 @@
 // test_gzip.cpp: the gzip writer, compressing itself and in the background (read back by
 // read_text and by zlib's own gzread; part file, rename on commit, removal when abandoned or
-// after a failed write), and read_text on plain, gzip, concatenated and damaged files.
+// after a failed write), read_text on plain, gzip, concatenated and damaged files, and
+// LineReader on the same, in blocks.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -288,6 +289,93 @@ TEST(ReadText, FailuresSayWhy) {
   write_file_atomically(dir.path / "flipped.gz", flipped);
   write_file_atomically(dir.path / "trailing.gz", bytes + "garbage");
   for (const char* name : {"cut.gz", "magic.gz", "flipped.gz", "trailing.gz"}) {
+    const auto [reason, detail] = failure_of(dir.path / name);
+    EXPECT_EQ(reason, Reason::unreadable) << name;
+    EXPECT_EQ(detail.rfind("damaged gzip data: ", 0), 0u) << name << ": " << detail;
+  }
+  EXPECT_EQ(failure_of(dir.path / "cut.gz").second, "damaged gzip data: unexpected end of file");
+}
+
+namespace {
+
+// every line LineReader gives for `path`, each followed by '\n'
+std::string lines_of(const fs::path& path, std::size_t* count = nullptr) {
+  LineReader reader(path);
+  std::string text;
+  std::string_view line;
+  while (reader.next(line)) {
+    text += line;
+    text += '\n';
+  }
+  if (count) *count = reader.line_number();
+  return text;
+}
+
+}  // namespace
+
+TEST(LineReader, PlainAndGzipFilesGiveTheSameLines) {
+  TempDir dir("playful-line-reader");
+  // rows enough for several blocks of 1 MB, and a last line without its newline
+  const std::string text = csv_rows(120000) + "last";
+  write_file_atomically(dir.path / "plain.csv", text);
+  write_gzip_file_atomically(dir.path / "packed.csv.gz", text);
+  ASSERT_GT(text.size(), std::size_t{3} << 20);
+  std::size_t plain = 0, packed = 0;
+  EXPECT_EQ(lines_of(dir.path / "plain.csv", &plain), text + "\n");
+  EXPECT_EQ(lines_of(dir.path / "packed.csv.gz", &packed), text + "\n");
+  EXPECT_EQ(plain, 120002u);
+  EXPECT_EQ(packed, plain);
+  // empty lines are lines; an empty file has none
+  write_file_atomically(dir.path / "blank", "\n\nx\n");
+  std::size_t blank = 0;
+  EXPECT_EQ(lines_of(dir.path / "blank", &blank), "\n\nx\n");
+  EXPECT_EQ(blank, 3u);
+  write_file_atomically(dir.path / "empty", "");
+  EXPECT_EQ(lines_of(dir.path / "empty"), "");
+}
+
+TEST(LineReader, ALineLongerThanItsBlock) {
+  TempDir dir("playful-line-reader-long");
+  const std::string longest(std::size_t{5} << 20, 'w');
+  const std::string text = "a\n" + longest + "\nb\n";
+  write_gzip_file_atomically(dir.path / "long.gz", text);
+  LineReader reader(dir.path / "long.gz");
+  std::string_view line;
+  ASSERT_TRUE(reader.next(line));
+  EXPECT_EQ(line, "a");
+  ASSERT_TRUE(reader.next(line));
+  EXPECT_EQ(line.size(), longest.size());
+  EXPECT_EQ(line, longest);
+  ASSERT_TRUE(reader.next(line));
+  EXPECT_EQ(line, "b");
+  EXPECT_FALSE(reader.next(line));
+  EXPECT_EQ(reader.line_number(), 3u);
+}
+
+TEST(LineReader, FailuresSayWhy) {
+  TempDir dir("playful-line-reader-fail");
+  auto failure_of = [](const fs::path& p) {
+    try {
+      lines_of(p);
+    } catch (const ReadError& e) {
+      EXPECT_EQ(e.path(), p);
+      return std::make_pair(e.reason(), e.detail());
+    }
+    ADD_FAILURE() << "no ReadError for " << p;
+    return std::make_pair(ReadError::Reason::unreadable, std::string());
+  };
+  using Reason = ReadError::Reason;
+  EXPECT_EQ(failure_of(dir.path / "none.gz").first, Reason::missing);
+  EXPECT_EQ(failure_of(dir.path).first, Reason::not_a_file);
+  EXPECT_EQ(failure_of("/dev/null").first, Reason::not_a_file);
+  // a truncated file and flipped bytes are damaged data
+  write_gzip_file_atomically(dir.path / "whole.gz", csv_rows(30000));
+  const std::string bytes = slurp(dir.path / "whole.gz");
+  write_file_atomically(dir.path / "cut.gz", bytes.substr(0, bytes.size() / 2));
+  std::string flipped = bytes;
+  for (std::size_t i = 20; i < 60; ++i) flipped[i] = static_cast<char>(~flipped[i]);
+  write_file_atomically(dir.path / "flipped.gz", flipped);
+  for (const char* name : {"cut.gz", "flipped.gz"}) {
     const auto [reason, detail] = failure_of(dir.path / name);
     EXPECT_EQ(reason, Reason::unreadable) << name;
     EXPECT_EQ(detail.rfind("damaged gzip data: ", 0), 0u) << name << ": " << detail;

@@ -7,8 +7,10 @@
 #include <limits>
 #include <new>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "playful/sim/recorder.hpp"
 #include "sim/envelope.hpp"  // internal
 #include "sim/plots.hpp"     // internal
 
@@ -132,4 +134,38 @@ TEST(PlotData, FindsTheDrawnColumnsAndFeedsThemToTheEnvelope) {
   for (const char* f : {"sensors.png", "motors.png", "learning.png", "track.png"})
     EXPECT_NE(all.find(f), std::string::npos) << f;
   EXPECT_EQ(all.find("model error"), std::string::npos) << "no xi_norm column, no panel";
+}
+
+TEST(PlotData, SeesTheValuesAsSeriesCsvHoldsThem) {
+  // rows fed as the run has them and as they are read back from their series.csv text give the
+  // same envelope, bit for bit: playful-plot remakes the run's own plots
+  const std::vector<std::string> header = {"t", "x_a", "y_a", "E", "body_x", "body_y"};
+  sim::PlotData exact(header, 8), read_back(header, 8);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double t = 0;
+  for (int i = 0; i < 500; ++i) {
+    t += 0.05;  // accumulates the binary error of 0.05, as the simulated clock does
+    std::vector<double> row = {t, u(rng), u(rng) / 3, std::exp(10 * u(rng)), u(rng), 1 / 3.0};
+    exact.add_row(row);
+    for (double& v : row) {
+      char text[32];
+      char* end = sim::format_number(text, v);
+      v = std::strtod(std::string(text, end).c_str(), nullptr);
+    }
+    read_back.add_row(row);
+  }
+  const Envelope& a = exact.envelope();
+  const Envelope& b = read_back.envelope();
+  ASSERT_EQ(a.bins(), b.bins());
+  EXPECT_EQ(a.width(), b.width());
+  for (std::size_t bin = 0; bin < a.bins(); ++bin)
+    for (std::size_t c = 0; c < a.channels(); ++c) {
+      EXPECT_EQ(a.min(bin, c), b.min(bin, c));
+      EXPECT_EQ(a.max(bin, c), b.max(bin, c));
+      EXPECT_EQ(a.mean(bin, c), b.mean(bin, c));
+    }
+  // and the values are the recorded ones, not the exact: 1/3 has more digits than series.csv
+  EXPECT_NEAR(a.mean(0, 4), 0.333333333, 1e-15);
+  EXPECT_GT(std::abs(a.mean(0, 4) - 1 / 3.0), 1e-10);
 }

@@ -197,4 +197,34 @@ std::string read_file(const std::filesystem::path& path);
 /// (a truncated file included).
 std::string read_text(const std::filesystem::path& path);
 
+/// Reads the regular file `path` line by line, in blocks, without holding the whole file:
+/// decompressed when it is gzip (by its magic bytes, as read_text; zlib's gzread, which passes
+/// over bytes after the last member that are not gzip), else as it is. For series of hundreds of
+/// megabytes. Move-only.
+class LineReader {
+ public:
+  /// Opens `path`. Throws ReadError as read_file does (missing, not a regular file, unreadable).
+  explicit LineReader(const std::filesystem::path& path);
+  /// Closes the file.
+  ~LineReader();
+  /// Takes over `other`'s file.
+  LineReader(LineReader&& other) noexcept;
+  /// Closes this file, then takes over `other`'s.
+  LineReader& operator=(LineReader&& other) noexcept;
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  /// Sets `line` to the next line, without its '\n' (a view valid until the next call); false
+  /// at the end of the file. A last line without '\n' is a line. Throws ReadError (unreadable,
+  /// "damaged gzip data: ..." for gzip data that do not decompress, a truncated file included).
+  bool next(std::string_view& line);
+  /// The number of the line `next` gave last, from 1.
+  std::size_t line_number() const { return line_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t line_ = 0;
+};
+
 }  // namespace playful::base
