@@ -295,6 +295,8 @@ Body& World::add_body(const BodySpec& spec) {
   }
   dBodySetMass(b, &m);
   auto body = std::make_unique<OdeBody>(b, spec.name);
+  // the ODE body knows its Body, for the contact flags
+  dBodySetData(b, body.get());
   body->set_pose(spec.pose);
   impl_->create_geom(spec.geom, b, Mount::body_centre);
   impl_->body_list.push_back(body.get());
@@ -368,6 +370,9 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
     dJointAttach(c, ba, bb);
   }
   last_contacts += n;
+  // each body's flags: what it touched
+  if (ba) static_cast<OdeBody*>(dBodyGetData(ba))->touching() |= ib.category;
+  if (bb) static_cast<OdeBody*>(dBodyGetData(bb))->touching() |= ia.category;
 }
 
 void World::add_step_hook(std::function<void()> hook) { impl_->hooks.push_back(std::move(hook)); }
@@ -381,8 +386,9 @@ void World::step() {
   for (const auto& s : w.servos) s->update();
   for (const auto& hook : w.hooks) hook();
 
-  // collision and contacts
+  // collision and contacts, the contact flags made anew
   w.last_contacts = 0;
+  for (const auto& b : w.bodies) b->touching() = 0;
   dSpaceCollide(w.space, &w, &Impl::near_callback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(w.static_space), reinterpret_cast<dGeomID>(w.space), &w,
                  &Impl::near_callback);

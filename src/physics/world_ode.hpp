@@ -51,6 +51,8 @@ inline bool finite(const dReal* v, int n) {
 struct OdeBody final : Body {
   /// wraps the ODE body `body`
   OdeBody(dBodyID body, std::string name) : Body(std::move(name)), id(body) {}
+  /// the categories touched in this step so far (World::step clears them first)
+  std::uint32_t& touching() { return touching_; }
   dBodyID id;  ///< the ODE body
 };
 

@@ -46,6 +46,19 @@ double distance(const Vec3& a, const Vec3& b) {
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+TEST(Dog, FeetAreTheLegsLastSegmentsInLegOrder) {
+  World world(reference_world(Stepper::quick));
+  Dog dog(world, DogConfig{});
+  std::vector<std::string> names;
+  for (const Body* foot : dog.feet()) names.push_back(foot->name());
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"dog.lower_leg_front_left", "dog.lower_leg_front_right",
+                                      "dog.foot_hind_left", "dog.foot_hind_right"}));
+  World other(reference_world(Stepper::quick));
+  Dog hippo(other, hippodog_config());
+  EXPECT_EQ(hippo.feet().size(), 4u);
+}
+
 TEST(Dog, HasTwelveNamedServosInOrder) {
   World world(reference_world());
   world.add_ground();
@@ -124,6 +137,15 @@ TEST(Dog, StandsStillWithMotorsAtZero) {
     dog.sense(x);
     for (double v : x) EXPECT_NEAR(v, 0.0, 0.25);
     pose.push_back(x);
+    // it stands on its four feet, on the ground, and on nothing else
+    ASSERT_EQ(dog.feet().size(), 4u);
+    for (const Body* foot : dog.feet())
+      EXPECT_EQ(foot->touching(), category::ground) << foot->name();
+    for (const Body* b : world.bodies()) {
+      if (std::find(dog.feet().begin(), dog.feet().end(), b) == dog.feet().end()) {
+        EXPECT_EQ(b->touching(), 0u) << b->name();
+      }
+    }
   }
   // QuickStep with 10 sweeps leaves every joint where the exact stepper does
   for (std::size_t i = 0; i < 12; ++i) EXPECT_NEAR(pose[0][i], pose[1][i], 0.05) << i;

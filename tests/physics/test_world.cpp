@@ -482,3 +482,36 @@ TEST(World, TwoWorldsCoexist) {
   for (int i = 0; i < 10; ++i) a->step();
   EXPECT_LT(s.position()[2], 0.5);
 }
+
+TEST(World, BodiesSayWhatTouchedThemInTheLastStep) {
+  World w;
+  w.add_ground();
+  // a block of the obstacle category on the ground, a ball that falls onto it, a ball that
+  // falls onto the ground beside it, and a third resting on the second
+  GeomSpec block;
+  block.shape = Shape::box(1, 1, 0.5);
+  block.offset.position = {0, 0, 0.25};
+  block.category = category::obstacle;
+  w.add_static(block);
+  Body& on_block = w.add_body(sphere_spec(0.1, 1.0, "on_block"));
+  BodySpec low = sphere_spec(0.1, 0.3, "low");
+  low.pose.position = {2, 0, 0.3};
+  Body& on_ground = w.add_body(low);
+  BodySpec high = sphere_spec(0.1, 0.6, "high");
+  high.pose.position = {2, 0, 0.6};
+  Body& stacked = w.add_body(high);
+  EXPECT_EQ(on_block.touching(), 0u);
+  // in the air: nothing; then each what it rests on (the stack stays put: a ball balanced on a
+  // ball exactly above it)
+  w.step();
+  EXPECT_EQ(on_block.touching(), 0u);
+  EXPECT_EQ(on_ground.touching(), 0u);
+  for (int i = 0; i < 100; ++i) w.step();
+  EXPECT_EQ(on_block.touching(), category::obstacle);
+  EXPECT_EQ(on_ground.touching(), category::ground | category::robot);
+  EXPECT_EQ(stacked.touching(), category::robot);
+  // lifted away: the flags go with the next step
+  on_block.set_pose({{5, 5, 3}, {1, 0, 0, 0, 1, 0, 0, 0, 1}});
+  w.step();
+  EXPECT_EQ(on_block.touching(), 0u);
+}

@@ -10,6 +10,7 @@
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/crawler.hpp"
+#include "playful/physics/bodies/dog.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
@@ -263,6 +264,47 @@ TEST(Metrics, FiveBarriersFromTheCommandLine) {
     total += *r;
   }
   EXPECT_NEAR(total, e.time(), 1e-9);
+  // between two crossings: the time in the ring between them
+  const auto& linger = sink.arrays.at("linger_s");
+  ASSERT_EQ(linger.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    ASSERT_TRUE(linger[i]) << i;
+    EXPECT_NEAR(*linger[i], *crossed[i + 1] - *crossed[i], 1e-12) << i;
+    EXPECT_NEAR(*linger[i], *rings[i + 1], 0.05) << i;
+  }
+  // the crawler has no feet: no fraction of time with a foot on a barrier
+  for (const auto& f : sink.arrays.at("foot_on_barrier_fraction")) EXPECT_FALSE(f);
+}
+
+// the fraction of the first ring's time with a foot on a barrier, for the dog standing at rest
+// in the middle of the barrier arena on the ground, or on a plate of the obstacle category
+double foot_on_barrier(bool on_plate) {
+  physics::World world(physics::WorldConfig{}, 1);
+  physics::BarrierArena arena(world, physics::BarrierArenaConfig{});
+  if (on_plate) {
+    physics::GeomSpec plate;
+    plate.shape = physics::Shape::box(3, 3, 0.02);
+    plate.offset.position = {0, 0, 0.01};
+    plate.category = physics::category::obstacle;
+    world.add_static(plate);
+  }
+  physics::Dog dog(world, physics::DogConfig{}, {0, 0, 0.02});
+  control::ConstantController brain(dog.sensor_count(), dog.motor_count());
+  sim::Experiment e(world, dog, brain, &arena, {}, 1);
+  sim::BarrierMetrics m(arena);
+  e.add_observer(m);
+  for (int i = 0; i < 300; ++i) e.step();
+  ArraySink sink;
+  m.report(sink);
+  const auto& f = sink.arrays.at("foot_on_barrier_fraction");
+  EXPECT_EQ(f.size(), 4u);
+  EXPECT_FALSE(f[1]) << "a ring never entered";
+  return f[0].value_or(-1);
+}
+
+TEST(Metrics, FootOnBarrierCountsTheFeetsContactsWithObstacles) {
+  EXPECT_EQ(foot_on_barrier(false), 0.0);
+  EXPECT_GT(foot_on_barrier(true), 0.9);
 }
 
 TEST(Metrics, BarrierMetricsAreSizedByTheArena) {

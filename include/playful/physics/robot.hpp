@@ -32,6 +32,9 @@ class Robot {
   virtual void act(std::span<const double> y) = 0;
   /// the body whose pose stands for the robot's (trunk, head, shell)
   virtual const Body& main_body() const = 0;
+  /// the legs' last segments, which stand on the ground when it stands (for a four-legged body:
+  /// front left, front right, hind left, hind right); none for a body without legs
+  virtual std::span<const Body* const> feet() const { return {}; }
   /// holds the main body fixed to the world (true) or releases it (false)
   virtual void hold(bool held) = 0;
   /// true while held
@@ -65,6 +68,9 @@ class ServoRobot : public Robot {
   Body& add_body(BodySpec spec);
   /// chooses the main body
   void set_main_body(Body& body) { main_ = &body; }
+  /// adds a leg's last segment to feet(), in the order of the legs
+  void add_foot(const Body& body) { feet_.push_back(&body); }
+  std::span<const Body* const> feet() const override { return feet_; }
   /// adds a hinge and counts its DOF
   Joint& add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis);
   /// adds a universal joint and counts its DOF
@@ -95,6 +101,7 @@ class ServoRobot : public Robot {
   std::string name_;
   int group_;
   Body* main_ = nullptr;
+  std::vector<const Body*> feet_;
   Joint* hold_joint_ = nullptr;
   int dof_ = 0;
   std::vector<Body*> bodies_;

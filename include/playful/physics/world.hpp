@@ -133,11 +133,16 @@ class Body {
   void add_torque(const Vec3& t);
   /// converts a point from body to world coordinates
   Vec3 to_world(const Vec3& local) const;
+  /// what touched this body in the last physics step: the categories (category::ground,
+  /// obstacle, robot, support) of the shapes its own shapes made contact with, OR-ed; 0 for
+  /// none (and before the first step)
+  std::uint32_t touching() const { return touching_; }
 
  private:
   friend struct OdeBody;  // the World's body, with its ODE handle (src/physics/world_ode.hpp)
   explicit Body(std::string name) : name_(std::move(name)) {}
   std::string name_;
+  std::uint32_t touching_ = 0;
 };
 
 /// The joint types.

@@ -86,8 +86,11 @@ class StandardMetrics : public Metric {
 };
 
 /// For an arena with barriers: barrier_crossed_s (the first simulated second each of its N
-/// barriers was crossed, null if never), final_ring, max_ring, and time_in_ring_s, the time spent
-/// in each of its N + 1 rings.
+/// barriers was crossed, null if never), final_ring, max_ring, time_in_ring_s (the time spent
+/// in each of its N + 1 rings), linger_s (N - 1 entries: from barrier i - 1's crossing to barrier
+/// i's, null unless both happened) and foot_on_barrier_fraction (per ring, the fraction of its
+/// time with one of the robot's feet() touching a barrier or a wall; null for a ring never
+/// entered and for a body without feet).
 class BarrierMetrics : public Metric {
  public:
   /// watches the main body in `arena`; sized once for its barriers and rings
@@ -101,7 +104,9 @@ class BarrierMetrics : public Metric {
   const physics::Arena& arena_;
   std::vector<std::optional<double>> crossed_;  // per barrier
   int final_ring_ = 0, max_ring_ = 0;
-  std::vector<double> ring_time_;  // per ring, s
+  std::vector<double> ring_time_;        // per ring, s
+  std::vector<double> ring_touch_time_;  // per ring, s with a foot on a wall or barrier
+  bool has_feet_ = false;
   double last_time_ = 0;
 };
 

@@ -254,11 +254,15 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
     knees[static_cast<std::size_t>(i)] =
         &add_hinge(lower, &upper, knee, is_front ? Vec3{0, -1, 0} : Vec3{0, 1, 0});
     this->world().ignore_collision(lower, *trunk_);
-    if (!is_front) {
+    // the front legs stand on their lower legs, the hind legs on their feet
+    if (is_front) {
+      add_foot(lower);
+    } else {
       Body& foot = capsule("foot_" + leg, c.foot_radius, ankle, add(hip, l.toe), c.foot_mass,
                            leg_colour(is_front, left, 0.6));
       ankles[static_cast<std::size_t>(i - 2)] = &add_hinge(foot, &lower, ankle, {0, -1, 0});
       this->world().ignore_collision(foot, *trunk_);
+      add_foot(foot);
     }
   }
 
