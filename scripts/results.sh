@@ -28,30 +28,35 @@ for p in dog_barriers hippodog snake sphere wheeled; do
 done
 mkdir -p "$out"
 
-# the runs: name, program, simulated seconds, seed, extra arguments
+# the runs: name, program, simulated seconds, seed, extra arguments. Every figure of the tables
+# comes from held-out seeds (11-30 for the dog, 11-20 for the others), on which no setting was
+# chosen; the tuning seeds (1-10), on which dog.damping_factor and the rest were chosen, are run
+# and tabled apart.
 runs=()
-# the long runs record a row every simulated second or half second, which keeps series.csv
-# small enough for the plots
-for s in $(seq 1 10); do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
+# the long runs record a row every simulated second or half second, which keeps their series
+# small (a 2-hour dog run at the default 0.05 s writes 175 MB); the plots do not depend on it
+for s in $(seq 11 30); do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
+for s in $(seq 1 10); do runs+=("dog_tuning_s$s dog_barriers 7200 $s --record-interval 1"); done
 # the same dog with the exact stepper (the behaviour does not hang on QuickStep), and with 8
 # plain QuickStep sweeps, 10 % cheaper, whose third barrier takes longer (docs/performance.md)
-for s in $(seq 1 10); do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
-for s in $(seq 1 10); do
+for s in $(seq 11 20); do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
+for s in $(seq 11 20); do
   runs+=("dog_q8_s$s dog_barriers 7200 $s --record-interval 1 --set world.quick_iterations=8 --set world.quick_relaxation=1")
 done
 # the dog with velocity servos (joint motors) at QuickStep 30, the earlier setting, for comparison
-for s in 1 2 3; do
+for s in 11 12 13; do
   runs+=("dog_velocity_s$s dog_barriers 7200 $s --record-interval 1 --set dog.servo_mode=velocity --set dog.damping_factor=1 --set world.quick_iterations=30")
 done
-for s in 1 2 3 4 5; do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
+for s in $(seq 11 20); do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
+for s in $(seq 1 5); do runs+=("hippodog_tuning_s$s hippodog 3600 $s --record-interval 0.5"); done
 # the hippodog under full gravity, for comparison
-for s in 1 2 3; do runs+=("hippodog_g981_s$s hippodog 3600 $s --record-interval 0.5 --set world.gravity=9.81"); done
+for s in 11 12 13; do runs+=("hippodog_g981_s$s hippodog 3600 $s --record-interval 0.5 --set world.gravity=9.81"); done
 # the dog with its support box's lower face raised to the trunk centre, for comparison
-for s in 1 2; do runs+=("dog_box0_s$s dog_barriers 7200 $s --record-interval 1 --set dog.support_bottom=0"); done
+for s in 11 12; do runs+=("dog_box0_s$s dog_barriers 7200 $s --record-interval 1 --set dog.support_bottom=0"); done
 for k in planar servo3d flatfoot hurling; do
-  for s in 1 2; do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
+  for s in $(seq 11 20); do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
 done
-for s in 1 2 3; do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
+for s in $(seq 11 20); do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
 
 # run them, $jobs at a time; a failed run is reported in the tables, not fatal
 run_one() {
@@ -150,35 +155,83 @@ def motion_table(title, names):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
-barrier_table("Dog in the barrier arena (2 simulated hours per seed)", [f"dog_s{s}" for s in range(1, 11)])
-window_line([f"dog_s{s}" for s in range(1, 11)])
-barrier_table("Dog with the exact stepper (world.stepper=step), for comparison", [f"dog_exact_s{s}" for s in range(1, 11)])
-window_line([f"dog_exact_s{s}" for s in range(1, 11)])
+def median(values):
+    v = sorted(values)
+    return None if not v else (v[len(v) // 2] if len(v) % 2 else (v[len(v) // 2 - 1] + v[len(v) // 2]) / 2)
+
+def spread(values, scale=1.0, digits=1):
+    v = [x / scale for x in values if x is not None]
+    if not v:
+        return "none"
+    return f"median {median(v):.{digits}f}, {min(v):.{digits}f}-{max(v):.{digits}f} ({len(v)} seeds)"
+
+def timeline_table(title, names):
+    # the dog's timeline: leaving rest, the crossings, the lingering in ring 1, a foot on a barrier
+    summaries = [s for s in map(load, names) if s]
+    lines.append(f"### {title}\n")
+    lines.append("| seed | left rest (s) | barrier 1 (min) | barrier 2 (min) | barrier 3 (min) "
+                 "| lingered in ring 1 (min) | foot on a barrier in ring 1 |")
+    lines.append("|---|---|---|---|---|---|---|")
+    rows = []
+    for s in summaries:
+        m = s["metrics"]
+        c = (m.get("barrier_crossed_s") or []) + [None] * 3
+        linger = (m.get("linger_s") or [None])[0]
+        touch = ((m.get("foot_on_barrier_fraction") or []) + [None, None])[1]
+        rows.append((m.get("left_rest_s"), c[0], c[1], c[2], linger, touch))
+        cell = lambda v, k=60, d=1: "never" if v is None else f"{v / k:.{d}f}"
+        lines.append(f"| {s['seed']} | {cell(m.get('left_rest_s'), 1, 0)} | {cell(c[0])} | {cell(c[1])} "
+                     f"| {cell(c[2])} | {cell(linger)} | {'' if touch is None else f'{100 * touch:.0f} %'} |")
+    cols = list(zip(*rows)) if rows else [[]] * 6
+    lines.append("")
+    lines.append(f"Left rest after {spread(cols[0], 1, 0)} s; barrier 1 after {spread(cols[1], 60)} min, "
+                 f"barrier 2 after {spread(cols[2], 60)} min, barrier 3 after {spread(cols[3], 60)} min; "
+                 f"lingered in ring 1 {spread(cols[4], 60)} min (the original software: 6-70, median 42); "
+                 f"a foot on a barrier for {spread([None if t is None else 100 * t for t in cols[5]], 1, 0)} % "
+                 f"of the time in ring 1.\n")
+
+held_out = [f"dog_s{s}" for s in range(11, 31)]
+tuning = [f"dog_tuning_s{s}" for s in range(1, 11)]
+barrier_table("Dog in the barrier arena, held-out seeds 11-30 (2 simulated hours per seed)", held_out)
+window_line(held_out)
+timeline_table("The dog's timeline, held-out seeds 11-30", held_out)
+barrier_table("Dog on the tuning seeds 1-10 (the settings were chosen on these), apart", tuning)
+window_line(tuning)
+timeline_table("The dog's timeline on the tuning seeds 1-10, apart", tuning)
+barrier_table("Dog with the exact stepper (world.stepper=step), seeds 11-20, for comparison",
+              [f"dog_exact_s{s}" for s in range(11, 21)])
+window_line([f"dog_exact_s{s}" for s in range(11, 21)])
 barrier_table("Dog with 8 QuickStep sweeps without over-relaxation (world.quick_iterations=8, "
-              "world.quick_relaxation=1), for comparison", [f"dog_q8_s{s}" for s in range(1, 11)])
-window_line([f"dog_q8_s{s}" for s in range(1, 11)])
-barrier_table("Dog with velocity servos at QuickStep 30 (the earlier setting), for comparison",
-              [f"dog_velocity_s{s}" for s in range(1, 4)])
-window_line([f"dog_velocity_s{s}" for s in range(1, 4)])
-barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), for comparison",
-              ["dog_box0_s1", "dog_box0_s2"])
-barrier_table("Hippodog in the barrier arena (1 simulated hour per seed)", [f"hippodog_s{s}" for s in range(1, 6)])
-barrier_table("Hippodog under full gravity (world.gravity=9.81), for comparison",
-              [f"hippodog_g981_s{s}" for s in range(1, 4)])
-motion_table("Snakes on a flat floor (5 simulated minutes)",
-             [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in (1, 2)])
-motion_table("Sphere and wheeled robot in a walled square (5 simulated minutes)",
-             [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in (1, 2, 3)])
+              "world.quick_relaxation=1), seeds 11-20, for comparison", [f"dog_q8_s{s}" for s in range(11, 21)])
+window_line([f"dog_q8_s{s}" for s in range(11, 21)])
+barrier_table("Dog with velocity servos at QuickStep 30 (the earlier setting), seeds 11-13, for comparison",
+              [f"dog_velocity_s{s}" for s in range(11, 14)])
+window_line([f"dog_velocity_s{s}" for s in range(11, 14)])
+barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), seeds 11-12, "
+              "for comparison", ["dog_box0_s11", "dog_box0_s12"])
+barrier_table("Hippodog in the barrier arena, held-out seeds 11-20 (1 simulated hour per seed)",
+              [f"hippodog_s{s}" for s in range(11, 21)])
+barrier_table("Hippodog on the tuning seeds 1-5, apart", [f"hippodog_tuning_s{s}" for s in range(1, 6)])
+barrier_table("Hippodog under full gravity (world.gravity=9.81), seeds 11-13, for comparison",
+              [f"hippodog_g981_s{s}" for s in range(11, 14)])
+motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes)",
+             [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)])
+motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simulated minutes)",
+             [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in range(11, 21)])
 
 # the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results
-pictures = [("dog_s1", "track.png", "dog, seed 1: track over the barrier rings"),
-            ("dog_s1", "learning.png", "dog, seed 1: feedback strength, TLE and model error"),
-            ("hippodog_s1", "track.png", "hippodog, seed 1: track"),
-            ("snake_servo3d_s1", "sensors.png", "3D servo snake, seed 1: joint angles"),
-            ("sphere_s1", "track.png", "sphere, seed 1: track in the walled square"),
-            ("wheeled_s1", "track.png", "wheeled robot, seed 1: track in the walled square")]
+pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings"),
+            ("dog_s11", "learning.png", "dog, seed 11: feedback strength, TLE and model error"),
+            ("hippodog_s11", "track.png", "hippodog, seed 11: track"),
+            ("snake_servo3d_s11", "sensors.png", "3D servo snake, seed 11: joint angles"),
+            ("sphere_s11", "track.png", "sphere, seed 11: track in the walled square"),
+            ("wheeled_s11", "track.png", "wheeled robot, seed 11: track in the walled square")]
 images = os.path.join(os.path.dirname(doc), "images", "results")
 lines.append("### Plots\n")
+# the pictures of the last generation go: these are the ones the text shows
+for old in os.listdir(images):
+    if old.endswith(".png"):
+        os.remove(os.path.join(images, old))
 for run, png, caption in pictures:
     src = os.path.join(out, run, png)
     if not os.path.exists(src):
