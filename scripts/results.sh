@@ -23,7 +23,7 @@ command -v python3 >/dev/null || {
   as_root=(); [ "$(id -u)" -ne 0 ] && as_root=(sudo)
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends python3
 }
-for p in dog_barriers hippodog snake sphere wheeled; do
+for p in dog_barriers hippodog snake sphere wheeled stamper; do
   [ -x "$bin/$p" ] || { echo "error: $bin/$p not built (set BIN)" >&2; exit 2; }
 done
 mkdir -p "$out"
@@ -57,6 +57,7 @@ for k in planar servo3d flatfoot hurling; do
   for s in $(seq 11 20); do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
 done
 for s in $(seq 11 20); do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
+for s in $(seq 11 20); do runs+=("stamper_s$s stamper 600 $s"); done
 
 # run them, $jobs at a time; a failed run is reported in the tables, not fatal
 run_one() {
@@ -190,6 +191,24 @@ def timeline_table(title, names):
                  f"a foot on a barrier for {spread([None if t is None else 100 * t for t in cols[5]], 1, 0)} % "
                  f"of the time in ring 1.\n")
 
+def rocking_table(title, names):
+    # the stamper: leaving rest, the first stamp and the first rock, how far and how often
+    lines.append(f"### {title}\n")
+    lines.append("| seed | status | left rest (s) | first stamp (s) | first rock (s) | roll max (deg) "
+                 "| roll RMS (deg) | rocks per min | stamps per min | falls |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    for n in names:
+        s = load(n)
+        if s is None:
+            lines.append(f"| {n} | missing |" + " |" * 8)
+            continue
+        m = s["metrics"]
+        lines.append(f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} "
+                     f"| {fmt(m.get('first_stamp_s'))} | {fmt(m.get('first_rock_s'))} | {fmt(m.get('roll_max_deg'))} "
+                     f"| {fmt(m.get('roll_rms_deg'))} | {fmt(m.get('rocks_per_min'))} | {fmt(m.get('stamps_per_min'))} "
+                     f"| {fmt(m.get('falls'))} |")
+    lines.append("")
+
 held_out = [f"dog_s{s}" for s in range(11, 31)]
 tuning = [f"dog_tuning_s{s}" for s in range(1, 11)]
 barrier_table("Dog in the barrier arena, held-out seeds 11-30 (2 simulated hours per seed)", held_out)
@@ -218,6 +237,8 @@ motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes)",
              [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)])
 motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simulated minutes)",
              [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in range(11, 21)])
+rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)",
+              [f"stamper_s{s}" for s in range(11, 21)])
 
 # the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results
 pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings"),
@@ -225,7 +246,8 @@ pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings
             ("hippodog_s11", "track.png", "hippodog, seed 11: track"),
             ("snake_servo3d_s11", "sensors.png", "3D servo snake, seed 11: joint angles"),
             ("sphere_s11", "track.png", "sphere, seed 11: track in the walled square"),
-            ("wheeled_s11", "track.png", "wheeled robot, seed 11: track in the walled square")]
+            ("wheeled_s11", "track.png", "wheeled robot, seed 11: track in the walled square"),
+            ("stamper_s12", "sensors.png", "rocking stamper, seed 12: arm angle, roll and roll rate")]
 images = os.path.join(os.path.dirname(doc), "images", "results")
 lines.append("### Plots\n")
 # the pictures of the last generation go: these are the ones the text shows

@@ -21,6 +21,7 @@ runs=(
   "sphere|sphere"
   "wheeled|wheeled"
   "crawler|crawler"
+  "stamper|stamper"
   "one_dim|one_dim"
 )
 

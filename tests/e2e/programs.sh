@@ -88,6 +88,7 @@ for kind in planar servo3d flatfoot hurling; do
 done
 check_program sphere sphere $standard
 check_program wheeled wheeled $standard
+check_program stamper stamper $standard roll_rms_deg rocks_per_min stamps_per_min first_stamp_s
 
 # the barrier arena's lists: five barriers from the command line give five crossing times and six
 # rings in summary.json; the old per-barrier keys name the list that replaced them, and lists of
