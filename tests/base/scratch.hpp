@@ -1,11 +1,15 @@
-// scratch.hpp: what the base layer's tests share: a scratch folder and reading a file back.
+// scratch.hpp: what the base layer's tests share: a scratch folder, reading a file back, and
+// the message of what a call throws.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace playful::base::test_support {
@@ -30,6 +34,23 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The message of the std::runtime_error `f` throws, "" when it throws none.
+inline std::string error_or_none(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+/// The message of the std::runtime_error `f` throws; a test failure when it throws none.
+inline std::string error_of(const std::function<void()>& f) {
+  std::string e = error_or_none(f);
+  if (e.empty()) ADD_FAILURE() << "no std::runtime_error";
+  return e;
 }
 
 }  // namespace playful::base::test_support

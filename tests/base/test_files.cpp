@@ -18,18 +18,9 @@ namespace {
 using namespace playful::base;
 namespace fs = std::filesystem;
 
+using test_support::error_of;
 using test_support::slurp;
 using test_support::TempDir;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no std::runtime_error";
-  return {};
-}
 
 }  // namespace
 

@@ -22,24 +22,10 @@ namespace {
 using namespace playful::base;
 namespace fs = std::filesystem;
 
+using test_support::error_of;
+using test_support::error_or_none;
 using test_support::slurp;
 using test_support::TempDir;
-
-// the message of the std::runtime_error `f` throws, "" when it throws none
-std::string error_or_none(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return {};
-}
-
-std::string error_of(const std::function<void()>& f) {
-  std::string e = error_or_none(f);
-  if (e.empty()) ADD_FAILURE() << "no std::runtime_error";
-  return e;
-}
 
 // rows like a series' (numbers of a simple generator), `n` of them: about 60 bytes a row
 std::string csv_rows(int n) {
