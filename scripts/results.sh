@@ -247,7 +247,7 @@ pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings
             ("snake_servo3d_s11", "sensors.png", "3D servo snake, seed 11: joint angles"),
             ("sphere_s11", "track.png", "sphere, seed 11: track in the walled square"),
             ("wheeled_s11", "track.png", "wheeled robot, seed 11: track in the walled square"),
-            ("stamper_s12", "sensors.png", "rocking stamper, seed 12: arm angle, roll and roll rate")]
+            ("stamper_s12", "sensors.png", "rocking stamper, seed 12: the arm busy from about 3 minutes on; the rocks are the bursts of roll and roll rate")]
 images = os.path.join(os.path.dirname(doc), "images", "results")
 lines.append("### Plots\n")
 # the pictures of the last generation go: these are the ones the text shows
