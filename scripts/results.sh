@@ -171,8 +171,9 @@ def timeline_table(title, names):
     summaries = [s for s in map(load, names) if s]
     lines.append(f"### {title}\n")
     lines.append("| seed | left rest (s) | barrier 1 (min) | barrier 2 (min) | barrier 3 (min) "
-                 "| lingered in ring 1 (min) | foot on a barrier in ring 1 |")
-    lines.append("|---|---|---|---|---|---|---|")
+                 "| lingered in ring 1 (min) | foot on a barrier in ring 1 | jumps (first, min) "
+                 "| rears (first, min) | rear time (s) | hop bouts |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for s in summaries:
         m = s["metrics"]
@@ -181,8 +182,11 @@ def timeline_table(title, names):
         touch = ((m.get("foot_on_barrier_fraction") or []) + [None, None])[1]
         rows.append((m.get("left_rest_s"), c[0], c[1], c[2], linger, touch))
         cell = lambda v, k=60, d=1: "never" if v is None else f"{v / k:.{d}f}"
+        first = lambda k: "" if m.get(k) is None else f" ({m[k] / 60:.0f})"
         lines.append(f"| {s['seed']} | {cell(m.get('left_rest_s'), 1, 0)} | {cell(c[0])} | {cell(c[1])} "
-                     f"| {cell(c[2])} | {cell(linger)} | {'' if touch is None else f'{100 * touch:.0f} %'} |")
+                     f"| {cell(c[2])} | {cell(linger)} | {'' if touch is None else f'{100 * touch:.0f} %'} "
+                     f"| {fmt(m.get('jumps'))}{first('first_jump_s')} | {fmt(m.get('rears'))}{first('first_rear_s')} "
+                     f"| {fmt(m.get('rear_s'))} | {fmt(m.get('hop_bouts'))} |")
     cols = list(zip(*rows)) if rows else [[]] * 6
     lines.append("")
     lines.append(f"Left rest after {spread(cols[0], 1, 0)} s; barrier 1 after {spread(cols[1], 60)} min, "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace playful::sim {
@@ -270,6 +271,106 @@ void RockingMetrics::report(MetricsSink& sink) const {
               span > 0 ? std::optional<double>(airborne_ / span) : std::nullopt);
   sink.number("first_rock_s", first_rock_);
   sink.number("first_stamp_s", first_stamp_);
+}
+
+void LeggedConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
+
+void LeggedConfig::bind(ParamTable& t, const std::string& p) {
+  t.real(p + ".jump_min_air", jump_min_air, Range::open_closed(0, 10), "s",
+         "a jump: every foot off the ground at least this long");
+  t.real(p + ".jump_speed", jump_speed, {0, 100}, "m/s",
+         "a jump: the trunk left the ground at least this fast upwards");
+  t.real(p + ".rear_min", rear_min, Range::open_closed(0, 60), "s",
+         "a rear: both front feet off at least this long");
+  t.real(p + ".rear_pitch", rear_pitch, {0, 1.5}, "rad",
+         "a rear: the trunk pitched up at least this much");
+  t.real(p + ".hop_period", hop_period, Range::open_closed(0, 10), "s",
+         "a hop bout: two hind take-offs in a rear closer than this");
+}
+
+LeggedMetrics::LeggedMetrics(const LeggedConfig& config) : cfg_(config) { cfg_.validate(); }
+
+void LeggedMetrics::observe(const Experiment& e) {
+  const auto feet = e.robot().feet();
+  const double t = e.time();
+  if (!seen_) {
+    seen_ = true;
+    legged_ = feet.size() == 4;
+    last_time_ = t - e.control_period();
+  }
+  const double dt = t - last_time_;
+  last_time_ = t;
+  if (!legged_) return;
+  constexpr std::uint32_t kSupport = physics::category::ground | physics::category::obstacle;
+  bool down[4];
+  for (std::size_t f = 0; f < 4; ++f) down[f] = (feet[f]->touching() & kSupport) != 0;
+  const physics::Body& trunk = e.robot().main_body();
+  const double z = trunk.position()[2];
+  const double vz = trunk.linear_velocity()[2];
+
+  // flight: from the first step with every foot off to the first one with a foot down again;
+  // the trunk's height and upward speed at that first step are the take-off's
+  const bool any_down = down[0] || down[1] || down[2] || down[3];
+  if (!any_down && !flying_) {
+    flying_ = true;
+    takeoff_ = t;
+    takeoff_z_ = z;
+    takeoff_vz_ = vz;
+    peak_z_ = z;
+  }
+  if (flying_) peak_z_ = std::max(peak_z_, z);
+  if (any_down) {
+    if (flying_ && t - takeoff_ >= cfg_.jump_min_air && takeoff_vz_ >= cfg_.jump_speed) {
+      ++jumps_;
+      max_jump_ = std::max(max_jump_, peak_z_ - takeoff_z_);
+      if (!first_jump_) first_jump_ = takeoff_;
+    }
+    flying_ = false;
+  }
+
+  // rear: both front feet off long enough, the trunk's long axis pitched up
+  const double pitch = std::asin(std::clamp(column(trunk.pose().rotation, 0)[2], -1.0, 1.0));
+  const bool front_off = !down[0] && !down[1] && std::abs(pitch) >= cfg_.rear_pitch;
+  if (front_off && !front_up_) front_off_ = t;
+  front_up_ = front_off;
+  if (front_off && !rearing_ && t - front_off_ >= cfg_.rear_min) {
+    rearing_ = true;
+    rear_start_ = front_off_;
+    ++rears_;
+    rear_time_ += t - front_off_;
+    if (!first_rear_) first_rear_ = front_off_;
+    hind_takeoffs_ = 0;
+    hop_in_bout_ = false;
+  } else if (rearing_ && front_off) {
+    rear_time_ += dt;
+  } else if (!front_off) {
+    rearing_ = false;
+  }
+
+  // hops: in a rear, both hind feet leave the ground twice within hop_period
+  const bool hind_down = down[2] || down[3];
+  if (rearing_ && hind_down_ && !hind_down) {
+    if (hind_takeoffs_ > 0 && t - last_hind_takeoff_ <= cfg_.hop_period && !hop_in_bout_) {
+      hop_in_bout_ = true;
+      ++hops_;
+      if (!first_hop_) first_hop_ = rear_start_;
+    }
+    ++hind_takeoffs_;
+    last_hind_takeoff_ = t;
+  }
+  hind_down_ = hind_down;
+}
+
+void LeggedMetrics::report(MetricsSink& sink) const {
+  const auto count = [this](int n) { return legged_ ? std::optional<double>(n) : std::nullopt; };
+  sink.number("jumps", count(jumps_));
+  sink.number("max_jump_m", legged_ ? std::optional<double>(max_jump_) : std::nullopt);
+  sink.number("rears", count(rears_));
+  sink.number("rear_s", legged_ ? std::optional<double>(rear_time_) : std::nullopt);
+  sink.number("hop_bouts", count(hops_));
+  sink.number("first_jump_s", first_jump_);
+  sink.number("first_rear_s", first_rear_);
+  sink.number("first_hop_s", first_hop_);
 }
 
 }  // namespace playful::sim

@@ -320,3 +320,73 @@ TEST(Metrics, BarrierMetricsAreSizedByTheArena) {
   EXPECT_NEAR(*sink.arrays.at("time_in_ring_s")[0], rig.experiment->time(), 1e-9);
   EXPECT_THROW((void)m.crossed(0), std::out_of_range);
 }
+
+// the dog on the floor, a constant brain, LeggedMetrics watching; `setup` acts on it after 2 s
+// of standing, then it runs `seconds` more
+std::map<std::string, std::optional<double>> legged_after(
+    const std::function<void(physics::Dog&)>& setup, double seconds) {
+  physics::World world(physics::WorldConfig{}, 1);
+  physics::FlatFloor floor(world, physics::FloorConfig{});
+  physics::Dog dog(world, physics::DogConfig{});
+  control::ConstantController brain(dog.sensor_count(), dog.motor_count());
+  sim::Experiment e(world, dog, brain, &floor, {}, 1);
+  sim::LeggedMetrics m;
+  e.add_observer(m);
+  while (e.time() < 2.0) e.step();
+  setup(dog);
+  const double end = e.time() + seconds;
+  while (e.time() < end) e.step();
+  struct Sink : sim::MetricsSink {
+    void number(const std::string& name, std::optional<double> v) override { values[name] = v; }
+    void numbers(const std::string&, std::span<const std::optional<double>>) override {}
+    std::map<std::string, std::optional<double>> values;
+  } sink;
+  m.report(sink);
+  return sink.values;
+}
+
+TEST(Metrics, LeggedMetricsSeeNothingInAStandingDog) {
+  const auto v = legged_after([](physics::Dog&) {}, 3.0);
+  EXPECT_EQ(v.at("jumps"), 0.0);
+  EXPECT_EQ(v.at("rears"), 0.0);
+  EXPECT_EQ(v.at("hop_bouts"), 0.0);
+  EXPECT_FALSE(v.at("first_jump_s"));
+}
+
+TEST(Metrics, LeggedMetricsCountAJumpAndItsHeight) {
+  // every body thrown upwards at 3.5 m/s: the compliant legs stretch and the feet stay down for
+  // about 0.1 s (at 2 m/s the front feet never leave the floor), then the trunk flies on from
+  // about 0.8 m to 1.1 m (v^2 / 2g = 0.62 m from the throw)
+  const auto v = legged_after(
+      [](physics::Dog& dog) {
+        for (physics::Body* b : dog.bodies()) b->set_velocity({0, 0, 3.5}, {0, 0, 0});
+      },
+      2.0);
+  EXPECT_EQ(v.at("jumps"), 1.0);
+  ASSERT_TRUE(v.at("max_jump_m"));
+  EXPECT_GT(*v.at("max_jump_m"), 0.2);
+  EXPECT_LT(*v.at("max_jump_m"), 0.62);
+  ASSERT_TRUE(v.at("first_jump_s"));
+  EXPECT_NEAR(*v.at("first_jump_s"), 2.1, 0.1);
+}
+
+TEST(Metrics, LeggedMetricsCountARearOnTheHindLegs) {
+  // the whole dog turned nose up by 45 degrees about its hind feet and held there for 2 s
+  const auto v = legged_after(
+      [](physics::Dog& dog) {
+        const Vec3 pivot = dog.feet()[2]->position();
+        const Mat3 r = axis_angle({0, 1, 0}, -0.785);
+        for (physics::Body* b : dog.bodies()) {
+          Pose p = b->pose();
+          p.position = add(pivot, rotate(r, sub(p.position, pivot)));
+          p.rotation = multiply(r, p.rotation);
+          b->set_pose(p);
+        }
+        dog.hold(true);
+      },
+      2.0);
+  EXPECT_EQ(v.at("rears"), 1.0);
+  ASSERT_TRUE(v.at("rear_s"));
+  EXPECT_NEAR(*v.at("rear_s"), 2.0, 0.1);
+  EXPECT_EQ(v.at("jumps"), 0.0);
+}

@@ -164,4 +164,47 @@ class RockingMetrics : public Metric {
   bool started_ = false;
 };
 
+/// Parameters of LeggedMetrics.
+struct LeggedConfig {
+  double jump_min_air = 0.1;  ///< a jump: every foot off the ground at least this long, s
+  double jump_speed = 0.5;    ///< ... having left it at least this fast upwards (the trunk), m/s
+  double rear_min = 0.5;      ///< a rear: both front feet off at least this long, s
+  double rear_pitch = 0.52;   ///< ... with the trunk pitched up at least this much, rad
+  double hop_period = 1.0;  ///< a hop bout: in a rear, two hind-foot take-offs closer than this, s
+  /// throws InputError naming the bad member (its full key under `prefix`)
+  void validate(const std::string& prefix = "legged") const;
+  /// declares every member under "<prefix>.<member>"
+  void bind(ParamTable& table, const std::string& prefix = "legged");
+};
+
+/// For a four-legged body (feet() front left, front right, hind left, hind right; a foot is down
+/// when it touches the ground or an obstacle): jumps (every foot off for jump_min_air after an
+/// upward take-off faster than jump_speed), max_jump_m (the trunk's rise above its take-off
+/// height), rears and rear_s (both front feet off for rear_min with the trunk pitched up by
+/// rear_pitch; the whole bout counts), hop_bouts (rears in which both hind feet left the ground
+/// twice within hop_period), and first_jump_s, first_rear_s, first_hop_s (null if none). Null
+/// throughout for a body without four feet.
+class LeggedMetrics : public Metric {
+ public:
+  /// the thresholds
+  explicit LeggedMetrics(const LeggedConfig& config = {});
+  void observe(const Experiment& experiment) override;
+  void report(MetricsSink& sink) const override;
+
+ private:
+  LeggedConfig cfg_;
+  bool legged_ = false, seen_ = false;
+  // flight: every foot off since `takeoff_`, the trunk's height and upward speed then, its peak
+  double takeoff_ = 0, takeoff_z_ = 0, takeoff_vz_ = 0, peak_z_ = 0;
+  bool flying_ = false;
+  // rear: both front feet off since `front_off_`, and the bout it makes
+  double front_off_ = 0, rear_start_ = 0, last_hind_takeoff_ = 0;
+  bool front_up_ = false, rearing_ = false, hop_in_bout_ = false;
+  bool hind_down_ = true;
+  int hind_takeoffs_ = 0;
+  int jumps_ = 0, rears_ = 0, hops_ = 0;
+  double max_jump_ = 0, rear_time_ = 0, last_time_ = 0;
+  std::optional<double> first_jump_, first_rear_, first_hop_;
+};
+
 }  // namespace playful::sim
