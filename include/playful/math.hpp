@@ -135,6 +135,10 @@ inline Vec3 column(const Mat3& m, std::size_t j) { return {m[j], m[3 + j], m[6 +
 /// a rotation's up axis (its local z) in world coordinates
 inline Vec3 up_axis(const Mat3& m) { return column(m, 2); }
 
+/// a rotation's roll about its own x axis, rad, from the world z components of its y and z axes
+/// (positive: its +y side lifted)
+inline double roll_about_x(const Mat3& m) { return std::atan2(column(m, 1)[2], column(m, 2)[2]); }
+
 // 4x4 transforms: affine maps built from readable parts, row-major like the rest
 
 /// the affine map x -> linear x + translation, as a 4x4 matrix (bottom row 0 0 0 1)

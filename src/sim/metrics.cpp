@@ -224,8 +224,7 @@ void RockingMetrics::observe(const Experiment& e) {
   last_time_ = t;
 
   // the roll about the main body's own x axis, and the rocks from side to side
-  const Mat3 r = e.robot().main_body().pose().rotation;
-  const double roll = std::atan2(column(r, 1)[2], column(r, 2)[2]);
+  const double roll = roll_about_x(e.robot().main_body().pose().rotation);
   roll_sq_ += roll * roll * dt;
   roll_max_ = std::max(roll_max_, std::abs(roll));
   const int side = roll > cfg_.rock_angle ? 1 : roll < -cfg_.rock_angle ? -1 : 0;

@@ -1,8 +1,10 @@
-// scratch.hpp: what the base layer's tests share: a scratch folder, reading a file back, and
-// the message of what a call throws.
+// scratch.hpp: what the base layer's tests share: a scratch folder, reading a file back, the
+// message of what a call throws, and a file size limit.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -51,6 +53,24 @@ inline std::string error_of(const std::function<void()>& f) {
   std::string e = error_or_none(f);
   if (e.empty()) ADD_FAILURE() << "no std::runtime_error";
   return e;
+}
+
+/// Runs `f` under a file size limit of `bytes` (SIGXFSZ ignored meanwhile: writes fail with
+/// EFBIG).
+inline void with_file_size_limit(rlim_t bytes, const std::function<void()>& f) {
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  struct sigaction ignore {
+  }, old_xfsz{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGXFSZ, &ignore, &old_xfsz);
+  rlimit small = old;
+  small.rlim_cur = bytes;
+  setrlimit(RLIMIT_FSIZE, &small);
+  f();
+  setrlimit(RLIMIT_FSIZE, &old);
+  sigaction(SIGXFSZ, &old_xfsz, nullptr);
 }
 
 }  // namespace playful::base::test_support

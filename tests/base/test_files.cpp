@@ -2,8 +2,6 @@
 // a failed write), the whole-file reader with its kinds of failure, and the owned descriptor.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -21,6 +19,7 @@ namespace fs = std::filesystem;
 using test_support::error_of;
 using test_support::slurp;
 using test_support::TempDir;
+using test_support::with_file_size_limit;
 
 }  // namespace
 
@@ -81,29 +80,17 @@ TEST(AtomicFile, FailuresNameThePathAndTheReason) {
 }
 
 TEST(AtomicFile, AFailedWriteIsNeverCommitted) {
-  // a file size limit makes the write fail with EFBIG (SIGXFSZ ignored meanwhile)
+  // a file size limit makes the write fail with EFBIG
   TempDir dir("playful-files-efbig");
   const fs::path path = dir.path / "big.csv";
-  rlimit old{};
-  getrlimit(RLIMIT_FSIZE, &old);
-  struct sigaction ignore {
-  }, old_xfsz{};
-  ignore.sa_handler = SIG_IGN;
-  sigemptyset(&ignore.sa_mask);
-  sigaction(SIGXFSZ, &ignore, &old_xfsz);
-  rlimit small = old;
-  small.rlim_cur = 100;
-  setrlimit(RLIMIT_FSIZE, &small);
   std::string first, again, commit;
-  {
+  with_file_size_limit(100, [&] {
     AtomicFile file(path);
     const std::string block(1000, 'y');
     first = error_of([&] { file.write(block); });
     again = error_of([&] { file.write("z"); });
     commit = error_of([&] { file.commit(); });
-  }
-  setrlimit(RLIMIT_FSIZE, &old);
-  sigaction(SIGXFSZ, &old_xfsz, nullptr);
+  });
   EXPECT_NE(first.find("big.csv.part: File too large"), std::string::npos) << first;
   EXPECT_EQ(again, first);
   EXPECT_EQ(commit, first);

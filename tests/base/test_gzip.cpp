@@ -3,8 +3,6 @@
 // after a failed write), read_text on plain, gzip, concatenated and damaged files, and
 // LineReader on the same, in blocks.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/resource.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -26,6 +24,7 @@ using test_support::error_of;
 using test_support::error_or_none;
 using test_support::slurp;
 using test_support::TempDir;
+using test_support::with_file_size_limit;
 
 // rows like a series' (numbers of a simple generator), `n` of them: about 60 bytes a row
 std::string csv_rows(int n) {
@@ -60,23 +59,6 @@ std::string gzread_all(const fs::path& path) {
   while ((n = gzread(in, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
   gzclose(in);
   return n < 0 ? "<failed>" : text;
-}
-
-// runs `f` under a file size limit of `bytes` (SIGXFSZ ignored meanwhile: writes fail with EFBIG)
-void with_file_size_limit(rlim_t bytes, const std::function<void()>& f) {
-  rlimit old{};
-  getrlimit(RLIMIT_FSIZE, &old);
-  struct sigaction ignore {
-  }, old_xfsz{};
-  ignore.sa_handler = SIG_IGN;
-  sigemptyset(&ignore.sa_mask);
-  sigaction(SIGXFSZ, &ignore, &old_xfsz);
-  rlimit small = old;
-  small.rlim_cur = bytes;
-  setrlimit(RLIMIT_FSIZE, &small);
-  f();
-  setrlimit(RLIMIT_FSIZE, &old);
-  sigaction(SIGXFSZ, &old_xfsz, nullptr);
 }
 
 // the writer's tests run twice: compressing in write() and in the background thread

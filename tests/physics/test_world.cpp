@@ -194,15 +194,20 @@ TEST(World, GeomsOfOneBodyDoNotCollide) {
   EXPECT_LT(speed(b), 1e-12);
 }
 
-// a sphere dropped onto a static obstacle block standing on the ground
-double rest_height(std::uint32_t mask) {
-  World w;
-  w.add_ground();
+// a static obstacle block, 1 x 1 x 0.5 m, standing on the ground at the origin
+void add_block(World& w) {
   GeomSpec block;
   block.shape = Shape::box(1, 1, 0.5);
   block.offset.position = {0, 0, 0.25};
   block.category = category::obstacle;
   w.add_static(block);
+}
+
+// a sphere dropped onto a static obstacle block standing on the ground
+double rest_height(std::uint32_t mask) {
+  World w;
+  w.add_ground();
+  add_block(w);
   BodySpec s = sphere_spec(0.1, 1.0);
   s.geom.mask = mask;
   Body& b = w.add_body(s);
@@ -488,11 +493,7 @@ TEST(World, BodiesSayWhatTouchedThemInTheLastStep) {
   w.add_ground();
   // a block of the obstacle category on the ground, a ball that falls onto it, a ball that
   // falls onto the ground beside it, and a third resting on the second
-  GeomSpec block;
-  block.shape = Shape::box(1, 1, 0.5);
-  block.offset.position = {0, 0, 0.25};
-  block.category = category::obstacle;
-  w.add_static(block);
+  add_block(w);
   Body& on_block = w.add_body(sphere_spec(0.1, 1.0, "on_block"));
   BodySpec low = sphere_spec(0.1, 0.3, "low");
   low.pose.position = {2, 0, 0.3};

@@ -1,8 +1,6 @@
 // stamper.cpp: the rocking stamper built from the playful physics API only.
 #include "playful/physics/bodies/stamper.hpp"
 
-#include <cmath>
-
 namespace playful::physics {
 
 void StamperConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
@@ -115,9 +113,6 @@ Stamper::Stamper(World& world, const StamperConfig& config, Vec3 position, int g
   });
 }
 
-double Stamper::roll() const {
-  const Mat3 r = trunk_->pose().rotation;
-  return std::atan2(column(r, 1)[2], column(r, 2)[2]);
-}
+double Stamper::roll() const { return roll_about_x(trunk_->pose().rotation); }
 
 }  // namespace playful::physics
