@@ -20,6 +20,7 @@
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
+#include "playful/sim/modes.hpp"
 #include "playful/sim/presets.hpp"
 #include "playful/sim/program.hpp"
 #include "playful/sim/recorder.hpp"

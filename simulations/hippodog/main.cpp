@@ -22,9 +22,6 @@ int main(int argc, char** argv) {
   arena.bind(program.params(), "arena");
   brain.bind(program.params());
   experiment.bind(program.params());
-  // jumps, rears and hops (docs/results.md)
-  sim::LeggedConfig legged;
-  legged.bind(program.params(), "legged");
 
   return program.main(argc, argv, [&](sim::Run& run) {
     physics::World w(world, run.seed());
@@ -34,10 +31,8 @@ int main(int argc, char** argv) {
     sim::Experiment e(w, body, *controller, &barriers, experiment, run.seed());
     sim::BarrierMetrics crossing(barriers);
     sim::FallMetrics falls;
-    sim::LeggedMetrics gaits(legged);
     run.add_metric(crossing);
     run.add_metric(falls);
-    run.add_metric(gaits);
     return run.execute(e);
   });
 }

@@ -1,7 +1,7 @@
 // stamper: the rocking stamper on a flat floor, driven by the homeokinetic brain from rest (1
 // motor, the arm; 3 sensors). The paper names it among the bodies whose behaviour modes emerge;
-// summary.json reports how it rocks (roll amplitude, rocks per minute) and stamps (a foot
-// lifted off the floor and put down again).
+// summary.json's metrics.modes report how it rocks (roll amplitude, rocks per minute) and stamps
+// (a foot lifted off the floor and put down again).
 #include <playful/physics/bodies/stamper.hpp>
 #include <playful/playful.hpp>
 
@@ -25,14 +25,12 @@ int main(int argc, char** argv) {
   sim::ExperimentConfig experiment;
   experiment.control_interval = 2;
   experiment.noise.strength = 0.05;
-  sim::RockingConfig rocking;
 
   world.bind(program.params());
   stamper.bind(program.params(), "stamper");
   floor.bind(program.params(), "arena");
   brain.bind(program.params());
   experiment.bind(program.params());
-  rocking.bind(program.params(), "rocking");
 
   return program.main(argc, argv, [&](sim::Run& run) {
     physics::World w(world, run.seed());
@@ -40,9 +38,7 @@ int main(int argc, char** argv) {
     physics::Stamper body(w, stamper);
     auto controller = sim::make_brain(body.sensor_count(), body.motor_count(), brain);
     sim::Experiment e(w, body, *controller, &arena, experiment, run.seed());
-    sim::RockingMetrics metrics(rocking);
     sim::FallMetrics falls;  // toppled onto its side
-    run.add_metric(metrics);
     run.add_metric(falls);
     return run.execute(e);
   });

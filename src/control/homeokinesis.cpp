@@ -413,10 +413,18 @@ double Homeokinesis::feedback() const {
   // spectral radius of the sampled L (the eigen solver was sized at construction)
   if (feedback_stale_) {
     eig_.compute(feedback_L_, false);
-    if (eig_.info() == Eigen::Success) feedback_ = eig_.eigenvalues().cwiseAbs().maxCoeff();
+    if (eig_.info() == Eigen::Success) {
+      feedback_ = eig_.eigenvalues().cwiseAbs().maxCoeff();
+      unstable_ = static_cast<int>((eig_.eigenvalues().cwiseAbs().array() > 1.0).count());
+    }
     feedback_stale_ = false;
   }
   return feedback_;
+}
+
+std::optional<int> Homeokinesis::unstable_modes() const {
+  feedback();
+  return unstable_;
 }
 
 void OneDimConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }

@@ -54,6 +54,7 @@ Body& ServoRobot::add_body(BodySpec spec) {
   spec.geom.group = group_;
   Body& b = world_->add_body(spec);
   bodies_.push_back(&b);
+  parts_.push_back(&b);
   if (!main_) main_ = &b;
   return b;
 }

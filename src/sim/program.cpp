@@ -142,6 +142,12 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
     camera_.bind(params_, "camera");
     video_.bind(params_, "video");
     metrics_.bind(params_, "metrics");
+    modes_.bind(params_, "modes");
+    // the jump, rear and hop thresholds and the stamper's rocks moved under modes
+    for (const char* k : {"jump_min_air", "jump_speed", "rear_min", "rear_pitch", "hop_period"})
+      params_.renamed(std::string("legged.") + k, std::string("modes.legged.") + k);
+    for (const char* k : {"rock_angle", "min_air"})
+      params_.renamed(std::string("rocking.") + k, std::string("modes.rocking.") + k);
     render_bound_ = true;
   }
   RunOptions opts;
@@ -215,7 +221,7 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
 
     // the folder, last: bad input found by the body still leaves nothing behind
     const OutputFolder folder(opts.out);
-    Run run(name_, opts, params_, render_, camera_, video_, metrics_);
+    Run run(name_, opts, params_, render_, camera_, video_, metrics_, modes_);
     run.resume_ = std::move(resume);
     run.started_ = started;
     try {

@@ -54,6 +54,12 @@ int Run::execute(Experiment& e) {
   e.add_observer(series);
   e.add_observer(standard);
   for (auto* m : metrics_) e.add_observer(*m);
+  // the behaviour, window by window (docs/modes.md)
+  std::optional<ModesObserver> modes;
+  if (modes_config_.enabled) {
+    modes.emplace(e, modes_config_, end_s - e.time());
+    e.add_observer(*modes);
+  }
   std::unique_ptr<FrameObserver> frames;
   if (opts_.frames || opts_.video) {
     frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_);
@@ -91,6 +97,7 @@ int Run::execute(Experiment& e) {
     }
   };
   close([&] { series.finish(); });
+  if (modes) close([&] { modes->write_csv(opts_.out); });
   if (frames) close([&] { frames->finish(); });
   PlotContext context{program_, {}};
   if (e.arena()) context.rings.assign(e.arena()->rings().begin(), e.arena()->rings().end());
@@ -105,6 +112,7 @@ int Run::execute(Experiment& e) {
   if (resume_) summary.resumed(opts_.resume.string(), resume_->world.time);
   standard.report(summary.metrics());
   for (auto* m : metrics_) m->report(summary.metrics());
+  if (modes) modes->report(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
   summary.write(opts_.out);
   print_closing(program_, opts_, e.time(), wall_s, loop.wall_s(), outcome);

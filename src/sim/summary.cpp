@@ -43,6 +43,15 @@ nlohmann::json params_json(const ParamTable& table) {
   return j;
 }
 
+// the slot of a metric: a dotted name ("modes.fractions.walk") nests objects
+nlohmann::json& metric_slot(nlohmann::json& metrics, const std::string& name) {
+  nlohmann::json* j = &metrics;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = name.find('.', start)) != std::string::npos; start = dot + 1)
+    j = &(*j)[name.substr(start, dot - start)];
+  return (*j)[name.substr(start)];
+}
+
 }  // namespace
 
 void Outcome::add_failure(const std::string& what) {
@@ -57,12 +66,12 @@ struct Summary::Impl : MetricsSink {
   nlohmann::json root;
   nlohmann::json metrics = nlohmann::json::object();
   void number(const std::string& name, std::optional<double> v) override {
-    metrics[name] = metric_value(v);
+    metric_slot(metrics, name) = metric_value(v);
   }
   void numbers(const std::string& name, std::span<const std::optional<double>> vs) override {
     auto a = nlohmann::json::array();
     for (const auto& v : vs) a.push_back(metric_value(v));
-    metrics[name] = a;
+    metric_slot(metrics, name) = a;
   }
 };
 

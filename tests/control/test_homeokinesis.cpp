@@ -511,6 +511,30 @@ TEST(Homeokinesis, FeedbackIsTheSampleWhenReadLater) {
   EXPECT_GT(often.feedback(), 0.0);
 }
 
+TEST(Homeokinesis, UnstableModesCountTheEigenvaluesBeyondOne) {
+  // at x = 0 (z = 0, g' = 1) with A = I and S = 0 the loop matrix is C itself
+  pc::HomeokinesisConfig cfg;
+  cfg.feedback_every = 1;
+  pc::Homeokinesis brain(3, 3, cfg);
+  Eigen::MatrixXd C = Eigen::Vector3d(2.0, -1.5, 0.5).asDiagonal();
+  brain.set_controller(C, Eigen::VectorXd::Zero(3));
+  brain.set_model(Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Zero(3, 3),
+                  Eigen::VectorXd::Zero(3));
+  std::vector<double> x(3, 0.0), y(3);
+  for (int t = 0; t < 3; ++t) brain.step_no_learning(x, y);
+  EXPECT_NEAR(brain.feedback(), 2.0, 1e-9);
+  EXPECT_EQ(brain.unstable_modes(), 2);
+  // a rotation by 45 degrees scaled by 1.2: a complex pair of modulus 1.2, and 0.9
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(3, 3);
+  R << 0.8485, -0.8485, 0, 0.8485, 0.8485, 0, 0, 0, 0.9;
+  brain.set_controller(R, Eigen::VectorXd::Zero(3));
+  for (int t = 0; t < 3; ++t) brain.step_no_learning(x, y);
+  EXPECT_EQ(brain.unstable_modes(), 2);
+  // a controller without a loop matrix has none
+  pc::SineController sine(3, 3);
+  EXPECT_FALSE(sine.unstable_modes());
+}
+
 TEST(Homeokinesis, StepAllocatesNothing) {
 #ifdef PLAYFUL_COUNT_MALLOC
   for (int size : {2, 7, 18, 36}) {

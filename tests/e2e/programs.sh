@@ -47,6 +47,10 @@ check_program() {
   if [ -s "$scratch/$name.log" ]; then fail "$name: --quiet printed: $(head -n 2 "$scratch/$name.log")"; else pass; fi
   if check_csv "$out/series.csv"; then pass; else fail "$name: series.csv malformed or missing"; fi
   if check_summary "$out/summary.json" "${metrics[@]}"; then pass; else fail "$name: summary.json"; fi
+  # the modes observer's windows, on by default
+  if head -n 1 "$out/modes.csv" 2>/dev/null | grep -q '^start_s,label,activity,'; then pass; else
+    fail "$name: modes.csv missing or without its header"
+  fi
   # the four plots, when gnuplot is there, and remade the same from series.csv alone
   if command -v gnuplot >/dev/null 2>&1; then
     local f missing=""
@@ -77,7 +81,7 @@ check_program() {
   if [ $code -eq 2 ]; then pass; else fail "$name: controller.epsC=-1 -> exit $code"; fi
 }
 
-standard="left_rest_s mean_tle_last_min mean_model_error_last_min distance_m mean_speed_mps"
+standard="left_rest_s mean_tle_last_min mean_model_error_last_min distance_m mean_speed_mps modes"
 barrier="barrier_crossed_s final_ring max_ring falls"
 
 # shellcheck disable=SC2086
@@ -88,7 +92,22 @@ for kind in planar servo3d flatfoot hurling; do
 done
 check_program sphere sphere $standard
 check_program wheeled wheeled $standard
-check_program stamper stamper $standard roll_rms_deg rocks_per_min stamps_per_min first_stamp_s
+check_program stamper stamper $standard
+
+# modes.csv: a row per window of modes.window, every row the header's width; the stamper's rocks
+# and stamps nested under metrics.modes; the old legged.* and rocking.* keys name their new place
+out=$scratch/modes
+"$bin/stamper" --quiet --simtime 10s --seed 3 --out "$out" --set modes.window=2 >/dev/null 2>&1
+if check_csv "$out/modes.csv" && [ "$(wc -l <"$out/modes.csv")" -eq 6 ]; then pass; else
+  fail "modes.csv of 10 s in windows of 2 s: $(wc -l <"$out/modes.csv" 2>/dev/null) lines"
+fi
+for key in rocks_per_min stamps_per_min first_stamp_s switches_per_min; do
+  if grep -q "^      \"$key\": " "$out/summary.json"; then pass; else fail "metrics.modes.$key missing"; fi
+done
+msg=$("$bin/dog_barriers" --quiet --simtime 1s --out "$scratch/bad" --set legged.rear_min=1 2>&1)
+if grep -q "legged.rear_min: renamed to modes.legged.rear_min" <<<"$msg"; then pass; else
+  fail "legged.rear_min: $msg"
+fi
 
 # the barrier arena's lists: five barriers from the command line give five crossing times and six
 # rings in summary.json; the old per-barrier keys name the list that replaced them, and lists of

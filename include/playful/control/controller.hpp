@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ class Controller {
   /// std::out_of_range past the end). The default reads them all into a buffer sized on first
   /// use; a controller with a costly inspectable overrides it to compute only what is asked.
   virtual double inspectable(std::size_t index) const;
+  /// the number of eigenvalues of the sensorimotor loop's matrix L with modulus above 1 (the
+  /// directions the loop amplifies), for a controller that has such a matrix; none otherwise
+  virtual std::optional<int> unstable_modes() const { return std::nullopt; }
   /// everything the controller has learned or counted, as JSON text (doubles round-trip
   /// exactly), for checkpoints; "{}" for a controller without state
   virtual std::string state_json() const;

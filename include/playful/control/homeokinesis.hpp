@@ -195,6 +195,9 @@ class Homeokinesis : public Controller {
   /// costs nothing; the result is cached inside this const call (concurrent readers of one brain
   /// need a lock). A solve that fails keeps the last value computed.
   double feedback() const;
+  /// the number of eigenvalues of L with modulus above 1, from the same sample and solve as
+  /// feedback()
+  std::optional<int> unstable_modes() const override;
   /// the loop Jacobian L = A G' C + S of the last evaluated step (n x n)
   const Eigen::MatrixXd& loop_jacobian() const { return ws_.L; }
   /// learning steps skipped because an update came out non-finite (never expected)
@@ -254,6 +257,7 @@ class Homeokinesis : public Controller {
   double E_ = 0;
   double xi_norm_ = 0;
   mutable double feedback_ = 0;
+  mutable int unstable_ = 0;             // eigenvalues of the sampled L with modulus above 1
   mutable bool feedback_stale_ = false;  // feedback_L_ is newer than feedback_
   std::uint64_t skipped_ = 0;
   struct Entry {

@@ -12,6 +12,16 @@
 
 namespace playful::physics {
 
+/// What kind of body a robot is, which decides how its behaviour is labelled (sim::ModesObserver).
+enum class BodyFamily {
+  other,    ///< none of these: only rest and the generic features
+  legged,   ///< four legs with feet(), front left, front right, hind left, hind right
+  snake,    ///< a chain of segments, parts() from head to tail
+  sphere,   ///< a ball rolled from inside; the main body is the shell
+  wheeled,  ///< driven wheels under a chassis (the main body)
+  stamper   ///< a block rocking from foot to foot, feet() left and right
+};
+
 /// A robot: named sensors and motors, sense and act, a main body for pose and cameras.
 class Robot {
  public:
@@ -35,6 +45,11 @@ class Robot {
   /// the legs' last segments, which stand on the ground when it stands (for a four-legged body:
   /// front left, front right, hind left, hind right); none for a body without legs
   virtual std::span<const Body* const> feet() const { return {}; }
+  /// every body of the robot, the main body among them (a snake's from head to tail); none when
+  /// the robot does not list them
+  virtual std::span<const Body* const> parts() const { return {}; }
+  /// the kind of body, for labelling its behaviour; other by default
+  virtual BodyFamily family() const { return BodyFamily::other; }
   /// holds the main body fixed to the world (true) or releases it (false)
   virtual void hold(bool held) = 0;
   /// true while held
@@ -71,6 +86,7 @@ class ServoRobot : public Robot {
   /// adds a leg's last segment to feet(), in the order of the legs
   void add_foot(const Body& body) { feet_.push_back(&body); }
   std::span<const Body* const> feet() const override { return feet_; }
+  std::span<const Body* const> parts() const override { return parts_; }
   /// adds a hinge and counts its DOF
   Joint& add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis);
   /// adds a universal joint and counts its DOF
@@ -102,6 +118,7 @@ class ServoRobot : public Robot {
   int group_;
   Body* main_ = nullptr;
   std::vector<const Body*> feet_;
+  std::vector<const Body*> parts_;  // bodies_, read-only
   Joint* hold_joint_ = nullptr;
   int dof_ = 0;
   std::vector<Body*> bodies_;

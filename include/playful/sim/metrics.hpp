@@ -13,7 +13,8 @@
 
 namespace playful::sim {
 
-/// Receives named metric values (the summary writer implements it).
+/// Receives named metric values (the summary writer implements it; a dotted name such as
+/// "modes.fractions.walk" is an entry of nested objects).
 class MetricsSink {
  public:
   virtual ~MetricsSink() = default;
@@ -152,6 +153,10 @@ class RockingMetrics : public Metric {
   explicit RockingMetrics(const RockingConfig& config = {});
   void observe(const Experiment& experiment) override;
   void report(MetricsSink& sink) const override;
+  /// rocks so far
+  int rocks() const { return rocks_; }
+  /// stamps so far
+  int stamps() const { return stamps_; }
 
  private:
   RockingConfig cfg_;
@@ -190,6 +195,12 @@ class LeggedMetrics : public Metric {
   explicit LeggedMetrics(const LeggedConfig& config = {});
   void observe(const Experiment& experiment) override;
   void report(MetricsSink& sink) const override;
+  /// jumps so far
+  int jumps() const { return jumps_; }
+  /// hop bouts so far
+  int hop_bouts() const { return hops_; }
+  /// time spent in rears so far, s
+  double rear_time() const { return rear_time_; }
 
  private:
   LeggedConfig cfg_;

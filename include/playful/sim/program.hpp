@@ -23,6 +23,7 @@
 #include "playful/sim/duration.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
+#include "playful/sim/modes.hpp"
 #include "playful/sim/recorder.hpp"
 
 namespace playful::sim {
@@ -100,14 +101,15 @@ class Run {
   friend class Program;
   Run(std::string program, RunOptions opts, const ParamTable& params,
       const render::RenderConfig& render, const render::CameraConfig& camera,
-      const render::VideoConfig& video, const MetricsConfig& metrics)
+      const render::VideoConfig& video, const MetricsConfig& metrics, const ModesConfig& modes)
       : program_(std::move(program)),
         opts_(std::move(opts)),
         params_(params),
         render_(render),
         camera_(camera),
         video_(video),
-        metrics_config_(metrics) {}
+        metrics_config_(metrics),
+        modes_config_(modes) {}
   std::string program_;
   RunOptions opts_;
   const ParamTable& params_;
@@ -115,6 +117,7 @@ class Run {
   const render::CameraConfig& camera_;
   const render::VideoConfig& video_;
   const MetricsConfig& metrics_config_;
+  const ModesConfig& modes_config_;
   std::vector<Metric*> metrics_;
   std::vector<std::function<void(MetricsSink&)>> metric_functions_;
   std::optional<Checkpoint> resume_;
@@ -136,6 +139,8 @@ class Program {
   render::VideoConfig& video() { return video_; }
   /// the standard metrics' settings, bound as "metrics.*"
   MetricsConfig& metrics() { return metrics_; }
+  /// the modes observer's settings, bound as "modes.*" (docs/modes.md)
+  ModesConfig& modes() { return modes_; }
   /// Parses the command line, applies --set, validates every parameter, handles --params and
   /// --help, creates the output folder, then calls `body`. Returns the exit code: 0, 2 for bad
   /// input (one line "error: ..." on stderr, nothing written), 3 diverged, 4 other failures,
@@ -149,6 +154,7 @@ class Program {
   render::CameraConfig camera_;
   render::VideoConfig video_;
   MetricsConfig metrics_;
+  ModesConfig modes_;
   bool render_bound_ = false;
 };
 

@@ -155,6 +155,8 @@ DogConfig hippodog_config();
 /// ankle_hind_right. Motor 0 holds the initial pose. Main body: the trunk.
 class Dog : public ServoRobot {
  public:
+  /// legged
+  BodyFamily family() const override { return BodyFamily::legged; }
   /// builds the dog standing on the ground at (position.x, position.y), its lowest point
   /// position.z above the ground (0: standing); validates `config` first (throws InputError)
   Dog(World& world, const DogConfig& config, Vec3 position = {0, 0, 0}, int group = 1);
