@@ -58,6 +58,14 @@ for k in planar servo3d flatfoot hurling; do
 done
 for s in $(seq 11 20); do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
 for s in $(seq 11 20); do runs+=("stamper_s$s stamper 600 $s"); done
+# the stamper's modes over its mass ratio (bob / trunk) and foot spacing, seeds 11-13
+for r in 0.2 0.4 0.8; do
+  for f in 0.12 0.18 0.24; do
+    for s in 11 12 13; do
+      runs+=("stamper_r${r}_f${f}_s$s stamper 600 $s --set stamper.mass_ratio=$r --set stamper.foot_spacing=$f")
+    done
+  done
+done
 
 # run them, $jobs at a time; a failed run is reported in the tables, not fatal
 run_one() {
@@ -70,12 +78,14 @@ run_one() {
 export -f run_one
 export bin out scale
 printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
+# the run list, for the pictures of the modes (each re-run up to the window it shows)
+printf '%s\n' "${runs[@]}" >"$out/runs.txt"
 
 # the tables and the pictures
 mkdir -p "$root/docs/images/results"
-python3 - "$out" "$root/docs/results.md" <<'PY'
-import json, os, shutil, sys
-out, doc = sys.argv[1], sys.argv[2]
+python3 - "$out" "$root/docs/results.md" "$bin" <<'PY'
+import json, os, shutil, subprocess, sys
+out, doc, bin_dir = sys.argv[1], sys.argv[2], sys.argv[3]
 
 def load(name):
     try:
@@ -176,7 +186,7 @@ def timeline_table(title, names):
     lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for s in summaries:
-        m = s["metrics"]
+        m = dict(s["metrics"], **s["metrics"].get("modes", {}))
         c = (m.get("barrier_crossed_s") or []) + [None] * 3
         linger = (m.get("linger_s") or [None])[0]
         touch = ((m.get("foot_on_barrier_fraction") or []) + [None, None])[1]
@@ -206,12 +216,76 @@ def rocking_table(title, names):
         if s is None:
             lines.append(f"| {n} | missing |" + " |" * 8)
             continue
-        m = s["metrics"]
+        m = dict(s["metrics"], **s["metrics"].get("modes", {}))
         lines.append(f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} "
                      f"| {fmt(m.get('first_stamp_s'))} | {fmt(m.get('first_rock_s'))} | {fmt(m.get('roll_max_deg'))} "
                      f"| {fmt(m.get('roll_rms_deg'))} | {fmt(m.get('rocks_per_min'))} | {fmt(m.get('stamps_per_min'))} "
                      f"| {fmt(m.get('falls'))} |")
     lines.append("")
+
+def windows_of(name):
+    # the labelled windows of a run's modes.csv: (start s, label)
+    try:
+        rows = open(os.path.join(out, name, "modes.csv")).read().split("\n")[1:]
+    except OSError:
+        return []
+    return [(float(r.split(",")[0]), r.split(",")[1]) for r in rows if r]
+
+def longest_run(windows, labels):
+    # the most consecutive windows under one of `labels`
+    best = run = 0
+    for _, l in windows:
+        run = run + 1 if l in labels else 0
+        best = max(best, run)
+    return best
+
+def modes_table(title, names, after=None):
+    # per label: the seeds that show it, its median fraction of the run, its first window; with
+    # `after` (s), also its median fraction of the windows from then on
+    summaries = [(n, s) for n, s in ((n, load(n)) for n in names) if s and "modes" in s["metrics"]]
+    if not summaries:
+        return
+    labels = list(summaries[0][1]["metrics"]["modes"]["fractions"].keys())
+    lines.append(f"### {title}\n")
+    head = "| label | seeds with it | fraction (median, range) | first window (median, range) |"
+    if after is not None:
+        head += f" fraction after {after / 60:.0f} min (median) |"
+    lines.append(head)
+    lines.append("|---" * (5 if after is not None else 4) + "|")
+    for l in labels:
+        fr = [s["metrics"]["modes"]["fractions"].get(l) or 0 for _, s in summaries]
+        first = [s["metrics"]["modes"]["first_s"].get(l) for _, s in summaries]
+        seen = [f for f in first if f is not None]
+        t = lambda v: f"{v:.0f} s" if v < 600 else f"{v / 60:.1f} min"
+        row = (f"| {l} | {len(seen)} of {len(summaries)} | {100 * median(fr):.1f} % ({100 * min(fr):.1f}-{100 * max(fr):.1f} %) "
+               f"| {t(median(seen)) + ' (' + t(min(seen)) + '-' + t(max(seen)) + ')' if seen else 'never'} |")
+        if after is not None:
+            late = []
+            for n, _ in summaries:
+                w = [lab for start, lab in windows_of(n) if start >= after]
+                late.append(w.count(l) / len(w) if w else 0)
+            row += f" {100 * median(late):.1f} % |"
+        lines.append(row)
+    mm = [s["metrics"]["modes"] for _, s in summaries]
+    g = lambda k: median([x[k] for x in mm if x.get(k) is not None])
+    lines.append("")
+    lines.append(f"Switches per minute {g('switches_per_min'):.2f}, dominant frequency {g('mean_dominant_hz'):.2f} Hz, "
+                 f"participation ratio {g('mean_participation'):.2f}, predictive information {g('mean_pi_nats'):.1f} nats, "
+                 f"unstable eigenvalues of L {g('mean_unstable'):.2f} (medians over the seeds of each run's mean "
+                 f"over its windows).\n")
+
+claims = []
+
+def claim(text, shown, count, total, numbers):
+    # held: in at least 8 of 10 seeds (16 of 20); partly: in at least 3 of 10; failed otherwise
+    verdict = "held" if count >= 0.8 * total else "partly held" if count >= 0.3 * total else "failed"
+    claims.append(f"| {text} | {shown} | {count} of {total} | {numbers} | {verdict} |")
+
+def seeds_with(names, labels, min_windows=1):
+    return sum(longest_run(windows_of(n), labels) >= min_windows for n in names if load(n))
+
+def first_times(names, label):
+    return [load(n)["metrics"]["modes"]["first_s"].get(label) for n in names if load(n)]
 
 held_out = [f"dog_s{s}" for s in range(11, 31)]
 tuning = [f"dog_tuning_s{s}" for s in range(1, 11)]
@@ -243,6 +317,133 @@ motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simula
              [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in range(11, 21)])
 rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)",
               [f"stamper_s{s}" for s in range(11, 21)])
+
+# the modes, per body, and the paper's claims as rows
+modes_table("Modes of the dog, held-out seeds 11-30 (2 hours; windows of 5 s)", held_out, after=3600)
+modes_table("Modes of the hippodog, held-out seeds 11-20 (1 hour)", [f"hippodog_s{s}" for s in range(11, 21)])
+for k in ("planar", "servo3d", "flatfoot", "hurling"):
+    modes_table(f"Modes of the {k} snake, seeds 11-20 (5 minutes)", [f"snake_{k}_s{s}" for s in range(11, 21)])
+sphere = [f"sphere_s{s}" for s in range(11, 21)]
+modes_table("Modes of the sphere, seeds 11-20 (5 minutes)", sphere)
+modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", [f"wheeled_s{s}" for s in range(11, 21)])
+stamper = [f"stamper_s{s}" for s in range(11, 21)]
+modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
+
+# the stamper over its mass ratio and foot spacing: the modes that appear, per setting
+lines.append("### The stamper's modes over its mass ratio and foot spacing, seeds 11-13 (10 minutes)\n")
+lines.append("| mass ratio | foot spacing (m) | modes that appear (seeds with a window of it) | rock / stamp / rest fraction (median) |")
+lines.append("|---|---|---|---|")
+for r in ("0.2", "0.4", "0.8"):
+    for f in ("0.12", "0.18", "0.24"):
+        names = [f"stamper_r{r}_f{f}_s{s}" for s in (11, 12, 13)]
+        got = [s for s in map(load, names) if s and "modes" in s["metrics"]]
+        if not got:
+            lines.append(f"| {r} | {f} | missing | |")
+            continue
+        fr = lambda l: median([s["metrics"]["modes"]["fractions"].get(l) or 0 for s in got])
+        seen = {}
+        for s in got:
+            for l, v in s["metrics"]["modes"]["fractions"].items():
+                if v:
+                    seen[l] = seen.get(l, 0) + 1
+        lines.append(f"| {r} | {f} | {', '.join(f'{l} ({c})' for l, c in sorted(seen.items(), key=lambda x: -x[1]))} "
+                     f"| {100 * fr('rock'):.0f} / {100 * fr('stamp'):.0f} / {100 * fr('rest'):.0f} % |")
+lines.append("")
+
+# the claims: a behaviour is shown by a window of its label (a run of windows for "stable")
+mins = lambda v: "never" if not v else f"median {median(v) / 60:.0f} min ({min(v) / 60:.0f}-{max(v) / 60:.0f})"
+late = lambda names, l: median([sum(1 for t, x in windows_of(n) if t >= 3600 and x == l) /
+                                 max(1, sum(1 for t, _ in windows_of(n) if t >= 3600)) for n in names if load(n)])
+jf = [v for v in first_times(held_out, "jump") if v is not None]
+hf = [v for v in first_times(held_out, "hop") if v is not None]
+jumps_late = sum(1 for n in held_out if load(n) and any(t >= 3600 and l == "jump" for t, l in windows_of(n)))
+hops_late = sum(1 for n in held_out if load(n) and any(t >= 3600 and l == "hop" for t, l in windows_of(n)))
+claim("the dog jumps after about an hour", "a `jump` window in the second hour", jumps_late, 20,
+      f"first `jump` window {mins(jf)}; {100 * late(held_out, 'jump'):.1f} % of the second hour's windows")
+claim("... and hops on its hind legs for quite some time", "a `hop` window in the second hour", hops_late, 20,
+      f"first `hop` window {mins(hf)}; {100 * late(held_out, 'hop'):.2f} % of the second hour's windows, "
+      f"`rear` {100 * late(held_out, 'rear'):.2f} %")
+for label, what in (("coiled", "snakes coil"), ("hurl", "snakes hurl"), ("jump", "snakes jump")):
+    best = max(("planar", "servo3d", "flatfoot", "hurling"),
+               key=lambda k: seeds_with([f"snake_{k}_s{s}" for s in range(11, 21)], [label]))
+    names = [f"snake_{best}_s{s}" for s in range(11, 21)]
+    counts = ", ".join(f"{k} {seeds_with([f'snake_{k}_s{s}' for s in range(11, 21)], [label])}"
+                       for k in ("planar", "servo3d", "flatfoot", "hurling"))
+    claim(what, f"a `{label}` window (best snake: {best})", seeds_with(names, [label]), 10,
+          f"seeds with one, per snake: {counts}")
+rolls = ["roll_x+", "roll_x-", "roll_y+", "roll_y-", "roll_z+", "roll_z-"]
+roll_runs = [longest_run(windows_of(n), rolls) for n in sphere if load(n)]
+claim("the sphere has stable rolling modes", "rolling about one body axis for 2 windows (10 s) in a row",
+      sum(r >= 2 for r in roll_runs), 10,
+      f"longest rolling run {median(roll_runs) * 5:.0f} s median ({min(roll_runs) * 5:.0f}-{max(roll_runs) * 5:.0f}); "
+      f"`roll_*` {100 * median([sum((load(n)['metrics']['modes']['fractions'].get(r) or 0) for r in rolls) for n in sphere if load(n)]):.0f} % "
+      f"of the windows, `curve` {100 * median([load(n)['metrics']['modes']['fractions'].get('curve') or 0 for n in sphere if load(n)]):.0f} %")
+claim("the stamper rocks", "a `rock` window", seeds_with(stamper, ["rock"]), 10,
+      f"first `rock` window {mins([v for v in first_times(stamper, 'rock') if v is not None])}")
+claim("the stamper stamps", "a `stamp` window", seeds_with(stamper, ["stamp"]), 10,
+      f"first `stamp` window {mins([v for v in first_times(stamper, 'stamp') if v is not None])}")
+lines.append("### The paper's claims, on the held-out seeds\n")
+lines.append("Held: shown in at least 80 % of the seeds; partly held: in at least 30 %; failed: fewer.\n")
+lines.append("| claim | shown by | seeds | numbers | verdict |")
+lines.append("|---|---|---|---|---|")
+lines.extend(claims)
+lines.append("")
+
+# a picture of every mode from a real run: the first held-out seed with a window of it, in the
+# middle of its longest stretch of that label, re-run to that moment with one frame drawn there
+run_args = {}
+for line in open(os.path.join(out, "runs.txt")):
+    f = line.split()
+    run_args[f[0]] = (f[1], f[3], f[4:])
+modes_dir = os.path.join(os.path.dirname(doc), "images", "modes")
+os.makedirs(modes_dir, exist_ok=True)
+for old in os.listdir(modes_dir):
+    if old.endswith(".png"):
+        os.remove(os.path.join(modes_dir, old))
+families = [("legged", "dog or hippodog", [f"dog_s{s}" for s in range(11, 31)] + [f"hippodog_s{s}" for s in range(11, 21)]),
+            ("snake", "snake", [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)]),
+            ("sphere", "sphere", sphere),
+            ("wheeled", "wheeled robot", [f"wheeled_s{s}" for s in range(11, 21)]),
+            ("stamper", "stamper", stamper)]
+lines.append("### Pictures of the modes\n")
+lines.append("Each from the first held-out seed that shows the mode, drawn in the middle of its longest "
+             "stretch of windows under that label; a mode no seed shows has no picture.\n")
+for family, body, names in families:
+    shown = []
+    labels = []
+    for n in names:
+        s = load(n)
+        if s and "modes" in s["metrics"]:
+            labels = [l for l in s["metrics"]["modes"]["fractions"] if l != "irregular"]
+            break
+    for label in labels:
+        for n in names:
+            w = windows_of(n)
+            best, best_at, run, at = 0, None, 0, None
+            for i, (start, l) in enumerate(w):
+                run, at = (run + 1, at) if l == label else (0, None)
+                if run == 1:
+                    at = i
+                if run > best:
+                    best, best_at = run, at
+            if not best or n not in run_args:
+                continue
+            mid = (w[best_at][0] + w[best_at + best - 1][0]) / 2 + 2.5
+            prog, seed, extra = run_args[n]
+            pic = os.path.join(out, "pictures", f"{family}_{label}")
+            shutil.rmtree(pic, ignore_errors=True)
+            cmd = [os.path.join(bin_dir, prog), "--quiet", "--simtime", f"{mid + 0.5:.2f}s", "--seed", seed,
+                   "--out", pic, "--frames", "--fps", f"{1 / mid:.9g}", "--size", "400x300", "--no-plots"] + extra
+            if subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != 0:
+                break
+            frame = os.path.join(pic, "frames", "frame_000001.png")
+            if os.path.exists(frame):
+                safe = label.replace("+", "p").replace("-", "m")
+                shutil.copyfile(frame, os.path.join(modes_dir, f"{family}_{safe}.png"))
+                shown.append(f"![{body} `{label}`: {n.rsplit('_s', 1)[0]}, seed {seed}, {mid / 60:.1f} min]"
+                             f"(images/modes/{family}_{safe}.png)")
+            break
+    lines.append(" ".join(shown) + "\n")
 
 # the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results
 pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings"),
