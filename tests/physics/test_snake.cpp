@@ -1,5 +1,5 @@
-// test_snake.cpp: the four snakes: sensors and motors, rest, servo tracking, a drop, and the
-// hurling snake's push and displacement sensors.
+// test_snake.cpp: the five snakes: sensors and motors, rest, servo tracking, a drop, the
+// hurling snake's push and displacement sensors, and the long snake's alternating hinges.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +47,10 @@ void run(World& world, Snake& snake, const std::vector<double>& y, double second
   for (int i = 0; i < n; ++i) world.step();
 }
 
-constexpr SnakeKind kServoKinds[] = {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot};
+constexpr SnakeKind kServoKinds[] = {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot,
+                                     SnakeKind::alternating};
+constexpr SnakeKind kAllKinds[] = {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot,
+                                   SnakeKind::hurling, SnakeKind::alternating};
 
 TEST(Snake, MotorAndSensorCounts) {
   struct Case {
@@ -56,9 +59,9 @@ TEST(Snake, MotorAndSensorCounts) {
     std::size_t sensors;
     int dof;
   };
-  for (const Case& k :
-       {Case{SnakeKind::planar, 9, 9, 9}, Case{SnakeKind::servo3d, 18, 18, 18},
-        Case{SnakeKind::flatfoot, 18, 18, 18}, Case{SnakeKind::hurling, 2, 2, 27}}) {
+  for (const Case& k : {Case{SnakeKind::planar, 9, 9, 9}, Case{SnakeKind::servo3d, 18, 18, 18},
+                        Case{SnakeKind::flatfoot, 18, 18, 18}, Case{SnakeKind::hurling, 2, 2, 27},
+                        Case{SnakeKind::alternating, 9, 9, 9}}) {
     World world(world_config());
     world.add_ground();
     Snake snake(world, snake_config(k.kind));
@@ -85,6 +88,8 @@ TEST(Snake, ConfigValidatesAndBinds) {
   ParamTable table;
   c.bind(table);
   EXPECT_EQ(table.params().size(), 19u);
+  table.set("snake.kind", "alternating");
+  EXPECT_EQ(c.kind, SnakeKind::alternating);
   table.set("snake.kind", "hurling");
   EXPECT_EQ(c.kind, SnakeKind::hurling);
   table.set("snake.segments", "40");
@@ -102,8 +107,7 @@ TEST(Snake, ConfigValidatesAndBinds) {
 }
 
 TEST(Snake, RestsStillWithMotorsAtZero) {
-  for (SnakeKind kind :
-       {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot, SnakeKind::hurling}) {
+  for (SnakeKind kind : kAllKinds) {
     World world(world_config());
     world.add_ground();
     Snake snake(world, snake_config(kind));
@@ -190,8 +194,7 @@ TEST(FlatFootedSnake, LiftsItsFootAtGravityThree) {
 }
 
 TEST(Snake, DroppedFromAHeightLandsCalmly) {
-  for (SnakeKind kind :
-       {SnakeKind::planar, SnakeKind::servo3d, SnakeKind::flatfoot, SnakeKind::hurling}) {
+  for (SnakeKind kind : kAllKinds) {
     for (Stepper stepper : {Stepper::quick, Stepper::step}) {
       World world(world_config(stepper));
       world.add_ground();
@@ -272,6 +275,80 @@ TEST(HurlingSnake, PushStopsWhenTheSnakeIsGone) {
   }
   world.step();
   EXPECT_EQ(head->linear_velocity()[0], 0.0);
+}
+
+TEST(LongSnake, TwentySixSegmentsGiveTwentyFiveServos) {
+  World world(world_config());
+  world.add_ground();
+  Snake snake(world, snake_config(SnakeKind::alternating, 26));
+  EXPECT_EQ(snake.name(), "longsnake");
+  EXPECT_EQ(snake.motor_count(), 25u);
+  EXPECT_EQ(snake.sensor_count(), 25u);
+  EXPECT_EQ(snake.dof(), 25);
+  EXPECT_EQ(snake.bodies().size(), 26u);
+  EXPECT_NEAR(snake.mass(), 26 * 0.1, 1e-9);
+  // yaw on even joints, pitch on odd ones, head to tail; the sensors are the servos
+  const auto names = snake.motor_names();
+  ASSERT_EQ(names.size(), 25u);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    EXPECT_EQ(names[i], (i % 2 == 0 ? "yaw_" : "pitch_") + std::to_string(i));
+  EXPECT_EQ(snake.sensor_names(), names);
+  // laid straight along x, segment_length apart, the main body in the middle
+  for (std::size_t i = 0; i + 1 < snake.bodies().size(); ++i)
+    EXPECT_NEAR(snake.bodies()[i]->position()[0] - snake.bodies()[i + 1]->position()[0], 0.8,
+                1e-12);
+  EXPECT_EQ(&snake.main_body(), snake.bodies()[13]);
+  EXPECT_EQ(&snake.head(), snake.bodies()[0]);
+}
+
+TEST(LongSnake, YawTurnsInThePlanePitchInTheVertical) {
+  // three segments, the middle one held, no gravity: joint 0 (yaw) swings the head about the
+  // vertical, joint 1 (pitch) swings the tail about the lateral axis. The sensor is the angle the
+  // segment's centre has turned through, over the range, and the other coordinate stays put
+  WorldConfig w;
+  w.gravity = 0;
+  World world(w);
+  SnakeConfig c = snake_config(SnakeKind::alternating, 3);
+  Snake snake(world, c);
+  snake.hold(true);
+  const Vec3 head0 = snake.head().position();
+  const Vec3 tail0 = snake.bodies().back()->position();
+  const Vec3 front_joint{c.segment_length / 2, 0, head0[2]};
+  const Vec3 back_joint{-c.segment_length / 2, 0, tail0[2]};
+  std::vector<double> x(2);
+  double yaw_sign = 0, pitch_sign = 0;
+  for (double target : {0.8, -0.8, 0.4}) {
+    run(world, snake, {target, 0.0}, 2.0);
+    snake.sense(x);
+    EXPECT_NEAR(x[0], target, 0.1) << target;
+    const Vec3 head = snake.head().position();
+    // the head points along +x: its angle from +x in the x-y plane
+    const double yaw = std::atan2(head[1] - front_joint[1], head[0] - front_joint[0]);
+    EXPECT_NEAR(std::abs(yaw), std::abs(x[0]) * c.joint_range, 1e-3) << target;
+    EXPECT_NEAR(head[2], head0[2], 1e-6) << target;
+    EXPECT_NEAR(snake.bodies().back()->position()[2], tail0[2], 1e-6) << target;
+    // the same sign convention at every target
+    const double s = yaw / x[0] > 0 ? 1 : -1;
+    if (yaw_sign != 0) {
+      EXPECT_EQ(s, yaw_sign) << target;
+    }
+    yaw_sign = s;
+
+    run(world, snake, {0.0, target}, 2.0);
+    snake.sense(x);
+    EXPECT_NEAR(x[1], target, 0.1) << target;
+    const Vec3 tail = snake.bodies().back()->position();
+    // the tail points along -x: its angle is measured from -x, in the x-z plane
+    const double pitch = std::atan2(tail[2] - back_joint[2], back_joint[0] - tail[0]);
+    EXPECT_NEAR(std::abs(pitch), std::abs(x[1]) * c.joint_range, 1e-3) << target;
+    EXPECT_NEAR(tail[1], tail0[1], 1e-6) << target;
+    EXPECT_NEAR(snake.head().position()[1], head0[1], 1e-6) << target;
+    const double sp = pitch / x[1] > 0 ? 1 : -1;
+    if (pitch_sign != 0) {
+      EXPECT_EQ(sp, pitch_sign) << target;
+    }
+    pitch_sign = sp;
+  }
 }
 
 }  // namespace

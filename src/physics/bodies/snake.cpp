@@ -15,7 +15,8 @@ void SnakeConfig::bind(ParamTable& t, const std::string& prefix) {
            {{"planar", SnakeKind::planar},
             {"servo3d", SnakeKind::servo3d},
             {"flatfoot", SnakeKind::flatfoot},
-            {"hurling", SnakeKind::hurling}},
+            {"hurling", SnakeKind::hurling},
+            {"alternating", SnakeKind::alternating}},
            "which snake");
   t.integer(p + "segments", segments, {2, 200}, "-", "number of segments (balls)");
   t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
@@ -53,6 +54,8 @@ const char* kind_name(SnakeKind k) {
       return "flatsnake";
     case SnakeKind::hurling:
       return "hurlingsnake";
+    case SnakeKind::alternating:
+      return "longsnake";
   }
   return "snake";
 }
@@ -136,6 +139,13 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
       }
       case SnakeKind::hurling:
         add_ball(a, b, anchor);
+        break;
+      case SnakeKind::alternating:
+        // even joints turn about the vertical, odd ones about the lateral axis
+        if (i % 2 == 0)
+          add_servo("yaw_" + k, add_hinge(a, b, anchor, {0, 0, 1}), 0, sc);
+        else
+          add_servo("pitch_" + k, add_hinge(a, b, anchor, {0, 1, 0}), 0, sc);
         break;
     }
   }

@@ -1,5 +1,6 @@
 // snake.hpp: chains of segments laid along x: the planar and 3D servo snakes, the flat-footed
-// snake and the hurling snake (balls on ball joints, pushed at the head).
+// snake, the hurling snake (balls on ball joints, pushed at the head) and the long snake (hinges
+// about alternating axes).
 #pragma once
 
 #include <memory>
@@ -15,20 +16,22 @@ namespace playful::physics {
 enum class SnakeKind {
   planar,   ///< capsules on hinges about the vertical: segments - 1 servos
   servo3d,  ///< capsules on universal joints (vertical, then lateral axis): 2 (segments - 1) servos
-  flatfoot,  ///< the 3D snake whose two end segments are flat boxes
-  hurling    ///< balls on ball joints; two force motors push the head in the plane
+  flatfoot,    ///< the 3D snake whose two end segments are flat boxes
+  hurling,     ///< balls on ball joints; two force motors push the head in the plane
+  alternating  ///< capsules on hinges, about the vertical and the lateral axis in turn: segments -
+               ///< 1 servos
 };
 
 /// Everything that describes a snake. SI units; angles in rad. Defaults are the reference snakes.
 struct SnakeConfig {
-  /// planar|servo3d|flatfoot|hurling
+  /// planar|servo3d|flatfoot|hurling|alternating
   SnakeKind kind = SnakeKind::planar;
   /// number of segments (or balls), -
   int segments = 10;
   /// friction coefficient of every part, -
   double friction = 0.8;
 
-  // capsule segments (planar, servo3d, flatfoot)
+  // capsule segments (planar, servo3d, flatfoot, alternating)
   /// capsule radius, m
   double segment_radius = 0.16;
   /// capsule length = distance between joints, m
@@ -74,7 +77,9 @@ struct SnakeConfig {
 
 /// A snake lying straight along x, its head (segment 0) at the +x end, its middle at the given
 /// position. Servo snakes: motors and sensors are the joint servos from head to tail, named
-/// "yaw_<i>" (planar) or "yaw_<i>", "pitch_<i>" (3D, interleaved); motor 0 holds it straight.
+/// "yaw_<i>" (planar), "yaw_<i>", "pitch_<i>" (3D, interleaved) or, alternating, "yaw_<i>" for
+/// even and "pitch_<i>" for odd joints i (the head's joint turns about the vertical); motors at 0
+/// hold it straight.
 /// Hurling snake: motors "push_x", "push_y" (force push_force y on the head, in the plane);
 /// sensors "head_dx", "head_dy" (the head's planar displacement since the previous sense(), times
 /// displacement_gain: sense() must be called once per control step). Main body: the middle
