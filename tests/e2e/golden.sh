@@ -22,6 +22,7 @@ runs=(
   "wheeled|wheeled"
   "crawler|crawler"
   "stamper|stamper"
+  "long_snake|long_snake"
   "one_dim|one_dim"
 )
 

@@ -89,6 +89,7 @@ done
 check_program sphere sphere $standard
 check_program wheeled wheeled $standard
 check_program stamper stamper $standard roll_rms_deg rocks_per_min stamps_per_min first_stamp_s
+check_program long_snake snake $standard
 
 # the barrier arena's lists: five barriers from the command line give five crossing times and six
 # rings in summary.json; the old per-barrier keys name the list that replaced them, and lists of
@@ -125,6 +126,11 @@ m_hurl=$(motors "$scratch/snake/series.csv")
 "$bin/snake" --quiet --simtime 1s --out "$scratch/snake3d" --set snake.kind=servo3d >/dev/null 2>&1
 m_3d=$(motors "$scratch/snake3d/series.csv")
 if [ "$m_hurl" = 2 ] && [ "$m_3d" = 18 ]; then pass; else fail "snake motors: hurling $m_hurl, servo3d $m_3d"; fi
+# the long snake: 25 motors and 25 sensors (x_* columns)
+sensors() { head -n 1 "$1" | tr , '\n' | grep -c '^x_'; }
+m_long=$(motors "$scratch/long_snake/series.csv")
+n_long=$(sensors "$scratch/long_snake/series.csv")
+if [ "$m_long" = 25 ] && [ "$n_long" = 25 ]; then pass; else fail "long_snake: $n_long sensors, $m_long motors"; fi
 # a bad snake kind names the word
 err=$("$bin/snake" --quiet --simtime 1s --out "$scratch/bad" --set snake.kind=worm 2>&1 >/dev/null)
 code=$?

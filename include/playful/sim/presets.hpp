@@ -1,6 +1,7 @@
 // presets.hpp: published experiment setups, shared by the programs that use them.
 #pragma once
 
+#include "playful/physics/bodies/snake.hpp"
 #include "playful/physics/world.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
@@ -14,5 +15,13 @@ namespace playful::sim {
 /// dog's torque servos add no solver rows). Overwrites those members only.
 void dog_reference_setup(physics::WorldConfig& world, BrainConfig& brain,
                          ExperimentConfig& experiment);
+
+/// The long snake of the long_snake program (docs/bodies.md, "Long snake"): the alternating snake
+/// of 26 capsules (radius 0.1 m, 0.5 m joint to joint, 0.05 kg; 25 servos of 1 N m) under full
+/// gravity, QuickStep 30, a control step every physics step of 0.01 s, coloured sensor noise 0.15
+/// (tau 0.05) and the homeokinetic brain with the "root" normalisation on both learning steps.
+/// Overwrites those members only.
+void long_snake_setup(physics::WorldConfig& world, physics::SnakeConfig& snake, BrainConfig& brain,
+                      ExperimentConfig& experiment);
 
 }  // namespace playful::sim
