@@ -1,4 +1,4 @@
-// cost of one homeokinetic control step with learning, for n = m = 2 ... 36.
+// cost of one homeokinetic control step with learning, for n = m = 2 ... 36 (25: the long snake).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -43,7 +43,7 @@ void BM_HomeokinesisFrozenStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_HomeokinesisStep)->Arg(2)->Arg(6)->Arg(12)->Arg(18)->Arg(36);
+BENCHMARK(BM_HomeokinesisStep)->Arg(2)->Arg(6)->Arg(12)->Arg(18)->Arg(25)->Arg(36);
 BENCHMARK(BM_HomeokinesisFrozenStep)->Arg(12)->Arg(36);
 
 BENCHMARK_MAIN();

@@ -6,6 +6,10 @@
 // - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
 //   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
 // - BM_DogTracking: how well the servos follow sine targets, and the standing height, per stepper.
+// - BM_LongSnake*: the long_snake program's setup (sim::long_snake_setup, n = m = 25, one physics
+//   step per control step): its bare physics, its whole control step and its brain step alone,
+//   fed the noisy sensor values of the running snake; the brain's share of the control step is
+//   BM_LongSnakeBrain / BM_LongSnakeControlStep.
 // Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid),
 // QuickStep's over-relaxation in tenths (13 = ODE's 1.3, the dog's; 10 = plain Gauss-Seidel).
 // Counter "x_realtime": simulated seconds per wall second.
@@ -16,11 +20,13 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/dog.hpp"
+#include "playful/physics/bodies/snake.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
 #include "playful/sim/metrics.hpp"
@@ -171,9 +177,94 @@ void loop_args(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMicrosecond);
 }
 
+// the long snake as the long_snake program builds it, its experiment run for `warmup` control
+// steps from rest (the brain has taken the snake out of rest by 60 s on every tuning seed)
+struct LongSnake {
+  ph::WorldConfig world_config;
+  ph::SnakeConfig snake_config;
+  sim::BrainConfig brain_config;
+  sim::ExperimentConfig experiment_config;
+  std::unique_ptr<ph::World> world;
+  std::unique_ptr<ph::FlatFloor> floor;
+  std::unique_ptr<ph::Snake> snake;
+  std::unique_ptr<playful::control::Controller> brain;
+  std::unique_ptr<sim::Experiment> experiment;
+
+  LongSnake() {
+    sim::long_snake_setup(world_config, snake_config, brain_config, experiment_config);
+    world = std::make_unique<ph::World>(world_config, 1);
+    floor = std::make_unique<ph::FlatFloor>(*world);
+    snake = std::make_unique<ph::Snake>(*world, snake_config);
+    brain = sim::make_brain(snake->sensor_count(), snake->motor_count(), brain_config);
+    experiment = std::make_unique<sim::Experiment>(*world, *snake, *brain, floor.get(),
+                                                   experiment_config, 1);
+  }
+  double control_period() const { return experiment->control_period(); }
+};
+
+constexpr int kLongSnakeWarmup = 6000;
+
+void BM_LongSnakeBare(benchmark::State& state) {
+  LongSnake s;
+  for (int i = 0; i < kLongSnakeWarmup; ++i) s.experiment->step();
+  // the motors held at their last values: physics only
+  const std::vector<double> y(s.experiment->motors().begin(), s.experiment->motors().end());
+  s.snake->act(y);
+  for (auto _ : state)
+    for (int k = 0; k < s.experiment_config.control_interval; ++k) s.world->step();
+  state.counters["x_realtime"] =
+      benchmark::Counter(s.control_period(), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["contacts"] = s.world->last_contacts();
+}
+
+void BM_LongSnakeControlStep(benchmark::State& state) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("playful_bench_snake_" + std::to_string(getpid()) + ".csv");
+  {
+    LongSnake s;
+    // the observers of a run: series.csv every 0.05 s, the standard metrics
+    sim::SeriesRecorder series(*s.experiment, file, 0.05);
+    sim::StandardMetrics standard(*s.experiment);
+    s.experiment->add_observer(series);
+    s.experiment->add_observer(standard);
+    for (int i = 0; i < kLongSnakeWarmup; ++i) s.experiment->step();
+    for (auto _ : state) s.experiment->step();
+    state.counters["x_realtime"] =
+        benchmark::Counter(s.control_period(), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["contacts"] = s.world->last_contacts();
+    series.finish();
+  }
+  std::filesystem::remove(file);
+}
+
+void BM_LongSnakeBrain(benchmark::State& state) {
+  LongSnake s;
+  for (int i = 0; i < kLongSnakeWarmup; ++i) s.experiment->step();
+  // 500 control steps of the moving snake's noisy sensors, replayed in turn
+  const std::size_t n = s.snake->sensor_count();
+  const std::size_t rows = 500;
+  std::vector<double> xs(rows * n);
+  for (std::size_t r = 0; r < rows; ++r) {
+    s.experiment->step();
+    std::copy(s.experiment->noisy_sensors().begin(), s.experiment->noisy_sensors().end(),
+              xs.begin() + static_cast<std::ptrdiff_t>(r * n));
+  }
+  std::vector<double> y(s.snake->motor_count());
+  std::size_t r = 0;
+  for (auto _ : state) {
+    s.brain->step(std::span<const double>(xs.data() + r * n, n), y);
+    benchmark::DoNotOptimize(y.data());
+    r = r + 1 == rows ? 0 : r + 1;
+  }
+  state.SetLabel("n=m=" + std::to_string(n));
+}
+
 BENCHMARK(BM_BareDogArena)->Apply(loop_args);
 BENCHMARK(BM_FullControlStep)->Apply(loop_args);
 BENCHMARK(BM_DogTracking)->Apply(loop_args);
+BENCHMARK(BM_LongSnakeBare)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LongSnakeControlStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LongSnakeBrain)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds playful (Release), runs the Google Benchmark programs and one whole headless dog_barriers
 # run of 10 simulated minutes, and prints one table: per item the median time, the x-real-time
-# factor where it applies, and the ratios full loop / bare ODE and controller / physics.
+# factor where it applies, and the ratios full loop / bare ODE and controller / physics (the dog's,
+# and the long snake's brain over its whole control step).
 # Usage: scripts/bench.sh [build folder]   (default build/)
 # A second table times the whole process of dog_barriers with its default flags (the plots
 # drawn) and with --no-plots, in alternating pairs, at each length of PLOT_LENGTHS, and gives the
@@ -51,6 +52,7 @@ bench() {
 bench bench_controller 'BM_HomeokinesisStep/'
 bench bench_bodies '.'
 bench bench_loop 'BM_(BareDogArena|FullControlStep)/quick:(0/iters:30/pid:1|1/iters:30/pid:0|1/iters:10/pid:1)/w10:13$|BM_(BareDogArena|FullControlStep)/quick:1/iters:8/pid:1/w10:10$'
+bench bench_loop 'BM_LongSnake'
 bench bench_render 'shadows:[01]/msaa:0/ss:1'
 
 # the whole process: 10 simulated minutes headless, wall time from its summary.json
@@ -88,6 +90,10 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
         ms = unit[name] == "ms" ? real[name] : real[name] / 1000
         split(name, p, "/"); sub("w:", "", p[2]); sub("h:", "", p[3]); sub("shadows:", "", p[4])
         row("frame " p[2] "x" p[3] (p[4] == "1" ? ", shadows" : ", no shadows") " (wall)", sprintf("%.1f ms", ms), "")
+      } else if (name ~ /^BM_LongSnake/) {
+        what = name ~ /Bare/ ? "bare ODE floor, long snake (1 physics step)" : name ~ /Brain/ ? "controller step, the long snake brain, n = m = 25" : "full control step, long snake (1 physics step)"
+        row(what, sprintf("%.1f us", t), name ~ /Brain/ ? "" : sprintf("%.0f", 0.01 / (t * 1e-6)))
+        snake[name] = t
       } else if (name ~ /^BM_(BareDogArena|FullControlStep)/) {
         what = name ~ /Bare/ ? "bare ODE floor" : "full control step"
         cfg = name ~ /quick:0/ ? "step pid" : name ~ /iters:30/ ? "quick30 velocity" : name ~ /iters:10/ ? "quick10 pid" : "quick8 sor1 pid"
@@ -105,6 +111,8 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
     row("whole run, dog_barriers " simtime " headless (wall)", sprintf("%.2f s", wall), sprintf("%.0f", factor))
     if (user != "") row("whole run, CPU time (user + sys)", sprintf("%.2f s", user + sys), sprintf("%.0f", simulated / (user + sys)))
     if (rss != "" && rss != "-") row("whole run, maximum resident set size", sprintf("%.1f MB", rss / 1024), "")
+    if (snake["BM_LongSnakeControlStep"] > 0)
+      row("ratio controller / full control step (long snake)", sprintf("%.3f", snake["BM_LongSnakeBrain"] / snake["BM_LongSnakeControlStep"]), "")
     for (cfg in cfgs) {
       if (v["bare " cfg] > 0) row("ratio full / bare ODE (" cfg ")", sprintf("%.2f", v["full " cfg] / v["bare " cfg]), "")
       if (v["bare " cfg] > 0) row("ratio controller n = m = 12 / physics (" cfg ")", sprintf("%.3f", c12 / v["bare " cfg]), "")
