@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "playful/physics/bodies/snake.hpp"
@@ -349,6 +350,37 @@ TEST(LongSnake, YawTurnsInThePlanePitchInTheVertical) {
     }
     pitch_sign = sp;
   }
+}
+
+TEST(LongSnake, PitchServoLiftsTwoLightSegmentsAtFullGravity) {
+  // pitch_1 carries the head and the segment behind it. With the long_snake program's segments
+  // (0.5 m, 0.05 kg) lifting both takes 0.05 g (0.25 + 0.75) = 0.49 N m, within the 1 N m servo:
+  // one sign raises the head to 0.75 sin(0.8 pi/4) = 0.44 m above its rest, the other presses it
+  // into the floor. With the reference segments (0.8 m, 0.1 kg) it takes 0.1 g (0.4 + 1.2) =
+  // 1.57 N m, and the head stays down. (Held up longer, the raised head tips the round snake
+  // onto its side within a few seconds.)
+  auto head_rise = [](double length, double radius, double mass, double target) {
+    World world(world_config());
+    world.add_ground();
+    SnakeConfig c = snake_config(SnakeKind::alternating, 26);
+    c.segment_length = length;
+    c.segment_radius = radius;
+    c.segment_mass = mass;
+    Snake snake(world, c);
+    std::vector<double> y(25, 0.0);
+    run(world, snake, y, 1.0);
+    const double rest = snake.head().position()[2];
+    y[1] = target;
+    run(world, snake, y, 1.5);
+    EXPECT_LT(max_speed(snake), 0.05) << length << " " << target;
+    return snake.head().position()[2] - rest;
+  };
+  const double up = head_rise(0.5, 0.1, 0.05, 0.8);
+  const double down = head_rise(0.5, 0.1, 0.05, -0.8);
+  EXPECT_NEAR(std::max(up, down), 0.75 * std::sin(0.8 * std::numbers::pi / 4), 0.03);
+  EXPECT_LT(std::min(up, down), 0.02);
+  EXPECT_LT(head_rise(0.8, 0.16, 0.1, 0.8), 0.02);
+  EXPECT_LT(head_rise(0.8, 0.16, 0.1, -0.8), 0.02);
 }
 
 }  // namespace
