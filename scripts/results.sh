@@ -23,7 +23,7 @@ command -v python3 >/dev/null || {
   as_root=(); [ "$(id -u)" -ne 0 ] && as_root=(sudo)
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends python3
 }
-for p in dog_barriers hippodog snake sphere wheeled stamper; do
+for p in dog_barriers hippodog snake sphere wheeled stamper long_snake; do
   [ -x "$bin/$p" ] || { echo "error: $bin/$p not built (set BIN)" >&2; exit 2; }
 done
 mkdir -p "$out"
@@ -57,6 +57,8 @@ for k in planar servo3d flatfoot hurling; do
   for s in $(seq 11 20); do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
 done
 for s in $(seq 11 20); do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
+# the 25-servo snake (docs/bodies.md, "Long snake")
+for s in $(seq 11 20); do runs+=("long_snake_s$s long_snake 300 $s"); done
 for s in $(seq 11 20); do runs+=("stamper_s$s stamper 600 $s"); done
 # the stamper's modes over its mass ratio (bob / trunk) and foot spacing, seeds 11-13
 for r in 0.2 0.4 0.8; do
@@ -323,6 +325,7 @@ modes_table("Modes of the dog, held-out seeds 11-30 (2 hours; windows of 5 s)", 
 modes_table("Modes of the hippodog, held-out seeds 11-20 (1 hour)", [f"hippodog_s{s}" for s in range(11, 21)])
 for k in ("planar", "servo3d", "flatfoot", "hurling"):
     modes_table(f"Modes of the {k} snake, seeds 11-20 (5 minutes)", [f"snake_{k}_s{s}" for s in range(11, 21)])
+modes_table("Modes of the 25-servo long snake, seeds 11-20 (5 minutes)", [f"long_snake_s{s}" for s in range(11, 21)])
 sphere = [f"sphere_s{s}" for s in range(11, 21)]
 modes_table("Modes of the sphere, seeds 11-20 (5 minutes)", sphere)
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", [f"wheeled_s{s}" for s in range(11, 21)])
@@ -400,15 +403,18 @@ os.makedirs(modes_dir, exist_ok=True)
 for old in os.listdir(modes_dir):
     if old.endswith(".png"):
         os.remove(os.path.join(modes_dir, old))
-families = [("legged", "dog or hippodog", [f"dog_s{s}" for s in range(11, 31)] + [f"hippodog_s{s}" for s in range(11, 21)]),
-            ("snake", "snake", [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)]),
-            ("sphere", "sphere", sphere),
-            ("wheeled", "wheeled robot", [f"wheeled_s{s}" for s in range(11, 21)]),
-            ("stamper", "stamper", stamper)]
+# the camera of each family: as the programs have it, but close enough to fill the frame
+camera = lambda d, h: ["--set", f"camera.distance={d}", "--set", f"camera.height={h}"]
+families = [("legged", "dog or hippodog", [f"dog_s{s}" for s in range(11, 31)] + [f"hippodog_s{s}" for s in range(11, 21)], []),
+            ("snake", "snake", [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)],
+             camera(9, 6)),
+            ("sphere", "sphere", sphere, []),
+            ("wheeled", "wheeled robot", [f"wheeled_s{s}" for s in range(11, 21)], camera(1.6, 1.0)),
+            ("stamper", "stamper", stamper, camera(1.2, 0.6))]
 lines.append("### Pictures of the modes\n")
 lines.append("Each from the first held-out seed that shows the mode, drawn in the middle of its longest "
              "stretch of windows under that label; a mode no seed shows has no picture.\n")
-for family, body, names in families:
+for family, body, names, view in families:
     shown = []
     labels = []
     for n in names:
@@ -433,7 +439,7 @@ for family, body, names in families:
             pic = os.path.join(out, "pictures", f"{family}_{label}")
             shutil.rmtree(pic, ignore_errors=True)
             cmd = [os.path.join(bin_dir, prog), "--quiet", "--simtime", f"{mid + 0.5:.2f}s", "--seed", seed,
-                   "--out", pic, "--frames", "--fps", f"{1 / mid:.9g}", "--size", "400x300", "--no-plots"] + extra
+                   "--out", pic, "--frames", "--fps", f"{1 / mid:.9g}", "--size", "400x300", "--no-plots"] + extra + view
             if subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != 0:
                 break
             frame = os.path.join(pic, "frames", "frame_000001.png")
