@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, exactly the Debian packages playful needs that are missing:
-# the compiler, CMake, pkg-config, the libraries, ffmpeg and gnuplot as programs, and
-# clang-format-14 for the format check.
+# the compiler, CMake, pkg-config, the libraries, ffmpeg and gnuplot as programs,
+# clang-format-14 for the format check, and for playful-sweep Python 3 (3.11 on Debian 12),
+# GNU parallel, Slurm and munge (scripts/slurm-local.sh).
 # Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
 set -euo pipefail
 
@@ -10,6 +11,7 @@ packages=(
   libode-dev libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox clang-format-14
+  python3 parallel slurm-wlm munge
 )
 
 missing=()

@@ -22,6 +22,25 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/golden)
   set_tests_properties(e2e.golden PROPERTIES TIMEOUT 600)
+  # playful-sweep (docs/sweeps.md): plan, bad specs, the lock, exec and collect without a
+  # scheduler; a sweep with GNU parallel; a sweep on a local Slurm cluster the test starts
+  find_program(PYTHON3 python3)
+  if(PYTHON3)
+    add_test(NAME e2e.sweep_units
+             COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_units.py ${PROJECT_BINARY_DIR}/bin
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_units)
+  else()
+    add_test(NAME e2e.sweep_units COMMAND ${BASH} -c "echo 'SKIP: python3 not found'; exit 77")
+  endif()
+  add_test(NAME e2e.sweep_parallel
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_parallel.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel)
+  add_test(NAME e2e.sweep_slurm
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm.sh ${PROJECT_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
+  set_tests_properties(e2e.sweep_units e2e.sweep_parallel e2e.sweep_slurm
+                       PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(e2e.sweep_slurm PROPERTIES RUN_SERIAL TRUE)
 endif()
 add_test(NAME e2e.install
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}

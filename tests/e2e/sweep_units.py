@@ -1,0 +1,303 @@
+"""playful-sweep without a scheduler: plan (stable ids, one row per setting and seed, the
+command lines), bad specs (exit 2, one line naming the spec's line), the folder lock, exec's
+skipping of finished runs, and collect's flattening and statistics on a hand-made folder.
+  python3 sweep_units.py BIN_DIR SCRATCH_DIR
+"""
+
+import csv
+import fcntl
+import json
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import unittest
+
+try:
+    import tomllib  # noqa: F401 (playful-sweep needs it)
+except ImportError:
+    print("SKIP: playful-sweep needs Python 3.11 (tomllib); this python3 is older")
+    sys.exit(77)
+
+BIN = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else ""
+SCRATCH = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else ""
+SWEEP = os.path.join(BIN, "playful-sweep")
+
+SPEC = """program = "stamper"
+simtime = "20s"
+seeds = "11-13"
+args = ["--no-plots"]
+[set]
+"controller.epsC" = 0.1
+[grid]
+"stamper.mass_ratio" = [0.3, 0.5]
+"stamper.foot_spacing" = [0.2, 0.24]
+"""
+
+
+def sweep(*args):
+    """Runs playful-sweep; returns (exit status, stdout, stderr)."""
+    p = subprocess.run([sys.executable, SWEEP, *args], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def write(path, text):
+    """Writes a text file, making its folder."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+
+
+def read_tsv(path):
+    """The rows of a TSV file as dicts."""
+    with open(path, encoding="utf-8", newline="") as f:
+        return list(csv.DictReader(f, delimiter="\t", quoting=csv.QUOTE_NONE))
+
+
+class Scratch(unittest.TestCase):
+    """A test with a fresh folder of its own under SCRATCH."""
+
+    def setUp(self):
+        self.dir = os.path.join(SCRATCH, self.id().split(".")[-1])
+        shutil.rmtree(self.dir, ignore_errors=True)
+        os.makedirs(self.dir)
+
+    def spec(self, text, name="sweep.toml"):
+        """Writes a spec into the test's folder; returns its path."""
+        path = os.path.join(self.dir, name)
+        write(path, text)
+        return path
+
+
+class Plan(Scratch):
+    """plan: rows, ids and command lines."""
+
+    def test_rows_are_settings_times_seeds_with_full_commands(self):
+        code, out, err = sweep("plan", self.spec(SPEC), "--out", os.path.join(self.dir, "o"))
+        self.assertEqual(code, 0, err)
+        self.assertIn("12 runs (4 settings x 3 seeds)", out)
+        rows = read_tsv(os.path.join(self.dir, "o", "runs.tsv"))
+        self.assertEqual(len(rows), 12)
+        self.assertEqual(list(rows[0]), ["id", "setting", "seed", "stamper.mass_ratio",
+                                         "stamper.foot_spacing", "command", "out"])
+        # settings in grid order (the last key fastest), seeds in order within each
+        combos = [(r["stamper.mass_ratio"], r["stamper.foot_spacing"], r["seed"]) for r in rows]
+        self.assertEqual(combos[:4], [("0.3", "0.2", "11"), ("0.3", "0.2", "12"),
+                                      ("0.3", "0.2", "13"), ("0.3", "0.24", "11")])
+        self.assertEqual(len({r["id"] for r in rows}), 12)
+        self.assertEqual(len({r["setting"] for r in rows}), 4)
+        r = rows[4]
+        out_dir = os.path.join(self.dir, "o", "runs", r["id"])
+        self.assertEqual(r["out"], out_dir)
+        self.assertEqual(r["id"], f"{r['setting']}-s12")
+        self.assertEqual(shlex.split(r["command"]), [
+            os.path.join(BIN, "stamper"), "--quiet", "--simtime", "20s", "--seed", "12", "--out",
+            out_dir, "--checkpoint-every", "10m", "--set", "controller.epsC=0.1", "--set",
+            "stamper.mass_ratio=0.3", "--set", "stamper.foot_spacing=0.24", "--no-plots"])
+
+    def test_ids_are_stable(self):
+        a = os.path.join(self.dir, "a")
+        self.assertEqual(sweep("plan", self.spec(SPEC), "--out", a)[0], 0)
+        first = read_tsv(os.path.join(a, "runs.tsv"))
+        # the same spec again: the same ids
+        self.assertEqual(sweep("plan", self.spec(SPEC), "--out", a)[0], 0)
+        self.assertEqual([r["id"] for r in read_tsv(os.path.join(a, "runs.tsv"))],
+                         [r["id"] for r in first])
+        # more seeds and another checkpoint interval: the old runs keep their ids
+        more = SPEC.replace('seeds = "11-13"', 'seeds = [11, 12, 13, 40]\ncheckpoint_every = "1m"')
+        self.assertEqual(sweep("plan", self.spec(more, "more.toml"), "--out", a)[0], 0)
+        ids = {r["id"] for r in read_tsv(os.path.join(a, "runs.tsv"))}
+        self.assertEqual(len(ids), 16)
+        self.assertTrue({r["id"] for r in first} <= ids)
+        # another [set] value: other runs, other ids
+        other = SPEC.replace("0.1", "0.2")
+        self.assertEqual(sweep("plan", self.spec(other, "other.toml"), "--out", a)[0], 0)
+        self.assertFalse({r["id"] for r in first} & {r["id"] for r in
+                                                       read_tsv(os.path.join(a, "runs.tsv"))})
+
+    def test_no_grid_is_one_setting(self):
+        spec = 'program = "crawler"\nsimtime = 5\nseeds = 3\ncheckpoint_every = false\n'
+        o = os.path.join(self.dir, "o")
+        self.assertEqual(sweep("plan", self.spec(spec), "--out", o)[0], 0)
+        rows = read_tsv(os.path.join(o, "runs.tsv"))
+        self.assertEqual(len(rows), 1)
+        self.assertNotIn("--checkpoint-every", rows[0]["command"])
+        self.assertIn("--simtime 5 --seed 3", rows[0]["command"])
+
+
+class BadSpec(Scratch):
+    """A bad spec: exit 2, one line `error: SPEC:LINE: ...`, nothing written."""
+
+    def check(self, text, line, words):
+        """Plans `text` and checks the error's line and words, and that no folder was made."""
+        path = self.spec(text)
+        o = os.path.join(self.dir, "o")
+        code, out, err = sweep("plan", path, "--out", o)
+        self.assertEqual(code, 2, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertTrue(err.startswith(f"error: {path}:{line}: "), err)
+        for w in words:
+            self.assertIn(w, err)
+        self.assertFalse(os.path.exists(o))
+        # run and submit refuse it the same way, before starting anything
+        code, _, err2 = sweep("run", path, "--out", o, "--jobs", "1")
+        self.assertEqual((code, err2), (2, err))
+        self.assertFalse(os.path.exists(o))
+
+    def test_toml_syntax(self):
+        self.check(SPEC.replace('simtime = "20s"', "simtime = 20s"), 2, ["column 13"])
+
+    def test_unknown_key(self):
+        self.check(SPEC.replace("args =", "seed = 3\nargs ="), 4, ["unknown key 'seed'"])
+
+    def test_bad_seed_range(self):
+        self.check(SPEC.replace('"11-13"', '"13-11"'), 3, ["seeds", "empty range"])
+        self.check(SPEC.replace('"11-13"', '"a-b"'), 3, ["seeds", "'a-b'"])
+        self.check(SPEC.replace('"11-13"', "[1, 1]"), 3, ["seed twice"])
+
+    def test_unknown_program(self):
+        self.check(SPEC.replace('"stamper"', '"no_such_program"'), 1,
+                   ["unknown program 'no_such_program'"])
+
+    def test_missing_key(self):
+        self.check(SPEC.replace('simtime = "20s"\n', ""), 1, ["missing 'simtime'"])
+
+    def test_unknown_parameter_at_its_line(self):
+        self.check(SPEC.replace('"stamper.foot_spacing"', '"stamper.foot_spacin"'), 9,
+                   ["unknown parameter 'stamper.foot_spacin'"])
+
+    def test_out_of_range_value_at_its_line(self):
+        self.check(SPEC.replace("0.1", "-5.0"), 6, ["controller.epsC"])
+
+    def test_grid_value_not_a_list(self):
+        self.check(SPEC.replace("[0.3, 0.5]", "0.3"), 8, ["non-empty list"])
+
+    def test_option_the_sweep_sets(self):
+        self.check(SPEC.replace('["--no-plots"]', '["--seed", "4"]'), 4, ["--seed"])
+
+    def test_bad_simtime(self):
+        self.check(SPEC.replace('"20s"', '"20x"'), 2, ["--simtime"])
+
+
+class Lock(Scratch):
+    """Two sweeps into one folder at once are refused."""
+
+    def test_held_lock_refuses(self):
+        o = os.path.join(self.dir, "o")
+        os.makedirs(o)
+        fd = os.open(os.path.join(o, "sweep.lock"), os.O_RDWR | os.O_CREAT)
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        try:
+            for cmd in ("plan", "run"):
+                code, _, err = sweep(cmd, self.spec(SPEC), "--out", o)
+                self.assertEqual(code, 2)
+                self.assertIn("another sweep is running into this folder", err)
+            self.assertFalse(os.path.exists(os.path.join(o, "runs.tsv")))
+        finally:
+            os.close(fd)
+        self.assertEqual(sweep("plan", self.spec(SPEC), "--out", o)[0], 0)
+
+
+class Exec(Scratch):
+    """exec runs a row once: a run whose summary says ok is not run again."""
+
+    def test_ok_is_not_rerun_and_failed_is(self):
+        spec = 'program = "crawler"\nsimtime = "2s"\nseeds = "1-2"\nargs = ["--no-plots"]\n'
+        o = os.path.join(self.dir, "o")
+        self.assertEqual(sweep("plan", self.spec(spec), "--out", o)[0], 0)
+        rows = read_tsv(os.path.join(o, "runs.tsv"))
+        code, out, err = sweep("exec", o, "1")
+        self.assertEqual(code, 0, err)
+        summary = os.path.join(rows[0]["out"], "summary.json")
+        before = os.stat(summary).st_mtime_ns
+        code, out, _ = sweep("exec", o, "1")
+        self.assertEqual(code, 0)
+        self.assertIn("already ok, not run again", out)
+        self.assertEqual(os.stat(summary).st_mtime_ns, before)
+        # a failed run is run again
+        write(os.path.join(rows[1]["out"], "summary.json"), '{"status": "failed"}')
+        code, out, _ = sweep("status", o)
+        self.assertIn("2 runs: 1 done, 0 running, 1 failed, 0 missing", out)
+        self.assertEqual(sweep("exec", o, "2")[0], 0)
+        with open(os.path.join(rows[1]["out"], "summary.json"), encoding="utf-8") as f:
+            self.assertEqual(json.load(f)["status"], "ok")
+        self.assertEqual(sweep("exec", o, "3")[0], 2)
+
+
+def summary(seed, crossed, distance, fractions, simulated=7200.0):
+    """A summary.json's text with the given metrics."""
+    return json.dumps({"program": "dog_barriers", "status": "ok", "seed": seed,
+                       "simulated_s": simulated, "wall_s": 10.0 + seed,
+                       "metrics": {"distance_m": distance, "barrier_crossed_s": crossed,
+                                   "left_rest_s": None, "falls": 1.0,
+                                   "modes": {"fractions": fractions, "windows": 10.0}}})
+
+
+class Collect(Scratch):
+    """collect on a hand-made folder of summary.json files with known numbers."""
+
+    def make(self):
+        """A sweep folder of 2 settings: 5 runs with known metrics, 1 missing run."""
+        o = os.path.join(self.dir, "o")
+        rows = ["id\tsetting\tseed\tdog.damping_factor\tcommand\tout"]
+        runs = [("aaaa", "3.0", 1, [60.0, 120.0, None], 1.0, {"walk": 0.5, "rest": 0.5}),
+                ("aaaa", "3.0", 2, [120.0, None, None], 2.0, {"walk": 0.25, "rest": 0.75}),
+                ("aaaa", "3.0", 3, [180.0, 240.0, 300.0], 3.0, {"walk": 0.0, "rest": 1.0}),
+                ("aaaa", "3.0", 4, [240.0, 600.0, None], 4.0, {"walk": 1.0, "rest": 0.0}),
+                ("aaaa", "3.0", 5, [None, None, None], 10.0, {"walk": 0.5, "rest": 0.5}),
+                ("bbbb", "3.5", 1, None, None, None)]
+        for sid, damping, seed, crossed, dist, fr in runs:
+            out = os.path.join(o, "runs", f"{sid}-s{seed}")
+            rows.append(f"{sid}-s{seed}\t{sid}\t{seed}\t{damping}\ttrue\t{out}")
+            if crossed is not None:
+                write(os.path.join(out, "summary.json"), summary(seed, crossed, dist, fr))
+        write(os.path.join(o, "runs.tsv"), "\n".join(rows) + "\n")
+        return o
+
+    def test_flattened_csv(self):
+        o = self.make()
+        code, out, err = sweep("collect", o)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(o, "sweep.csv"), encoding="utf-8", newline="") as f:
+            table = list(csv.DictReader(f))
+        self.assertEqual(len(table), 6)
+        first = table[0]
+        self.assertEqual(list(first)[:9], ["id", "setting", "seed", "status",
+                                            "dog.damping_factor", "simulated_s", "wall_s",
+                                            "resumed_from_s", "metrics.distance_m"])
+        self.assertEqual(first["metrics.barrier_crossed_s.0"], "60.0")
+        self.assertEqual(first["metrics.barrier_crossed_s.2"], "")
+        self.assertEqual(first["metrics.modes.fractions.walk"], "0.5")
+        self.assertEqual(first["metrics.modes.windows"], "10.0")
+        self.assertEqual(first["metrics.left_rest_s"], "")
+        self.assertEqual(first["status"], "ok")
+        self.assertEqual(table[5]["status"], "missing")
+        self.assertEqual(table[5]["dog.damping_factor"], "3.5")
+        self.assertEqual(table[5]["metrics.distance_m"], "")
+
+    def test_statistics_and_survival(self):
+        o = self.make()
+        self.assertEqual(sweep("collect", o)[0], 0)
+        with open(os.path.join(o, "sweep.md"), encoding="utf-8") as f:
+            md = f.read()
+        # distance 1, 2, 3, 4, 10: median 3, quartiles 2 and 4, range 1 .. 10
+        self.assertIn("| distance_m | 5 | 3 | 2 | 4 | 1 | 10 |", md)
+        # walk 0.5, 0.25, 0, 1, 0.5: median 0.5, quartiles 0.25 and 0.5
+        self.assertIn("| modes.fractions.walk | 5 | 0.5 | 0.25 | 0.5 | 0 | 1 |", md)
+        # crossings of barrier 1 at 1, 2, 3, 4 min, one never: the median at 3 min
+        self.assertIn("| aaaa | dog.damping_factor=3.0 | 1 | 4/5 | 3 |", md)
+        # barrier 2 at 2, 4, 10 min: 3 of 5, the survival reaches 0.4 at 10 min
+        self.assertIn("| aaaa | dog.damping_factor=3.0 | 2 | 3/5 | 10 |", md)
+        self.assertIn("| aaaa | dog.damping_factor=3.0 | 3 | 1/5 | not reached |", md)
+        self.assertIn("## Setting bbbb: dog.damping_factor=3.5", md)
+        self.assertIn("No run of this setting is ok yet.", md)
+        self.assertIn("6 runs in 2 settings: 1 missing, 5 ok", md)
+        if shutil.which("gnuplot"):
+            self.assertIn("](survival.png)", md)
+            with open(os.path.join(o, "survival.png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
