@@ -125,7 +125,7 @@ class Family {
   virtual void step(const Experiment&, double /*dt*/) {}
   // every sample (dt: since the last sample)
   virtual void sample(const Experiment&, double /*dt*/) {}
-  // the label of the window (an index into mode_labels), its features written to `out`; then
+  // the label of the window (one of mode_labels(family)), its features written to `out`; then
   // the window's own state is cleared
   virtual const char* label(const WindowView& w, std::span<double> out) = 0;
   // the family's counts, under metrics.modes

@@ -248,12 +248,9 @@ TEST(ModesLegged, AStillDogRestsAndNothingElseFires) {
 
 TEST(ModesLegged, AThrownDogJumps) {
   DogRig rig;
-  bool thrown = false;
+  Once up{6.0};
   const Labels l = rig.run(15.0, [&](double t) {
-    if (t >= 6.0 && !thrown) {
-      thrown = true;
-      throw_parts(rig.dog, {0, 0, 3.5});
-    }
+    if (up(t)) throw_parts(rig.dog, {0, 0, 3.5});
   });
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[1], "jump");
