@@ -4,6 +4,7 @@
 #include "playful/base/files.hpp"
 #include "playful/base/process.hpp"
 #include "playful/control/controller.hpp"
+#include "playful/control/dep.hpp"
 #include "playful/control/homeokinesis.hpp"
 #include "playful/control/noise.hpp"
 #include "playful/params.hpp"

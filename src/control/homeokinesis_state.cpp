@@ -6,65 +6,33 @@
 #include "base/json_reader.hpp"
 #include "playful/base/files.hpp"
 #include "playful/control/homeokinesis.hpp"
+#include "state_json.hpp"
 
 namespace playful::control {
 
 namespace {
 
 using nlohmann::json;
+using state::matrix;
+using state::to_json_matrix;
+using state::to_json_vector;
+using state::vector;
 
 constexpr const char* kFormat = "playful.homeokinesis.state";
 constexpr int kVersion = 1;
-
-json to_json_matrix(const Eigen::MatrixXd& a) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < a.cols(); ++j) row.push_back(a(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-json to_json_vector(const Eigen::VectorXd& a) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < a.size(); ++i) out.push_back(a(i));
-  return out;
-}
-
-// a matrix and a vector of the state from the reader's row-major values
-Eigen::MatrixXd matrix(const base::JsonReader& r, const std::string& key, Eigen::Index rows,
-                       Eigen::Index cols) {
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const std::vector<double> v =
-      r.matrix(key, static_cast<std::size_t>(rows), static_cast<std::size_t>(cols));
-  return Eigen::Map<const RowMajor>(v.data(), rows, cols);
-}
-
-Eigen::VectorXd vector(const base::JsonReader& r, const std::string& key, Eigen::Index size) {
-  const std::vector<double> v = r.reals(key, static_cast<std::size_t>(size));
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
-}
 
 std::string prefix(const std::string& source) { return "homeokinesis state " + source + ": "; }
 
 }  // namespace
 
 std::string Homeokinesis::state_json() const {
-  // parameters as the exact text of the parameter table
-  HomeokinesisConfig cfg = cfg_;
-  ParamTable table;
-  cfg.bind(table);
-  json params = json::object();
-  for (const auto& p : table.params()) params[p.name] = p.get();
-
   // learned state, history and monitors
   json j;
   j["format"] = kFormat;
   j["version"] = kVersion;
   j["n"] = n_;
   j["m"] = m_;
-  j["config"] = params;
+  j["config"] = state::config_json(cfg_);
   j["t"] = t_;
   j["C"] = to_json_matrix(C_);
   j["h"] = to_json_vector(h_);
@@ -104,22 +72,7 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
     r.fail_plain("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
 
   // parameters, range-checked by the parameter table
-  HomeokinesisConfig cfg;
-  {
-    ParamTable table;
-    cfg.bind(table);
-    const auto params = r.text_members("config");
-    const base::JsonReader config = r.object("config");
-    for (const auto& p : table.params())
-      if (!config.value().contains(p.name)) config.fail_at(p.name, "is missing");
-    for (const auto& [name, value] : params) {
-      try {
-        table.set(name, value);
-      } catch (const InputError& e) {
-        r.fail_plain(std::string("config: ") + e.what());
-      }
-    }
-  }
+  const auto cfg = state::read_config<HomeokinesisConfig>(r);
 
   // the matrices sized by n and m are read (their shape checked against the text) before the
   // brain allocates anything for them

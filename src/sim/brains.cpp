@@ -7,10 +7,12 @@ void BrainConfig::validate() const { validate_bound(*this); }
 void BrainConfig::bind(ParamTable& t) {
   t.choice("controller.kind", kind,
            {{"homeokinesis", BrainKind::homeokinesis},
+            {"dep", BrainKind::dep},
             {"sine", BrainKind::sine},
             {"constant", BrainKind::constant}},
            "which controller drives the robot");
   homeokinesis.bind(t, "controller");
+  dep.bind(t, "dep");
   sine.bind(t, "sine");
   t.real("constant.value", constant, {-1, 1}, "-",
          "every motor's value when controller.kind=constant");
@@ -24,6 +26,8 @@ std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,
       return std::make_unique<control::SineController>(n, m, config.sine);
     case BrainKind::constant:
       return std::make_unique<control::ConstantController>(n, m, config.constant);
+    case BrainKind::dep:
+      return std::make_unique<control::Dep>(n, m, config.dep);
     case BrainKind::homeokinesis:
       break;
   }

@@ -294,22 +294,27 @@ void LeggedMetrics::observe(const Experiment& e) {
   const double t = e.time();
   if (!seen_) {
     seen_ = true;
-    legged_ = feet.size() == 4;
+    legged_ = feet.size() == 4 || feet.size() == 6;
     last_time_ = t - e.control_period();
   }
   const double dt = t - last_time_;
   last_time_ = t;
   if (!legged_) return;
   constexpr std::uint32_t kSupport = physics::category::ground | physics::category::obstacle;
-  bool down[4];
-  for (std::size_t f = 0; f < 4; ++f) down[f] = (feet[f]->touching() & kSupport) != 0;
+  // front pair first, hind pair last (four or six feet)
+  const std::size_t n = feet.size();
+  bool down[6] = {false, false, false, false, false, false};
+  bool any_down = false;
+  for (std::size_t f = 0; f < n; ++f) {
+    down[f] = (feet[f]->touching() & kSupport) != 0;
+    any_down = any_down || down[f];
+  }
   const physics::Body& trunk = e.robot().main_body();
   const double z = trunk.position()[2];
   const double vz = trunk.linear_velocity()[2];
 
   // flight: from the first step with every foot off to the first one with a foot down again;
   // the trunk's height and upward speed at that first step are the take-off's
-  const bool any_down = down[0] || down[1] || down[2] || down[3];
   if (!any_down && !flying_) {
     flying_ = true;
     takeoff_ = t;
@@ -347,7 +352,7 @@ void LeggedMetrics::observe(const Experiment& e) {
   }
 
   // hops: in a rear, both hind feet leave the ground twice within hop_period
-  const bool hind_down = down[2] || down[3];
+  const bool hind_down = down[n - 2] || down[n - 1];
   if (rearing_ && hind_down_ && !hind_down) {
     if (hind_takeoffs_ > 0 && t - last_hind_takeoff_ <= cfg_.hop_period && !hop_in_bout_) {
       hop_in_bout_ = true;

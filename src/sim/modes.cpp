@@ -75,6 +75,8 @@ using physics::BodyFamily;
 
 constexpr const char* kLegged[] = {"fallen", "hop",  "rear", "rest", "jump",  "pronk",
                                    "bound",  "trot", "pace", "walk", "stand", "irregular"};
+constexpr const char* kLegged6[] = {"fallen", "hop",      "rear", "rest",  "jump",
+                                    "tripod", "tetrapod", "wave", "stand", "irregular"};
 constexpr const char* kSnake[] = {"jump", "hurl", "coiled", "rest", "wave", "irregular"};
 constexpr const char* kSphere[] = {"rest",    "roll_x+", "roll_x-",   "roll_y+", "roll_y-",
                                    "roll_z+", "roll_z-", "pirouette", "curve",   "irregular"};
@@ -83,8 +85,8 @@ constexpr const char* kStamper[] = {"rest", "rock", "stamp", "drift", "irregular
 constexpr const char* kOther[] = {"rest", "irregular"};
 
 // the index of a label in a family's list
-int label_index(BodyFamily f, const char* label) {
-  const auto labels = mode_labels(f);
+int label_index(BodyFamily f, std::size_t feet, const char* label) {
+  const auto labels = mode_labels(f, feet);
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (std::string_view(labels[i]) == label) return static_cast<int>(i);
   return static_cast<int>(labels.size()) - 1;
@@ -102,7 +104,7 @@ double median_of(std::vector<double>& v, std::size_t k) {
 }
 
 // the most features a family adds to a row of modes.csv
-constexpr std::size_t kMaxFeatures = 8;
+constexpr std::size_t kMaxFeatures = 10;
 
 // what a family sees of one window when it labels it
 struct WindowView {
@@ -140,21 +142,25 @@ class OtherFamily : public Family {
   }
 };
 
-// four legs: fallen, hops, rears, jumps from LeggedMetrics' events, gaits from footfalls
+// four or six legs: fallen, hops, rears, jumps from LeggedMetrics' events, gaits from footfalls
 class LeggedFamily : public Family {
  public:
-  LeggedFamily(const ModesConfig& cfg, std::size_t steps_per_window)
-      : cfg_(cfg), events_(cfg.legged) {
+  LeggedFamily(const ModesConfig& cfg, std::size_t feet, std::size_t steps_per_window)
+      : cfg_(cfg), events_(cfg.legged), count_(feet == 6 ? 6 : 4), usable_(feet == 4 || feet == 6) {
+    falls_.feet = count_;
     for (auto& t : falls_.touchdowns) t.reserve(steps_per_window / 2 + 2);
   }
-  std::span<const char* const> feature_names() const override { return kNames; }
+  std::span<const char* const> feature_names() const override {
+    return count_ == 6 ? std::span<const char* const>(kNames6)
+                       : std::span<const char* const>(kNames);
+  }
   void step(const Experiment& e, double dt) override {
     events_.observe(e);
     const auto feet = e.robot().feet();
-    if (feet.size() != 4) return;
+    if (!usable_) return;
     constexpr std::uint32_t kSupport = physics::category::ground | physics::category::obstacle;
     bool any = false;
-    for (std::size_t f = 0; f < 4; ++f) {
+    for (std::size_t f = 0; f < count_; ++f) {
       const bool down = (feet[f]->touching() & kSupport) != 0;
       if (down && !down_[f]) falls_.touchdowns[f].push_back(e.time());
       down_[f] = down;
@@ -185,9 +191,9 @@ class LeggedFamily : public Family {
     out[0] = up_sum_ / span;
     out[1] = pitch_sum_ / span * 180 / std::numbers::pi;
     out[2] = falls_.flight;
-    out[3] = feet_down / 4;
+    out[3] = feet_down / static_cast<double>(count_);
     out[4] = gait.stride_s.value_or(std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t i = 0; i + 1 < count_; ++i)
       out[5 + i] = gait.stride_s ? gait.phase[i] : std::numeric_limits<double>::quiet_NaN();
 
     // the trunk's net progress over the window: its sway on the legs does not count
@@ -205,7 +211,7 @@ class LeggedFamily : public Family {
       label = "jump";
     else if (travel >= cfg_.move_speed && gait.label)
       label = gait.label;
-    else if (travel < cfg_.move_speed && feet_down >= 3)
+    else if (travel < cfg_.move_speed && feet_down >= 0.75 * static_cast<double>(count_))
       label = "stand";
 
     // the next window starts empty
@@ -219,10 +225,15 @@ class LeggedFamily : public Family {
  private:
   static constexpr const char* kNames[] = {"up_z",     "pitch_deg", "flight",   "duty",
                                            "stride_s", "phase_fr",  "phase_hl", "phase_hr"};
+  static constexpr const char* kNames6[] = {"up_z",     "pitch_deg", "flight",   "duty",
+                                            "stride_s", "phase_fr",  "phase_ml", "phase_mr",
+                                            "phase_hl", "phase_hr"};
   const ModesConfig& cfg_;
   LeggedMetrics events_;
   Footfalls falls_;
-  std::array<bool, 4> down_{};
+  std::size_t count_;  // feet: 4 or 6
+  bool usable_;        // the body has 4 or 6 feet
+  std::array<bool, 6> down_{};
   int jumps_ = 0, hops_ = 0;
   double rear_ = 0, fallen_ = 0, up_sum_ = 0, pitch_sum_ = 0, time_ = 0;
 };
@@ -549,9 +560,10 @@ class PrefixSink : public MetricsSink {
 
 }  // namespace
 
-std::span<const char* const> mode_labels(BodyFamily family) {
+std::span<const char* const> mode_labels(BodyFamily family, std::size_t feet) {
   switch (family) {
     case BodyFamily::legged:
+      if (feet == 6) return kLegged6;
       return kLegged;
     case BodyFamily::snake:
       return kSnake;
@@ -579,6 +591,7 @@ struct Row {
 struct ModesObserver::Impl {
   ModesConfig cfg;
   BodyFamily family;
+  std::size_t feet = 0;  // the body's feet()
   std::unique_ptr<Family> rules;
   std::size_t n = 0;
   std::size_t stride = 1;          // control steps per sample
@@ -600,7 +613,10 @@ struct ModesObserver::Impl {
   bool started = false;
 
   Impl(const Experiment& e, const ModesConfig& c, double simtime_s)
-      : cfg(c), family(e.robot().family()), n(e.robot().sensor_count()) {
+      : cfg(c),
+        family(e.robot().family()),
+        feet(e.robot().feet().size()),
+        n(e.robot().sensor_count()) {
     cfg.validate();
     const double period = e.control_period();
     // a window is a whole number of control steps, sampled every `stride` of them
@@ -621,7 +637,7 @@ struct ModesObserver::Impl {
     const std::size_t steps_per_window = window_steps;
     switch (family) {
       case BodyFamily::legged:
-        rules = std::make_unique<LeggedFamily>(cfg, steps_per_window);
+        rules = std::make_unique<LeggedFamily>(cfg, feet, steps_per_window);
         break;
       case BodyFamily::snake:
         rules = std::make_unique<SnakeFamily>(e, cfg, window_samples);
@@ -690,7 +706,7 @@ struct ModesObserver::Impl {
                           rest};
     // the family labels every window (and clears its state)
     const char* label = rules->label(view, row.features);
-    row.label = label_index(family, label);
+    row.label = label_index(family, feet, label);
     if (rows.size() < rows.capacity()) rows.push_back(row);
     // the next window
     window_start = e.time();
@@ -723,7 +739,7 @@ void ModesObserver::observe(const Experiment& e) {
 }
 
 std::vector<std::string> ModesObserver::labels() const {
-  const auto names = mode_labels(impl_->family);
+  const auto names = mode_labels(impl_->family, impl_->feet);
   std::vector<std::string> out;
   for (const auto& r : impl_->rows) out.emplace_back(names[static_cast<std::size_t>(r.label)]);
   return out;
@@ -732,7 +748,7 @@ std::vector<std::string> ModesObserver::labels() const {
 void ModesObserver::report(MetricsSink& out) const {
   const Impl& m = *impl_;
   PrefixSink sink(out, "modes.");
-  const auto names = mode_labels(m.family);
+  const auto names = mode_labels(m.family, m.feet);
   const std::size_t k = names.size(), w = m.rows.size();
   const double window_s = m.window_s;
   sink.number("window_s", window_s);
@@ -788,7 +804,7 @@ void ModesObserver::report(MetricsSink& out) const {
 
 void ModesObserver::write_csv(const std::filesystem::path& folder) const {
   const Impl& m = *impl_;
-  const auto names = mode_labels(m.family);
+  const auto names = mode_labels(m.family, m.feet);
   std::string text =
       "start_s,label,activity,speed_mps,dominant_hz,dominant_amp,sync,participation,pi_nats,"
       "unstable";

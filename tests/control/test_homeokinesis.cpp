@@ -12,45 +12,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "malloc_counter.hpp"
 #include "playful/control/homeokinesis.hpp"
 
 namespace pc = playful::control;
-
-// count every heap allocation of the process while g_counting is set (glibc; not under ASan)
-#if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
-#define PLAYFUL_COUNT_MALLOC 1
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void* malloc(std::size_t size) noexcept {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  if (g_counting) ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  if (g_counting) ++g_allocations;
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  if (g_counting) ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  if (g_counting) ++g_allocations;
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;
-}
-}
-#endif
 
 namespace {
 

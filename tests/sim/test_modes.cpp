@@ -5,12 +5,15 @@
 // and a resting body gets rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <numbers>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "playful/control/controller.hpp"
@@ -138,6 +141,36 @@ TEST(ModesGaits, NoGaitWithoutItsConditions) {
   slow.duty.fill(0.6);
   EXPECT_EQ(gait(slow), "none");
   EXPECT_FALSE(sim::read_gait(slow, sim::ModesConfig{}).stride_s);
+}
+
+// six feet (front left, front right, middle left, middle right, hind left, hind right) with a
+// 0.9 s stride, each at its phase after front left
+std::string gait6(std::array<double, 5> phases) {
+  sim::Footfalls f;
+  f.feet = 6;
+  const double all[6] = {0, phases[0], phases[1], phases[2], phases[3], phases[4]};
+  for (std::size_t foot = 0; foot < 6; ++foot)
+    for (double t = 0.1 + all[foot] * 0.9; t < 5.0; t += 0.9) f.touchdowns[foot].push_back(t);
+  f.duty.fill(0.6);
+  const auto g = sim::read_gait(f, sim::ModesConfig{});
+  return g.label ? g.label : "none";
+}
+
+TEST(ModesGaits, SixLeggedPatternsAreRead) {
+  // tripod: FL, MR, HL together, FR, ML, HR half a cycle later
+  EXPECT_EQ(gait6({0.5, 0.5, 0.0, 0.0, 0.5}), "tripod");
+  EXPECT_EQ(gait6({0.45, 0.55, 0.05, 0.95, 0.5}), "tripod");
+  // tetrapod: pairs (FL, MR), (ML, HR), (HL, FR) a third apart
+  EXPECT_EQ(gait6({2.0 / 3, 1.0 / 3, 0.0, 2.0 / 3, 1.0 / 3}), "tetrapod");
+  // wave: hind to front on the left, then on the right, one foot at a time
+  EXPECT_EQ(gait6({0.5, 5.0 / 6, 1.0 / 3, 2.0 / 3, 1.0 / 6}), "wave");
+  // two left feet in one third is no tetrapod; all in phase is none of them
+  EXPECT_EQ(gait6({2.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0 / 3}), "none");
+  EXPECT_EQ(gait6({0, 0, 0, 0, 0}), "none");
+  // the six-legged labels replace the four-legged gaits
+  const auto six = sim::mode_labels(physics::BodyFamily::legged, 6);
+  EXPECT_NE(std::find(six.begin(), six.end(), std::string_view("tripod")), six.end());
+  EXPECT_EQ(std::find(six.begin(), six.end(), std::string_view("trot")), six.end());
 }
 
 // ---------------------------------------------------------------- bodies put into each state

@@ -182,13 +182,13 @@ struct LeggedConfig {
   void bind(ParamTable& table, const std::string& prefix = "legged");
 };
 
-/// For a four-legged body (feet() front left, front right, hind left, hind right; a foot is down
-/// when it touches the ground or an obstacle): jumps (every foot off for jump_min_air after an
-/// upward take-off faster than jump_speed), max_jump_m (the trunk's rise above its take-off
-/// height), rears and rear_s (both front feet off for rear_min with the trunk pitched up by
-/// rear_pitch; the whole bout counts), hop_bouts (rears in which both hind feet left the ground
-/// twice within hop_period), and first_jump_s, first_rear_s, first_hop_s (null if none). Null
-/// throughout for a body without four feet.
+/// For a four- or six-legged body (feet() front left, front right, [middle left, middle right,]
+/// hind left, hind right; a foot is down when it touches the ground or an obstacle): jumps (every
+/// foot off for jump_min_air after an upward take-off faster than jump_speed), max_jump_m (the
+/// trunk's rise above its take-off height), rears and rear_s (both front feet off for rear_min with
+/// the trunk pitched up by rear_pitch; the whole bout counts), hop_bouts (rears in which both hind
+/// feet left the ground twice within hop_period), and first_jump_s, first_rear_s, first_hop_s (null
+/// if none). Null throughout for a body without four or six feet.
 class LeggedMetrics : public Metric {
  public:
   /// the thresholds

@@ -71,8 +71,9 @@ struct ModesConfig {
   void bind(ParamTable& table, const std::string& prefix = "modes");
 };
 
-/// The labels of a body family, in the order they are tried (irregular last: no other fits).
-std::span<const char* const> mode_labels(physics::BodyFamily family);
+/// The labels of a body family, in the order they are tried (irregular last: no other fits); a
+/// legged body with six feet has the six-legged gaits in place of the four-legged ones.
+std::span<const char* const> mode_labels(physics::BodyFamily family, std::size_t feet = 4);
 
 /// The robot-independent features of one window of sensor samples.
 struct GenericFeatures {
@@ -107,26 +108,34 @@ class FeatureWorkspace {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Touch-down times of four feet (front left, front right, hind left, hind right) and their
-/// duty factors over a window; what the gait is read from.
+/// Touch-down times of four or six feet and their duty factors over a window; what the gait is
+/// read from. Four feet: front left, front right, hind left, hind right; six: front left, front
+/// right, middle left, middle right, hind left, hind right.
 struct Footfalls {
-  std::array<std::vector<double>, 4> touchdowns;  ///< per foot, in time order, s
-  std::array<double, 4> duty{};                   ///< per foot, fraction of the window down
+  std::size_t feet = 4;                           ///< 4 or 6
+  std::array<std::vector<double>, 6> touchdowns;  ///< per foot, in time order, s
+  std::array<double, 6> duty{};                   ///< per foot, fraction of the window down
   double flight = 0;                              ///< fraction of the window with no foot down
 };
 
 /// The result of reading a gait from footfalls.
 struct Gait {
   std::optional<double> stride_s;  ///< the front left foot's median touch-down interval
-  std::array<double, 3> phase{};   ///< front right, hind left, hind right, cycles after front left
-  const char* label = nullptr;     ///< "walk", "trot", "pace", "bound", "pronk", or null
+  /// each other foot's phase in its order (front right, then the rest), cycles after front left
+  std::array<double, 5> phase{};
+  /// four feet: "walk", "trot", "pace", "bound", "pronk"; six: "tripod", "tetrapod", "wave";
+  /// or null
+  const char* label = nullptr;
 };
 
 /// Reads the gait: the stride from the front left foot's touch-downs (at least three, the
 /// median interval at most max_stride), each other foot's circular mean phase after the front
-/// left's, then the first pattern all three fit within phase_tolerance: pronk (0, 0, 0) with a
-/// flight phase, bound (0, .5, .5), trot (.5, .5, 0), pace (.5, 0, .5), walk (the three quarter
-/// phases in any order, each foot down more than walk_duty).
+/// left's, then the first pattern they all fit within phase_tolerance. Four feet (front right,
+/// hind left, hind right): pronk (0, 0, 0) with a flight phase, bound (0, .5, .5), trot
+/// (.5, .5, 0), pace (.5, 0, .5), walk (the three quarter phases in any order, each foot down
+/// more than walk_duty). Six feet: tripod (front and hind of one side with the middle of the
+/// other, the two tripods half a cycle apart), tetrapod (three pairs, one leg of each side, a
+/// third of a cycle apart), wave (every foot at its own sixth of the cycle).
 Gait read_gait(const Footfalls& feet, const ModesConfig& config);
 
 /// Labels windows of a run (see the file comment). On by default in every program.
