@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
   sim::ExperimentConfig experiment;
   experiment.noise.strength = 0.05;
 
+  // the camera closer than the default: the hexapod is half the dog's size
+  program.camera().distance = 1.4;
+  program.camera().height = 1.1;
+
   world.bind(program.params());
   hexapod.bind(program.params(), "hexapod");
   floor.bind(program.params(), "arena");

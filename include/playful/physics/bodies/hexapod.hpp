@@ -49,8 +49,9 @@ struct HexapodConfig {
   double hip_range = 0.5;
   /// hip torque, N m
   double hip_power = 2.0;
-  /// hip damping (x power), s/rad
-  double hip_damping = 0.1;
+  /// hip damping (x power), s/rad: lighter than the knees', which lets the brain swing the legs
+  /// into a walk (0.1 leaves it swaying in place; docs/bodies.md)
+  double hip_damping = 0.03;
   /// knee range +-, about the thigh's horizontal axis (+ lifts the foot outwards and up), rad
   double knee_range = 0.6;
   /// knee torque, N m
