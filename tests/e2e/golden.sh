@@ -23,6 +23,7 @@ runs=(
   "crawler|crawler"
   "stamper|stamper"
   "long_snake|long_snake"
+  "hexapod|hexapod"
   "one_dim|one_dim"
 )
 

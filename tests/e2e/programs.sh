@@ -94,6 +94,7 @@ check_program sphere sphere $standard
 check_program wheeled wheeled $standard
 check_program stamper stamper $standard
 check_program long_snake snake $standard
+check_program hexapod hexapod $standard
 
 # modes.csv: a row per window of modes.window, every row the header's width; the stamper's rocks
 # and stamps nested under metrics.modes; the old legged.* and rocking.* keys name their new place
