@@ -1,6 +1,6 @@
 // test_hexapod.cpp: the hexapod: sensors, motors and feet in order, the config's keys, standing on
-// its six feet, servo tracking, the signs of the hips and knees, and a lifted leg while the other
-// five hold the trunk up.
+// its six feet, landing from a drop, servo tracking, the signs of the hips and knees, and a lifted
+// leg while the other five hold the trunk up.
 #include <gtest/gtest.h>
 
 #include <algorithm>

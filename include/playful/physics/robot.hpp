@@ -15,7 +15,8 @@ namespace playful::physics {
 /// What kind of body a robot is, which decides how its behaviour is labelled (sim::ModesObserver).
 enum class BodyFamily {
   other,    ///< none of these: only rest and the generic features
-  legged,   ///< four legs with feet(), front left, front right, hind left, hind right
+  legged,   ///< legs with feet(): four (front left, front right, hind left, hind right) or six
+            ///< (front, middle, hind, each left then right)
   snake,    ///< a chain of segments, parts() from head to tail
   sphere,   ///< a ball rolled from inside; the main body is the shell
   wheeled,  ///< driven wheels under a chassis (the main body)
@@ -43,7 +44,8 @@ class Robot {
   /// the body whose pose stands for the robot's (trunk, head, shell)
   virtual const Body& main_body() const = 0;
   /// the legs' last segments, which stand on the ground when it stands (for a four-legged body:
-  /// front left, front right, hind left, hind right); none for a body without legs
+  /// front left, front right, hind left, hind right; for the hexapod front, middle and hind
+  /// pairs, left before right); none for a body without legs
   virtual std::span<const Body* const> feet() const { return {}; }
   /// every body of the robot, the main body among them (a snake's from head to tail); none when
   /// the robot does not list them
