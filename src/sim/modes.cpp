@@ -73,9 +73,9 @@ namespace {
 
 using physics::BodyFamily;
 
-constexpr const char* kLegged[] = {"fallen", "hop",  "rear", "rest", "jump",  "pronk",
+constexpr const char* kLegged[] = {"fallen", "hop",  "rear", "jump", "rest",  "pronk",
                                    "bound",  "trot", "pace", "walk", "stand", "irregular"};
-constexpr const char* kLegged6[] = {"fallen", "hop",      "rear", "rest",  "jump",
+constexpr const char* kLegged6[] = {"fallen", "hop",      "rear", "jump",  "rest",
                                     "tripod", "tetrapod", "wave", "stand", "irregular"};
 constexpr const char* kSnake[] = {"jump", "hurl", "coiled", "rest", "wave", "irregular"};
 constexpr const char* kSphere[] = {"rest",    "roll_x+", "roll_x-",   "roll_y+", "roll_y-",
@@ -205,10 +205,10 @@ class LeggedFamily : public Family {
       label = "hop";
     else if (rear >= cfg_.rear_s)
       label = "rear";
-    else if (w.rest)
-      label = "rest";
     else if (jumps > 0)
       label = "jump";
+    else if (w.rest)
+      label = "rest";
     else if (travel >= cfg_.move_speed && gait.label)
       label = gait.label;
     else if (travel < cfg_.move_speed && feet_down >= 0.75 * static_cast<double>(count_))

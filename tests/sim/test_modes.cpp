@@ -20,6 +20,7 @@
 #include "playful/math.hpp"
 #include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/dog.hpp"
+#include "playful/physics/bodies/hexapod.hpp"
 #include "playful/physics/bodies/snake.hpp"
 #include "playful/physics/bodies/sphere.hpp"
 #include "playful/physics/bodies/stamper.hpp"
@@ -343,6 +344,28 @@ TEST(ModesLegged, ADogMovingItsLegsOnTheSpotStands) {
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[1], "stand");
   EXPECT_EQ(l[2], "stand");
+}
+
+TEST(ModesLegged, AHexapodGetsTheSixLeggedLabelsRestsStillAndJumpsThrown) {
+  // the hexapod program's world (the exact stepper)
+  physics::WorldConfig wc;
+  wc.stepper = physics::Stepper::step;
+  physics::World world(wc, 1);
+  physics::FlatFloor floor(world, physics::FloorConfig{});
+  physics::Hexapod hexapod(world, physics::HexapodConfig{});
+  control::ConstantController still(hexapod.sensor_count(), hexapod.motor_count());
+  Once up{6.0};
+  Report r;
+  const Labels l = run_modes(
+      world, hexapod, still, &floor, 15.0,
+      [&](double t) {
+        if (up(t)) throw_parts(hexapod, {0, 0, 3.0});
+      },
+      &r);
+  EXPECT_EQ(l, Labels({"rest", "jump", "rest"}));
+  EXPECT_EQ(r.values.at("modes.jumps"), 1.0);
+  EXPECT_TRUE(r.values.count("modes.fractions.tripod"));
+  EXPECT_FALSE(r.values.count("modes.fractions.trot"));
 }
 
 // the snake family: the planar snake on the floor
