@@ -5,18 +5,22 @@
 // and a resting body gets rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <numbers>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "playful/control/controller.hpp"
 #include "playful/math.hpp"
 #include "playful/physics/arena.hpp"
 #include "playful/physics/bodies/dog.hpp"
+#include "playful/physics/bodies/hexapod.hpp"
 #include "playful/physics/bodies/snake.hpp"
 #include "playful/physics/bodies/sphere.hpp"
 #include "playful/physics/bodies/stamper.hpp"
@@ -140,6 +144,36 @@ TEST(ModesGaits, NoGaitWithoutItsConditions) {
   EXPECT_FALSE(sim::read_gait(slow, sim::ModesConfig{}).stride_s);
 }
 
+// six feet (front left, front right, middle left, middle right, hind left, hind right) with a
+// 0.9 s stride, each at its phase after front left
+std::string gait6(std::array<double, 5> phases) {
+  sim::Footfalls f;
+  f.feet = 6;
+  const double all[6] = {0, phases[0], phases[1], phases[2], phases[3], phases[4]};
+  for (std::size_t foot = 0; foot < 6; ++foot)
+    for (double t = 0.1 + all[foot] * 0.9; t < 5.0; t += 0.9) f.touchdowns[foot].push_back(t);
+  f.duty.fill(0.6);
+  const auto g = sim::read_gait(f, sim::ModesConfig{});
+  return g.label ? g.label : "none";
+}
+
+TEST(ModesGaits, SixLeggedPatternsAreRead) {
+  // tripod: FL, MR, HL together, FR, ML, HR half a cycle later
+  EXPECT_EQ(gait6({0.5, 0.5, 0.0, 0.0, 0.5}), "tripod");
+  EXPECT_EQ(gait6({0.45, 0.55, 0.05, 0.95, 0.5}), "tripod");
+  // tetrapod: pairs (FL, MR), (ML, HR), (HL, FR) a third apart
+  EXPECT_EQ(gait6({2.0 / 3, 1.0 / 3, 0.0, 2.0 / 3, 1.0 / 3}), "tetrapod");
+  // wave: hind to front on the left, then on the right, one foot at a time
+  EXPECT_EQ(gait6({0.5, 5.0 / 6, 1.0 / 3, 2.0 / 3, 1.0 / 6}), "wave");
+  // two left feet in one third is no tetrapod; all in phase is none of them
+  EXPECT_EQ(gait6({2.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0 / 3}), "none");
+  EXPECT_EQ(gait6({0, 0, 0, 0, 0}), "none");
+  // the six-legged labels replace the four-legged gaits
+  const auto six = sim::mode_labels(physics::BodyFamily::legged, 6);
+  EXPECT_NE(std::find(six.begin(), six.end(), std::string_view("tripod")), six.end());
+  EXPECT_EQ(std::find(six.begin(), six.end(), std::string_view("trot")), six.end());
+}
+
 // ---------------------------------------------------------------- bodies put into each state
 
 // a controller that writes fixed motor values
@@ -248,12 +282,9 @@ TEST(ModesLegged, AStillDogRestsAndNothingElseFires) {
 
 TEST(ModesLegged, AThrownDogJumps) {
   DogRig rig;
-  bool thrown = false;
+  Once up{6.0};
   const Labels l = rig.run(15.0, [&](double t) {
-    if (t >= 6.0 && !thrown) {
-      thrown = true;
-      throw_parts(rig.dog, {0, 0, 3.5});
-    }
+    if (up(t)) throw_parts(rig.dog, {0, 0, 3.5});
   });
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[1], "jump");
@@ -313,6 +344,28 @@ TEST(ModesLegged, ADogMovingItsLegsOnTheSpotStands) {
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[1], "stand");
   EXPECT_EQ(l[2], "stand");
+}
+
+TEST(ModesLegged, AHexapodGetsTheSixLeggedLabelsRestsStillAndJumpsThrown) {
+  // the hexapod program's world (the exact stepper)
+  physics::WorldConfig wc;
+  wc.stepper = physics::Stepper::step;
+  physics::World world(wc, 1);
+  physics::FlatFloor floor(world, physics::FloorConfig{});
+  physics::Hexapod hexapod(world, physics::HexapodConfig{});
+  control::ConstantController still(hexapod.sensor_count(), hexapod.motor_count());
+  Once up{6.0};
+  Report r;
+  const Labels l = run_modes(
+      world, hexapod, still, &floor, 15.0,
+      [&](double t) {
+        if (up(t)) throw_parts(hexapod, {0, 0, 3.0});
+      },
+      &r);
+  EXPECT_EQ(l, Labels({"rest", "jump", "rest"}));
+  EXPECT_EQ(r.values.at("modes.jumps"), 1.0);
+  EXPECT_TRUE(r.values.count("modes.fractions.tripod"));
+  EXPECT_FALSE(r.values.count("modes.fractions.trot"));
 }
 
 // the snake family: the planar snake on the floor
