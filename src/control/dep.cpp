@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "base/json_reader.hpp"
+#include "inspect.hpp"
 #include "state_json.hpp"
 
 namespace playful::control {
@@ -155,23 +156,12 @@ void Dep::run(std::span<const double> x, std::span<double> y, bool learn) {
 void Dep::build_inspectables() {
   names_ = {"norming"};
   entries_.clear();
+  const bool all = cfg_.inspect_all;
   const Eigen::Index k = cfg_.inspect_block;
-  auto matrix = [&](char what, const char* name, Eigen::Index rows, Eigen::Index cols) {
-    for (Eigen::Index i = 0; i < rows; ++i)
-      for (Eigen::Index j = 0; j < cols; ++j)
-        if (cfg_.inspect_all || i == j || (i < k && j < k)) {
-          entries_.push_back({what, i, j});
-          names_.push_back(std::string(name) + "[" + std::to_string(i) + "][" + std::to_string(j) +
-                           "]");
-        }
-  };
-  matrix('C', "C", m_, n_);
-  matrix('U', "Cupd", m_, n_);
-  for (Eigen::Index i = 0; i < m_; ++i) {
-    entries_.push_back({'h', i, 0});
-    names_.push_back("h[" + std::to_string(i) + "]");
-  }
-  matrix('M', "M", m_, n_);
+  inspect::matrix(names_, entries_, 'C', "C", m_, n_, all, k);
+  inspect::matrix(names_, entries_, 'U', "Cupd", m_, n_, all, k);
+  inspect::vector(names_, entries_, 'h', "h", m_);
+  inspect::matrix(names_, entries_, 'M', "M", m_, n_, all, k);
 }
 
 const std::vector<std::string>& Dep::inspectable_names() const { return names_; }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "inspect.hpp"
+
 namespace playful::control {
 
 namespace {
@@ -201,27 +203,13 @@ Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfi
 void Homeokinesis::build_inspectables() {
   names_ = {"E", "xi_norm", "feedback"};
   entries_.clear();
+  const bool all = cfg_.inspect_all;
   const Eigen::Index k = cfg_.inspect_block;
-  auto matrix = [&](char what, Eigen::Index rows, Eigen::Index cols) {
-    for (Eigen::Index i = 0; i < rows; ++i)
-      for (Eigen::Index j = 0; j < cols; ++j)
-        if (cfg_.inspect_all || i == j || (i < k && j < k)) {
-          entries_.push_back({what, i, j});
-          names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "][" +
-                           std::to_string(j) + "]");
-        }
-  };
-  auto vector = [&](char what, Eigen::Index size) {
-    for (Eigen::Index i = 0; i < size; ++i) {
-      entries_.push_back({what, i, 0});
-      names_.push_back(std::string(1, what) + "[" + std::to_string(i) + "]");
-    }
-  };
-  matrix('C', m_, n_);
-  vector('h', m_);
-  matrix('A', n_, m_);
-  matrix('S', n_, n_);
-  vector('b', n_);
+  inspect::matrix(names_, entries_, 'C', "C", m_, n_, all, k);
+  inspect::vector(names_, entries_, 'h', "h", m_);
+  inspect::matrix(names_, entries_, 'A', "A", n_, m_, all, k);
+  inspect::matrix(names_, entries_, 'S', "S", n_, n_, all, k);
+  inspect::vector(names_, entries_, 'b', "b", n_);
 }
 
 const std::vector<std::string>& Homeokinesis::inspectable_names() const { return names_; }
