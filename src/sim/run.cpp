@@ -41,6 +41,8 @@ double since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int Run::execute(Experiment& e) {
+  // a stop signal ends the loop; from here to the summary no signal kills the program
+  StopSignals signals;
   const double end_s = opts_.simtime.seconds(e.control_period());
   std::optional<double> every;
   if (opts_.checkpoint_every) every = opts_.checkpoint_every->seconds(e.control_period());

@@ -16,35 +16,30 @@ namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
-
-// installs the SIGINT/SIGTERM handlers for the length of a run, restores the old ones after
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
+extern "C" void on_stop_signal(int sig) {
+  if (!g_stop_signal) g_stop_signal = sig;
+}
 
 // simulated times closer than this count as equal (the step sum drifts by rounding)
 constexpr double kTimeSlack = 1e-9;
 
 }  // namespace
+
+StopSignals::StopSignals() {
+  g_stop_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int_);
+  sigaction(SIGTERM, &sa, &old_term_);
+}
+
+StopSignals::~StopSignals() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+int StopSignals::received() { return g_stop_signal; }
 
 std::string format_seconds(double s) {
   char buf[32];
@@ -85,15 +80,14 @@ Outcome RunLoop::run() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Outcome out;
-  SignalGuard signals;
   try {
     while (e_.time() + kTimeSlack < end_s_) {
       // a stop signal ends the run; one that checkpoints saves where it stopped
-      if (g_stop_signal) {
+      if (StopSignals::received()) {
         out.status = "interrupted";
         out.code = exit_code::interrupted;
-        out.message =
-            std::string("stopped by signal ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+        out.message = std::string("stopped by signal ") +
+                      (StopSignals::received() == SIGINT ? "SIGINT" : "SIGTERM");
         if (checkpoints_.active()) write_checkpoint_();
         break;
       }

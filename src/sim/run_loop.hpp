@@ -2,6 +2,7 @@
 // schedule, stopping on SIGINT/SIGTERM, the progress line, and how the loop ended.
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <optional>
 #include <string>
@@ -10,6 +11,26 @@
 #include "summary.hpp"
 
 namespace playful::sim {
+
+/// Catches SIGINT and SIGTERM while it lives and restores the old handlers after. It spans the
+/// whole run, the outputs included: a second signal while the summary is written (a batch
+/// system signals every process of a job, and the sweep runner forwards the same signal) must
+/// not kill the program before its summary is on disk.
+class StopSignals {
+ public:
+  /// installs the handlers and clears any earlier signal
+  StopSignals();
+  /// restores the handlers that were there before
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// the first signal caught since construction (SIGINT or SIGTERM), 0 when none
+  static int received();
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 /// Checkpoints at whole multiples of an interval of simulated time, counted so that no rounding
 /// accumulates.
@@ -34,7 +55,8 @@ class RunLoop {
   /// signal stops a checkpointing run; `progress` prints a progress line on stderr
   RunLoop(Experiment& experiment, std::string program, double end_s, CheckpointSchedule checkpoints,
           std::function<void()> write_checkpoint, bool progress);
-  /// steps until the end time, a stop signal or a failure; returns how it ended. Numerical
+  /// steps until the end time, a stop signal (caught by a StopSignals that the caller holds) or a
+  /// failure; returns how it ended. Numerical
   /// trouble (NumericalError) is "diverged" (exit 3), any other error "failed" (exit 4).
   Outcome run();
   /// wall-clock seconds the loop took
