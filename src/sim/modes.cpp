@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
+#include <string_view>
 
 #include "playful/base/files.hpp"
 #include "playful/math.hpp"
@@ -39,6 +41,10 @@ void ModesConfig::bind(ParamTable& t, const std::string& prefix) {
          "a gait: each foot's phase within this of the pattern's");
   t.real(p + "max_stride", max_stride, Range::positive(60), "s", "a gait's longest stride");
   t.real(p + "walk_duty", walk_duty, {0, 1}, "-", "walk: each foot down more than this");
+  t.real(p + "phase_lock", phase_lock, {0, 1}, "-",
+         "a steady gait (named or not): the footfall phases' lock at least this");
+  t.real(p + "min_swing", min_swing, {0, 10}, "s",
+         "a foot lifts only after this long off the ground (a bounce is no step)");
   legged.bind(t, p + "legged");
   t.real(p + "coil_ratio", coil_ratio, {0, 1}, "-",
          "coiled: head-to-tail distance below this x the chain length");
@@ -104,7 +110,7 @@ double median_of(std::vector<double>& v, std::size_t k) {
 }
 
 // the most features a family adds to a row of modes.csv
-constexpr std::size_t kMaxFeatures = 10;
+constexpr std::size_t kMaxFeatures = 12;
 
 // what a family sees of one window when it labels it
 struct WindowView {
@@ -161,10 +167,13 @@ class LeggedFamily : public Family {
     constexpr std::uint32_t kSupport = physics::category::ground | physics::category::obstacle;
     bool any = false;
     for (std::size_t f = 0; f < count_; ++f) {
-      const bool down = (feet[f]->touching() & kSupport) != 0;
+      // the stance goes on through a short bounce: a foot lifts after min_swing off the ground
+      const bool touching = (feet[f]->touching() & kSupport) != 0;
+      off_[f] = touching ? 0 : off_[f] + dt;
+      const bool down = touching || (down_[f] && off_[f] < cfg_.min_swing);
       if (down && !down_[f]) falls_.touchdowns[f].push_back(e.time());
       down_[f] = down;
-      any = any || down;
+      any = any || touching;
       if (down) falls_.duty[f] += dt;
     }
     if (!any) falls_.flight += dt;
@@ -195,6 +204,7 @@ class LeggedFamily : public Family {
     out[4] = gait.stride_s.value_or(std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i + 1 < count_; ++i)
       out[5 + i] = gait.stride_s ? gait.phase[i] : std::numeric_limits<double>::quiet_NaN();
+    out[4 + count_] = gait.stride_s ? gait.lock : std::numeric_limits<double>::quiet_NaN();
 
     // the trunk's net progress over the window: its sway on the legs does not count
     const double travel = w.displacement / std::max(w.seconds, 1e-12);
@@ -213,6 +223,11 @@ class LeggedFamily : public Family {
       label = gait.label;
     else if (travel < cfg_.move_speed && feet_down >= 0.75 * static_cast<double>(count_))
       label = "stand";
+    // a steady gait, named or not: the trunk moving on phase-locked footfalls
+    ++windows_;
+    if (travel >= cfg_.move_speed && gait.stride_s && gait.lock >= cfg_.phase_lock &&
+        label != std::string_view("fallen"))
+      ++steady_;
 
     // the next window starts empty
     for (auto& t : falls_.touchdowns) t.clear();
@@ -220,21 +235,29 @@ class LeggedFamily : public Family {
     falls_.flight = fallen_ = up_sum_ = pitch_sum_ = time_ = 0;
     return label;
   }
-  void report(MetricsSink& sink) const override { events_.report(sink); }
+  void report(MetricsSink& sink) const override {
+    events_.report(sink);
+    sink.number("steady_gait_fraction",
+                windows_ > 0 ? std::optional<double>(static_cast<double>(steady_) / windows_)
+                             : std::nullopt);
+  }
 
  private:
-  static constexpr const char* kNames[] = {"up_z",     "pitch_deg", "flight",   "duty",
-                                           "stride_s", "phase_fr",  "phase_hl", "phase_hr"};
-  static constexpr const char* kNames6[] = {"up_z",     "pitch_deg", "flight",   "duty",
-                                            "stride_s", "phase_fr",  "phase_ml", "phase_mr",
-                                            "phase_hl", "phase_hr"};
+  static constexpr const char* kNames[] = {"up_z",     "pitch_deg", "flight",
+                                           "duty",     "stride_s",  "phase_fr",
+                                           "phase_hl", "phase_hr",  "phase_lock"};
+  static constexpr const char* kNames6[] = {"up_z",     "pitch_deg", "flight",    "duty",
+                                            "stride_s", "phase_fr",  "phase_ml",  "phase_mr",
+                                            "phase_hl", "phase_hr",  "phase_lock"};
   const ModesConfig& cfg_;
   LeggedMetrics events_;
   Footfalls falls_;
-  std::size_t count_;  // feet: 4 or 6
-  bool usable_;        // the body has 4 or 6 feet
-  std::array<bool, 6> down_{};
+  std::size_t count_;            // feet: 4 or 6
+  bool usable_;                  // the body has 4 or 6 feet
+  std::array<bool, 6> down_{};   // each foot's stance, bounces shorter than min_swing bridged
+  std::array<double, 6> off_{};  // how long each foot has been off the ground, s
   int jumps_ = 0, hops_ = 0;
+  int windows_ = 0, steady_ = 0;  // windows labelled, and those with a steady gait
   double rear_ = 0, fallen_ = 0, up_sum_ = 0, pitch_sum_ = 0, time_ = 0;
 };
 
@@ -655,6 +678,8 @@ struct ModesObserver::Impl {
         rules = std::make_unique<OtherFamily>();
         break;
     }
+    if (rules->feature_names().size() > kMaxFeatures)
+      throw std::logic_error("modes: a family has more features than a row holds");
     rows.reserve(static_cast<std::size_t>(std::max(0.0, simtime_s) / window_s) + 2);
   }
 

@@ -236,19 +236,23 @@ Gait read_gait(const Footfalls& feet, const ModesConfig& cfg) {
   if (stride <= 0 || stride > cfg.max_stride) return g;
   g.stride_s = stride;
 
-  // each other foot's circular mean phase after the latest front left touch-down before it
+  // each other foot's circular mean phase after the latest front left touch-down before it, in
+  // that touch-down's cycle
   for (std::size_t f = 1; f < count; ++f) {
     double sx = 0, sy = 0;
     int n = 0;
     for (double t : feet.touchdowns[f]) {
       const auto after = std::upper_bound(lead.begin(), lead.end(), t);
       if (after == lead.begin()) continue;
-      const double phi = (t - *(after - 1)) / stride;
+      // the phase within the front left's own cycle around it (the median one after the last)
+      const double cycle = after != lead.end() ? *after - *(after - 1) : stride;
+      const double phi = (t - *(after - 1)) / cycle;
       sx += std::cos(2 * std::numbers::pi * phi);
       sy += std::sin(2 * std::numbers::pi * phi);
       ++n;
     }
     if (n == 0) return g;
+    g.lock += std::hypot(sx, sy) / n / static_cast<double>(count - 1);
     double mean = std::atan2(sy, sx) / (2 * std::numbers::pi);
     g.phase[f - 1] = mean < 0 ? mean + 1 : mean;
   }

@@ -144,6 +144,36 @@ TEST(ModesGaits, NoGaitWithoutItsConditions) {
   EXPECT_FALSE(sim::read_gait(slow, sim::ModesConfig{}).stride_s);
 }
 
+TEST(ModesGaits, ThePhaseLockTellsSteadyFootfallsFromScatteredOnes) {
+  // a trot whose front left stride varies by 15 % from cycle to cycle, the others keeping their
+  // phase in each cycle: locked; the same strides with the other feet at random times: not
+  sim::Footfalls steady, scattered;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(0.85, 1.15), anywhere(0, 1);
+  const double phases[4] = {0, 0.5, 0.5, 0};
+  double t = 0.1;
+  while (t < 5.0) {
+    const double stride = 0.8 * jitter(rng);
+    for (std::size_t foot = 0; foot < 4; ++foot) {
+      steady.touchdowns[foot].push_back(t + phases[foot] * stride);
+      scattered.touchdowns[foot].push_back(t + (foot == 0 ? 0 : anywhere(rng)) * stride);
+    }
+    t += stride;
+  }
+  for (auto* f : {&steady, &scattered}) {
+    for (auto& d : f->touchdowns) std::sort(d.begin(), d.end());
+    f->duty.fill(0.6);
+  }
+  const auto a = sim::read_gait(steady, sim::ModesConfig{});
+  const auto b = sim::read_gait(scattered, sim::ModesConfig{});
+  EXPECT_GT(a.lock, 0.97);
+  EXPECT_EQ(gait(steady), "trot");
+  EXPECT_LT(b.lock, 0.6);
+  EXPECT_EQ(gait(scattered), "none");
+  // exact strides lock exactly
+  EXPECT_NEAR(sim::read_gait(footfalls(0.5, 0.5, 0.0, 0.6, 0), sim::ModesConfig{}).lock, 1.0, 1e-9);
+}
+
 // six feet (front left, front right, middle left, middle right, hind left, hind right) with a
 // 0.9 s stride, each at its phase after front left
 std::string gait6(std::array<double, 5> phases) {

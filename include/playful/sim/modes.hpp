@@ -40,6 +40,8 @@ struct ModesConfig {
   double phase_tolerance = 0.1;  ///< a gait: each foot's phase within this of the pattern's, cycle
   double max_stride = 2.0;       ///< a gait's stride is at most this long, s
   double walk_duty = 0.5;        ///< walk: each foot down more than this fraction, -
+  double min_swing = 0.04;       ///< a foot lifts only after this long off the ground, s
+  double phase_lock = 0.8;       ///< a steady gait: the phases' lock (Gait::lock) at least, -
   LeggedConfig legged;           ///< the jump, rear and hop events (bound as "modes.legged.*")
 
   // snakes
@@ -123,6 +125,9 @@ struct Gait {
   std::optional<double> stride_s;  ///< the front left foot's median touch-down interval
   /// each other foot's phase in its order (front right, then the rest), cycles after front left
   std::array<double, 5> phase{};
+  /// how steady the phases are: the mean, over the other feet, of the mean resultant length of
+  /// each foot's touch-down phases (1: every touch-down at the same phase, near 0: scattered)
+  double lock = 0;
   /// four feet: "walk", "trot", "pace", "bound", "pronk"; six: "tripod", "tetrapod", "wave";
   /// or null
   const char* label = nullptr;
