@@ -1,20 +1,35 @@
 #!/usr/bin/env bash
-# Runs the paper's experiments over several seeds, two at a time, and writes the tables and a
-# few plots into docs/results.md (between its "results:begin" and "results:end" markers; the
-# text around them is kept) and docs/images/results/.
-#   scripts/results.sh [--quick] [--jobs N]
-# BIN (default build/bin) holds the programs, OUT (default out/results) gets every run's
-# outputs. --quick runs each experiment for 1/30 of its time, to try the script.
+# Runs the paper's experiments over several seeds and writes the tables and a few plots into
+# docs/results.md (between its "results:begin" and "results:end" markers; the text around them is
+# kept) and docs/images/results/.
+#   scripts/results.sh [--quick] [--jobs N] [--only NAME,...]
+# Each group of runs is a sweep (docs/sweeps.md): scripts/results/NAME.toml runs into OUT/NAME/
+# with `playful-sweep run`, N at a time, and `playful-sweep collect` writes its full statistics
+# (OUT/NAME/sweep.md, sweep.csv, survival.png). BIN (default build/bin) holds the programs and
+# playful-sweep, OUT (default out/results) gets the groups' folders. --quick runs each experiment
+# for 1/30 of its time, to try the script; --only runs the named groups alone, and the tables
+# are made from every group's folder that is there.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$root/build/bin}
 out=${OUT:-$root/out/results}
-jobs=2 scale=1
+specs=$root/scripts/results
+jobs=2 scale=1 only=
+usage() { echo "usage: $0 [--quick] [--jobs N] [--only NAME,...]" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) scale=30 ;;
-    --jobs) jobs=$2; shift ;;
-    *) echo "usage: $0 [--quick] [--jobs N]" >&2; exit 2 ;;
+    --jobs)
+      [ $# -ge 2 ] || usage
+      [[ $2 =~ ^[1-9][0-9]*$ ]] || { echo "error: --jobs '$2': not a positive whole number" >&2; exit 2; }
+      jobs=$2; shift ;;
+    --only)
+      [[ $# -ge 2 && $2 =~ ^[A-Za-z0-9_]+(,[A-Za-z0-9_]+)*$ ]] || {
+        echo "error: --only takes group names separated by commas (scripts/results/NAME.toml)" >&2
+        exit 2
+      }
+      only=$2; shift ;;
+    *) usage ;;
   esac
   shift
 done
@@ -23,77 +38,119 @@ command -v python3 >/dev/null || {
   as_root=(); [ "$(id -u)" -ne 0 ] && as_root=(sudo)
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends python3
 }
-for p in dog_barriers hippodog snake sphere wheeled stamper long_snake; do
-  [ -x "$bin/$p" ] || { echo "error: $bin/$p not built (set BIN)" >&2; exit 2; }
-done
+sweep=$bin/playful-sweep
+[ -f "$sweep" ] || { echo "error: $sweep not built (set BIN)" >&2; exit 2; }
+
+# the groups: every spec in scripts/results/, or the ones --only names. Every figure of the
+# tables comes from held-out seeds (11-30 for the dog, 11-20 for the others), on which no setting
+# was chosen; the tuning seeds (1-10 for the dog, 1-5 for the hippodog), on which
+# dog.damping_factor and the rest were chosen, are groups of their own, tabled apart
+groups=()
+if [ -n "$only" ]; then
+  IFS=, read -r -a groups <<<"$only"
+  for g in "${groups[@]}"; do
+    [ -f "$specs/$g.toml" ] || { echo "error: --only: no group '$g' (scripts/results/$g.toml)" >&2; exit 2; }
+  done
+else
+  for f in "$specs"/*.toml; do groups+=("$(basename "$f" .toml)"); done
+fi
 mkdir -p "$out"
 
-# the runs: name, program, simulated seconds, seed, extra arguments. Every figure of the tables
-# comes from held-out seeds (11-30 for the dog, 11-20 for the others), on which no setting was
-# chosen; the tuning seeds (1-10), on which dog.damping_factor and the rest were chosen, are run
-# and tabled apart.
-runs=()
-# the long runs record a row every simulated second or half second, which keeps their series
-# small (a 2-hour dog run at the default 0.05 s writes 175 MB); the plots do not depend on it
-for s in $(seq 11 30); do runs+=("dog_s$s dog_barriers 7200 $s --record-interval 1"); done
-for s in $(seq 1 10); do runs+=("dog_tuning_s$s dog_barriers 7200 $s --record-interval 1"); done
-# the same dog with the exact stepper (the behaviour does not hang on QuickStep), and with 8
-# plain QuickStep sweeps, 10 % cheaper, whose third barrier takes longer (docs/performance.md)
-for s in $(seq 11 20); do runs+=("dog_exact_s$s dog_barriers 7200 $s --record-interval 1 --set world.stepper=step"); done
-for s in $(seq 11 20); do
-  runs+=("dog_q8_s$s dog_barriers 7200 $s --record-interval 1 --set world.quick_iterations=8 --set world.quick_relaxation=1")
-done
-# the dog with velocity servos (joint motors) at QuickStep 30, the earlier setting, for comparison
-for s in 11 12 13; do
-  runs+=("dog_velocity_s$s dog_barriers 7200 $s --record-interval 1 --set dog.servo_mode=velocity --set dog.damping_factor=1 --set world.quick_iterations=30")
-done
-for s in $(seq 11 20); do runs+=("hippodog_s$s hippodog 3600 $s --record-interval 0.5"); done
-for s in $(seq 1 5); do runs+=("hippodog_tuning_s$s hippodog 3600 $s --record-interval 0.5"); done
-# the hippodog under full gravity, for comparison
-for s in 11 12 13; do runs+=("hippodog_g981_s$s hippodog 3600 $s --record-interval 0.5 --set world.gravity=9.81"); done
-# the dog with its support box's lower face raised to the trunk centre, for comparison
-for s in 11 12; do runs+=("dog_box0_s$s dog_barriers 7200 $s --record-interval 1 --set dog.support_bottom=0"); done
-for k in planar servo3d flatfoot hurling; do
-  for s in $(seq 11 20); do runs+=("snake_${k}_s$s snake 300 $s --set snake.kind=$k"); done
-done
-for s in $(seq 11 20); do runs+=("sphere_s$s sphere 300 $s" "wheeled_s$s wheeled 300 $s"); done
-# the 25-servo snake (docs/bodies.md, "Long snake")
-for s in $(seq 11 20); do runs+=("long_snake_s$s long_snake 300 $s"); done
-for s in $(seq 11 20); do runs+=("stamper_s$s stamper 600 $s"); done
-# the stamper's modes over its mass ratio (bob / trunk) and foot spacing, seeds 11-13
-for r in 0.2 0.4 0.8; do
-  for f in 0.12 0.18 0.24; do
-    for s in 11 12 13; do
-      runs+=("stamper_r${r}_f${f}_s$s stamper 600 $s --set stamper.mass_ratio=$r --set stamper.foot_spacing=$f")
-    done
-  done
-done
-
-# run them, $jobs at a time; a failed run is reported in the tables, not fatal
-run_one() {
-  local name=$1 prog=$2 secs=$3 seed=$4; shift 4
-  local t=$((secs / scale))
-  "$bin/$prog" --quiet --simtime "${t}s" --seed "$seed" --out "$out/$name" "$@" \
-    >"$out/$name.log" 2>&1 || echo "$name: exit $?" >>"$out/$name.log"
-  echo "done $name"
+# the spec each group runs: with --quick, a copy in OUT/quick-specs/ whose simtime is 1/30 of
+# the spec's, in whole seconds
+spec_of() {
+  local g=$1 t n
+  [ "$scale" -eq 1 ] && { echo "$specs/$g.toml"; return; }
+  t=$(sed -n 's/^simtime = "\(.*\)"$/\1/p' "$specs/$g.toml")
+  [[ $t =~ ^([0-9]+)([smh]?)$ ]] || {
+    echo "error: scripts/results/$g.toml: --quick needs a line simtime = \"N\", \"Ns\", \"Nm\" or \"Nh\"" >&2
+    exit 2
+  }
+  n=${BASH_REMATCH[1]}
+  case ${BASH_REMATCH[2]} in m) n=$((n * 60)) ;; h) n=$((n * 3600)) ;; esac
+  mkdir -p "$out/quick-specs"
+  sed "s/^simtime = \".*\"$/simtime = \"$((n / scale))s\"/" "$specs/$g.toml" >"$out/quick-specs/$g.toml"
+  echo "$out/quick-specs/$g.toml"
 }
-export -f run_one
-export bin out scale
-printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
-# the run list, for the pictures of the modes (each re-run up to the window it shows)
-printf '%s\n' "${runs[@]}" >"$out/runs.txt"
+# every spec is checked (with its program) before any group runs: a bad one stops here
+declare -A spec
+for g in "${groups[@]}"; do
+  spec[$g]=$(spec_of "$g")
+  python3 "$sweep" plan "${spec[$g]}" --out "$out/$g" >/dev/null
+done
+# run them, group by group; a failed run (exit status 1) is reported in the tables, not fatal
+failed=()
+for g in "${groups[@]}"; do
+  echo "results: $g"
+  rc=0
+  python3 "$sweep" run "${spec[$g]}" --out "$out/$g" --jobs "$jobs" || rc=$?
+  case $rc in
+    0) ;;
+    1) failed+=("$g") ;;
+    *) exit "$rc" ;;
+  esac
+  python3 "$sweep" collect "$out/$g"
+done
+for g in "${failed[@]}"; do
+  echo "results: some runs of $g failed: python3 $sweep status $out/$g" >&2
+done
 
 # the tables and the pictures
 mkdir -p "$root/docs/images/results"
 python3 - "$out" "$root/docs/results.md" "$bin" <<'PY'
-import json, os, shutil, subprocess, sys
+import csv, json, os, shlex, shutil, subprocess, sys
 out, doc, bin_dir = sys.argv[1], sys.argv[2], sys.argv[3]
 
-def load(name):
-    try:
-        return json.load(open(os.path.join(out, name, "summary.json")))
-    except (OSError, ValueError):
-        return None
+# the runs of a group (a sweep folder OUT/<group>/): found through its runs.tsv
+plans = {}
+
+def plan(group):
+    # the rows of OUT/<group>/runs.tsv; none when the group has not run
+    if group not in plans:
+        try:
+            with open(os.path.join(out, group, "runs.tsv"), newline="") as f:
+                plans[group] = list(csv.DictReader(f, delimiter="\t", quoting=csv.QUOTE_NONE))
+        except OSError:
+            plans[group] = []
+    return plans[group]
+
+def run_row(group, seed, **grid):
+    # the row of one run: its seed and grid values (a grid key by its name or its last part,
+    # kind="planar" for snake.kind), or None
+    def fits(row, key, value):
+        col = next((c for c in row if c == key or c.endswith("." + key)), None)
+        return col is not None and row[col] == str(value)
+    return next((row for row in plan(group) if row["seed"] == str(seed)
+                 and all(fits(row, k, v) for k, v in grid.items())), None)
+
+def run_dir(group, seed, **grid):
+    # the folder of one run (OUT/<group>/runs/<id>/), or None
+    row = run_row(group, seed, **grid)
+    return None if row is None else os.path.join(out, group, "runs", row["id"])
+
+class Run:
+    # one run of a group; its name as the tables give it: the group, the grid values, the seed
+    # (dog_s11, snake_planar_s11)
+    def __init__(self, group, seed, **grid):
+        self.group, self.seed, self.grid = group, seed, grid
+        self.label = group + "".join(f"_{v}" for v in grid.values())
+        self.name = f"{self.label}_s{seed}"
+        self.row = run_row(group, seed, **grid)
+        self.dir = run_dir(group, seed, **grid)
+        self._summary = self._windows = None
+
+def runs(group, seeds, **grid):
+    # the runs of a group on these seeds (and grid values)
+    return [Run(group, s, **grid) for s in seeds]
+
+def load(run):
+    # a run's summary.json, or None when it has none
+    if run._summary is None and run.dir is not None:
+        try:
+            run._summary = json.load(open(os.path.join(run.dir, "summary.json")))
+        except (OSError, ValueError):
+            pass
+    return run._summary
 
 def fmt(v, unit=""):
     if v is None:
@@ -111,8 +168,8 @@ windows = [(180, 840), (600, 4800)]
 def in_windows(c):
     return all(c[i] is not None and lo <= c[i] <= hi for i, (lo, hi) in enumerate(windows))
 
-def window_line(names):
-    summaries = [s for s in map(load, names) if s]
+def window_line(group_runs):
+    summaries = [s for s in map(load, group_runs) if s]
     # the paper's first three barriers (padded when an arena has fewer)
     crossed = [s["metrics"].get("barrier_crossed_s", []) + [None] * 3 for s in summaries]
     both = sum(in_windows(c) for c in crossed)
@@ -125,19 +182,18 @@ def window_line(names):
                  f"{len(crossed)} seeds. Third barrier crossed: {third} of {len(crossed)} ({third_hour} within "
                  f"the first hour).{spread}\n")
 
-def barrier_table(title, names):
+def barrier_table(title, group_runs):
     # a column per barrier, as many as the runs' arena has (arena.barrier_positions; 3 by default)
-    summaries = {n: load(n) for n in names}
-    count = max([len(s["metrics"].get("barrier_crossed_s", [])) for s in summaries.values() if s] or [3])
+    summaries = [load(r) for r in group_runs]
+    count = max([len(s["metrics"].get("barrier_crossed_s", [])) for s in summaries if s] or [3])
     lines.append(f"### {title}\n")
     lines.append("| seed | status | left rest | "
                  + "".join(f"barrier {i + 1} crossed | " for i in range(count))
                  + "final ring | max ring | falls / recoveries | longest fall | fallen | TLE (last min) | model error (last min) |")
     lines.append("|---" * (count + 10) + "|")
-    for n in names:
-        s = summaries[n]
+    for r, s in zip(group_runs, summaries):
         if s is None:
-            lines.append(f"| {n} | missing |" + " |" * (count + 8))
+            lines.append(f"| {r.name} | missing |" + " |" * (count + 8))
             continue
         m = s["metrics"]
         c = m.get("barrier_crossed_s", [])
@@ -150,19 +206,19 @@ def barrier_table(title, names):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
-def motion_table(title, names):
+def motion_table(title, group_runs):
     lines.append(f"### {title}\n")
     lines.append("| run | seed | status | left rest | distance | mean speed | net displacement | mean activity "
                  "| TLE (last min) | model error (last min) |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
-    for n in names:
-        s = load(n)
+    for r in group_runs:
+        s = load(r)
         if s is None:
-            lines.append(f"| {n} | | missing | | | | | | | |")
+            lines.append(f"| {r.name} | | missing | | | | | | | |")
             continue
         m = s["metrics"]
         lines.append(
-            f"| {n.rsplit('_s', 1)[0]} | {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
+            f"| {r.label} | {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
             f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('distance_m'))} m | {fmt(m.get('mean_speed_mps'))} m/s "
             f"| {fmt(m.get('net_displacement_m'))} m | {fmt(m.get('mean_activity'))} "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
@@ -178,9 +234,9 @@ def spread(values, scale=1.0, digits=1):
         return "none"
     return f"median {median(v):.{digits}f}, {min(v):.{digits}f}-{max(v):.{digits}f} ({len(v)} seeds)"
 
-def timeline_table(title, names):
+def timeline_table(title, group_runs):
     # the dog's timeline: leaving rest, the crossings, the lingering in ring 1, a foot on a barrier
-    summaries = [s for s in map(load, names) if s]
+    summaries = [s for s in map(load, group_runs) if s]
     lines.append(f"### {title}\n")
     lines.append("| seed | left rest (s) | barrier 1 (min) | barrier 2 (min) | barrier 3 (min) "
                  "| lingered in ring 1 (min) | foot on a barrier in ring 1 | jumps (first, min) "
@@ -207,16 +263,16 @@ def timeline_table(title, names):
                  f"a foot on a barrier for {spread([None if t is None else 100 * t for t in cols[5]], 1, 0)} % "
                  f"of the time in ring 1.\n")
 
-def rocking_table(title, names):
+def rocking_table(title, group_runs):
     # the stamper: leaving rest, the first stamp and the first rock, how far and how often
     lines.append(f"### {title}\n")
     lines.append("| seed | status | left rest (s) | first stamp (s) | first rock (s) | roll max (deg) "
                  "| roll RMS (deg) | rocks per min | stamps per min | falls |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
-    for n in names:
-        s = load(n)
+    for r in group_runs:
+        s = load(r)
         if s is None:
-            lines.append(f"| {n} | missing |" + " |" * 8)
+            lines.append(f"| {r.name} | missing |" + " |" * 8)
             continue
         m = dict(s["metrics"], **s["metrics"].get("modes", {}))
         lines.append(f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} "
@@ -225,13 +281,18 @@ def rocking_table(title, names):
                      f"| {fmt(m.get('falls'))} |")
     lines.append("")
 
-def windows_of(name):
+def windows_of(run):
     # the labelled windows of a run's modes.csv: (start s, label)
-    try:
-        rows = open(os.path.join(out, name, "modes.csv")).read().split("\n")[1:]
-    except OSError:
-        return []
-    return [(float(r.split(",")[0]), r.split(",")[1]) for r in rows if r]
+    if run._windows is None:
+        run._windows = []
+        if run.dir is not None:
+            try:
+                with open(os.path.join(run.dir, "modes.csv"), newline="") as f:
+                    rows = list(csv.reader(f))[1:]
+                run._windows = [(float(w[0]), w[1]) for w in rows if w]
+            except OSError:
+                pass
+    return run._windows
 
 def longest_run(windows, labels):
     # the most consecutive windows under one of `labels`
@@ -241,10 +302,10 @@ def longest_run(windows, labels):
         best = max(best, run)
     return best
 
-def modes_table(title, names, after=None):
+def modes_table(title, group_runs, after=None):
     # per label: the seeds that show it, its median fraction of the run, its first window; with
     # `after` (s), also its median fraction of the windows from then on
-    summaries = [(n, s) for n, s in ((n, load(n)) for n in names) if s and "modes" in s["metrics"]]
+    summaries = [(r, s) for r, s in ((r, load(r)) for r in group_runs) if s and "modes" in s["metrics"]]
     if not summaries:
         return
     labels = list(summaries[0][1]["metrics"]["modes"]["fractions"].keys())
@@ -263,8 +324,8 @@ def modes_table(title, names, after=None):
                f"| {t(median(seen)) + ' (' + t(min(seen)) + '-' + t(max(seen)) + ')' if seen else 'never'} |")
         if after is not None:
             late = []
-            for n, _ in summaries:
-                w = [lab for start, lab in windows_of(n) if start >= after]
+            for r, _ in summaries:
+                w = [lab for start, lab in windows_of(r) if start >= after]
                 late.append(w.count(l) / len(w) if w else 0)
             row += f" {100 * median(late):.1f} % |"
         lines.append(row)
@@ -278,19 +339,35 @@ def modes_table(title, names, after=None):
 
 claims = []
 
-def claim(text, shown, count, total, numbers):
-    # held: in at least 8 of 10 seeds (16 of 20); partly: in at least 3 of 10; failed otherwise
+def claim(text, shown, group_runs, count, total, numbers):
+    # held: in at least 8 of 10 seeds (16 of 20); partly: in at least 3 of 10; failed otherwise.
+    # numbers() makes the numbers' cell; a group that has not run is missing
+    if not any(map(load, group_runs)):
+        claims.append(f"| {text} | {shown} | missing | | |")
+        return
     verdict = "held" if count >= 0.8 * total else "partly held" if count >= 0.3 * total else "failed"
-    claims.append(f"| {text} | {shown} | {count} of {total} | {numbers} | {verdict} |")
+    claims.append(f"| {text} | {shown} | {count} of {total} | {numbers()} | {verdict} |")
 
-def seeds_with(names, labels, min_windows=1):
-    return sum(longest_run(windows_of(n), labels) >= min_windows for n in names if load(n))
+def seeds_with(group_runs, labels, min_windows=1):
+    return sum(longest_run(windows_of(r), labels) >= min_windows for r in group_runs if load(r))
 
-def first_times(names, label):
-    return [load(n)["metrics"]["modes"]["first_s"].get(label) for n in names if load(n)]
+def first_times(group_runs, label):
+    return [load(r)["metrics"]["modes"]["first_s"].get(label) for r in group_runs if load(r)]
 
-held_out = [f"dog_s{s}" for s in range(11, 31)]
-tuning = [f"dog_tuning_s{s}" for s in range(1, 11)]
+# the groups (scripts/results/<group>.toml): a new group is its spec there plus a call here
+kinds = ("planar", "servo3d", "flatfoot", "hurling")
+held_out = runs("dog", range(11, 31))
+tuning = runs("dog_tuning", range(1, 11))
+hippodog = runs("hippodog", range(11, 21))
+snakes = {k: runs("snake", range(11, 21), kind=k) for k in kinds}
+sphere = runs("sphere", range(11, 21))
+wheeled = runs("wheeled", range(11, 21))
+stamper = runs("stamper", range(11, 21))
+
+lines.append("Each group of runs is a sweep, `scripts/results/<group>.toml` (docs/sweeps.md); its full "
+             "statistics, every metric's median, quartiles and range per setting, are in "
+             "`OUT/<group>/sweep.md` and one row per run in `OUT/<group>/sweep.csv` (`OUT` is "
+             "`out/results` by default).\n")
 barrier_table("Dog in the barrier arena, held-out seeds 11-30 (2 simulated hours per seed)", held_out)
 window_line(held_out)
 timeline_table("The dog's timeline, held-out seeds 11-30", held_out)
@@ -298,38 +375,39 @@ barrier_table("Dog on the tuning seeds 1-10 (the settings were chosen on these),
 window_line(tuning)
 timeline_table("The dog's timeline on the tuning seeds 1-10, apart", tuning)
 barrier_table("Dog with the exact stepper (world.stepper=step), seeds 11-20, for comparison",
-              [f"dog_exact_s{s}" for s in range(11, 21)])
-window_line([f"dog_exact_s{s}" for s in range(11, 21)])
+              runs("dog_exact", range(11, 21)))
+window_line(runs("dog_exact", range(11, 21)))
 barrier_table("Dog with 8 QuickStep sweeps without over-relaxation (world.quick_iterations=8, "
-              "world.quick_relaxation=1), seeds 11-20, for comparison", [f"dog_q8_s{s}" for s in range(11, 21)])
-window_line([f"dog_q8_s{s}" for s in range(11, 21)])
+              "world.quick_relaxation=1), seeds 11-20, for comparison", runs("dog_q8", range(11, 21)))
+window_line(runs("dog_q8", range(11, 21)))
 barrier_table("Dog with velocity servos at QuickStep 30 (the earlier setting), seeds 11-13, for comparison",
-              [f"dog_velocity_s{s}" for s in range(11, 14)])
-window_line([f"dog_velocity_s{s}" for s in range(11, 14)])
+              runs("dog_velocity", range(11, 14)))
+window_line(runs("dog_velocity", range(11, 14)))
 barrier_table("Dog with the support box's lower face at the trunk centre (dog.support_bottom=0), seeds 11-12, "
-              "for comparison", ["dog_box0_s11", "dog_box0_s12"])
-barrier_table("Hippodog in the barrier arena, held-out seeds 11-20 (1 simulated hour per seed)",
-              [f"hippodog_s{s}" for s in range(11, 21)])
-barrier_table("Hippodog on the tuning seeds 1-5, apart", [f"hippodog_tuning_s{s}" for s in range(1, 6)])
+              "for comparison", runs("dog_box0", (11, 12)))
+barrier_table("Hippodog in the barrier arena, held-out seeds 11-20 (1 simulated hour per seed)", hippodog)
+barrier_table("Hippodog on the tuning seeds 1-5, apart", runs("hippodog_tuning", range(1, 6)))
 barrier_table("Hippodog under full gravity (world.gravity=9.81), seeds 11-13, for comparison",
-              [f"hippodog_g981_s{s}" for s in range(11, 14)])
-motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes)",
-             [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)])
-motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simulated minutes)",
-             [f"{b}_s{s}" for b in ("sphere", "wheeled") for s in range(11, 21)])
-rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)",
-              [f"stamper_s{s}" for s in range(11, 21)])
+              runs("hippodog_g981", range(11, 14)))
+motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes)", [r for k in kinds for r in snakes[k]])
+motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simulated minutes)", sphere + wheeled)
+rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)", stamper)
+
+# the brains side by side: the homeokinetic brain against the DEP brain (docs/controller.md,
+# "The second brain: DEP") on the same bodies and seeds. Its groups are to come, each a spec in
+# scripts/results/ (dog_dep, hexapod, hexapod_dep, snake_planar_dep) and a table here, e.g.
+#   barrier_table("Dog with the DEP brain, seeds 11-20", runs("dog_dep", range(11, 21)))
+#   motion_table("Hexapod with either brain, seeds 11-20 (5 simulated minutes)",
+#                runs("hexapod", range(11, 21)) + runs("hexapod_dep", range(11, 21)))
 
 # the modes, per body, and the paper's claims as rows
 modes_table("Modes of the dog, held-out seeds 11-30 (2 hours; windows of 5 s)", held_out, after=3600)
-modes_table("Modes of the hippodog, held-out seeds 11-20 (1 hour)", [f"hippodog_s{s}" for s in range(11, 21)])
-for k in ("planar", "servo3d", "flatfoot", "hurling"):
-    modes_table(f"Modes of the {k} snake, seeds 11-20 (5 minutes)", [f"snake_{k}_s{s}" for s in range(11, 21)])
-modes_table("Modes of the 25-servo long snake, seeds 11-20 (5 minutes)", [f"long_snake_s{s}" for s in range(11, 21)])
-sphere = [f"sphere_s{s}" for s in range(11, 21)]
+modes_table("Modes of the hippodog, held-out seeds 11-20 (1 hour)", hippodog)
+for k in kinds:
+    modes_table(f"Modes of the {k} snake, seeds 11-20 (5 minutes)", snakes[k])
+modes_table("Modes of the 25-servo long snake, seeds 11-20 (5 minutes)", runs("long_snake", range(11, 21)))
 modes_table("Modes of the sphere, seeds 11-20 (5 minutes)", sphere)
-modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", [f"wheeled_s{s}" for s in range(11, 21)])
-stamper = [f"stamper_s{s}" for s in range(11, 21)]
+modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
 # the stamper over its mass ratio and foot spacing: the modes that appear, per setting
@@ -338,8 +416,8 @@ lines.append("| mass ratio | foot spacing (m) | modes that appear (seeds with a 
 lines.append("|---|---|---|---|")
 for r in ("0.2", "0.4", "0.8"):
     for f in ("0.12", "0.18", "0.24"):
-        names = [f"stamper_r{r}_f{f}_s{s}" for s in (11, 12, 13)]
-        got = [s for s in map(load, names) if s and "modes" in s["metrics"]]
+        setting = runs("stamper_grid", (11, 12, 13), mass_ratio=r, foot_spacing=f)
+        got = [s for s in map(load, setting) if s and "modes" in s["metrics"]]
         if not got:
             lines.append(f"| {r} | {f} | missing | |")
             continue
@@ -355,36 +433,35 @@ lines.append("")
 
 # the claims: a behaviour is shown by a window of its label (a run of windows for "stable")
 mins = lambda v: "never" if not v else f"median {median(v) / 60:.0f} min ({min(v) / 60:.0f}-{max(v) / 60:.0f})"
-late = lambda names, l: median([sum(1 for t, x in windows_of(n) if t >= 3600 and x == l) /
-                                 max(1, sum(1 for t, _ in windows_of(n) if t >= 3600)) for n in names if load(n)])
+late = lambda group_runs, l: median([sum(1 for t, x in windows_of(r) if t >= 3600 and x == l) /
+                                      max(1, sum(1 for t, _ in windows_of(r) if t >= 3600))
+                                      for r in group_runs if load(r)])
 jf = [v for v in first_times(held_out, "jump") if v is not None]
 hf = [v for v in first_times(held_out, "hop") if v is not None]
-jumps_late = sum(1 for n in held_out if load(n) and any(t >= 3600 and l == "jump" for t, l in windows_of(n)))
-hops_late = sum(1 for n in held_out if load(n) and any(t >= 3600 and l == "hop" for t, l in windows_of(n)))
-claim("the dog jumps after about an hour", "a `jump` window in the second hour", jumps_late, 20,
-      f"first `jump` window {mins(jf)}; {100 * late(held_out, 'jump'):.1f} % of the second hour's windows")
-claim("... and hops on its hind legs for quite some time", "a `hop` window in the second hour", hops_late, 20,
-      f"first `hop` window {mins(hf)}; {100 * late(held_out, 'hop'):.2f} % of the second hour's windows, "
-      f"`rear` {100 * late(held_out, 'rear'):.2f} %")
+jumps_late = sum(1 for r in held_out if load(r) and any(t >= 3600 and l == "jump" for t, l in windows_of(r)))
+hops_late = sum(1 for r in held_out if load(r) and any(t >= 3600 and l == "hop" for t, l in windows_of(r)))
+claim("the dog jumps after about an hour", "a `jump` window in the second hour", held_out, jumps_late, 20,
+      lambda: f"first `jump` window {mins(jf)}; {100 * late(held_out, 'jump'):.1f} % of the second hour's windows")
+claim("... and hops on its hind legs for quite some time", "a `hop` window in the second hour", held_out,
+      hops_late, 20,
+      lambda: f"first `hop` window {mins(hf)}; {100 * late(held_out, 'hop'):.2f} % of the second hour's windows, "
+              f"`rear` {100 * late(held_out, 'rear'):.2f} %")
 for label, what in (("coiled", "snakes coil"), ("hurl", "snakes hurl"), ("jump", "snakes jump")):
-    best = max(("planar", "servo3d", "flatfoot", "hurling"),
-               key=lambda k: seeds_with([f"snake_{k}_s{s}" for s in range(11, 21)], [label]))
-    names = [f"snake_{best}_s{s}" for s in range(11, 21)]
-    counts = ", ".join(f"{k} {seeds_with([f'snake_{k}_s{s}' for s in range(11, 21)], [label])}"
-                       for k in ("planar", "servo3d", "flatfoot", "hurling"))
-    claim(what, f"a `{label}` window (best snake: {best})", seeds_with(names, [label]), 10,
-          f"seeds with one, per snake: {counts}")
+    best = max(kinds, key=lambda k: seeds_with(snakes[k], [label]))
+    counts = ", ".join(f"{k} {seeds_with(snakes[k], [label])}" for k in kinds)
+    claim(what, f"a `{label}` window (best snake: {best})", [r for k in kinds for r in snakes[k]],
+          seeds_with(snakes[best], [label]), 10, lambda: f"seeds with one, per snake: {counts}")
 rolls = ["roll_x+", "roll_x-", "roll_y+", "roll_y-", "roll_z+", "roll_z-"]
-roll_runs = [longest_run(windows_of(n), rolls) for n in sphere if load(n)]
+roll_runs = [longest_run(windows_of(r), rolls) for r in sphere if load(r)]
 claim("the sphere has stable rolling modes", "rolling about one body axis for 2 windows (10 s) in a row",
-      sum(r >= 2 for r in roll_runs), 10,
-      f"longest rolling run {median(roll_runs) * 5:.0f} s median ({min(roll_runs) * 5:.0f}-{max(roll_runs) * 5:.0f}); "
-      f"`roll_*` {100 * median([sum((load(n)['metrics']['modes']['fractions'].get(r) or 0) for r in rolls) for n in sphere if load(n)]):.0f} % "
-      f"of the windows, `curve` {100 * median([load(n)['metrics']['modes']['fractions'].get('curve') or 0 for n in sphere if load(n)]):.0f} %")
-claim("the stamper rocks", "a `rock` window", seeds_with(stamper, ["rock"]), 10,
-      f"first `rock` window {mins([v for v in first_times(stamper, 'rock') if v is not None])}")
-claim("the stamper stamps", "a `stamp` window", seeds_with(stamper, ["stamp"]), 10,
-      f"first `stamp` window {mins([v for v in first_times(stamper, 'stamp') if v is not None])}")
+      sphere, sum(r >= 2 for r in roll_runs), 10,
+      lambda: f"longest rolling run {median(roll_runs) * 5:.0f} s median ({min(roll_runs) * 5:.0f}-{max(roll_runs) * 5:.0f}); "
+      f"`roll_*` {100 * median([sum((load(r)['metrics']['modes']['fractions'].get(x) or 0) for x in rolls) for r in sphere if load(r)]):.0f} % "
+      f"of the windows, `curve` {100 * median([load(r)['metrics']['modes']['fractions'].get('curve') or 0 for r in sphere if load(r)]):.0f} %")
+claim("the stamper rocks", "a `rock` window", stamper, seeds_with(stamper, ["rock"]), 10,
+      lambda: f"first `rock` window {mins([v for v in first_times(stamper, 'rock') if v is not None])}")
+claim("the stamper stamps", "a `stamp` window", stamper, seeds_with(stamper, ["stamp"]), 10,
+      lambda: f"first `stamp` window {mins([v for v in first_times(stamper, 'stamp') if v is not None])}")
 lines.append("### The paper's claims, on the held-out seeds\n")
 lines.append("Held: shown in at least 80 % of the seeds; partly held: in at least 30 %; failed: fewer.\n")
 lines.append("| claim | shown by | seeds | numbers | verdict |")
@@ -394,10 +471,20 @@ lines.append("")
 
 # a picture of every mode from a real run: the first held-out seed with a window of it, in the
 # middle of its longest stretch of that label, re-run to that moment with one frame drawn there
-run_args = {}
-for line in open(os.path.join(out, "runs.txt")):
-    f = line.split()
-    run_args[f[0]] = (f[1], f[3], f[4:])
+def picture_args(run):
+    # the run's program and its own options, from the command line in its group's runs.tsv
+    # without the options the sweep sets (and --quiet): the picture sets its own
+    cmd = shlex.split(run.row["command"])
+    extra, i = [], 1
+    while i < len(cmd):
+        if cmd[i] in ("--simtime", "--seed", "--out", "--checkpoint-every"):
+            i += 2
+            continue
+        if cmd[i] != "--quiet":
+            extra.append(cmd[i])
+        i += 1
+    return os.path.basename(cmd[0]), extra
+
 modes_dir = os.path.join(os.path.dirname(doc), "images", "modes")
 os.makedirs(modes_dir, exist_ok=True)
 for old in os.listdir(modes_dir):
@@ -405,26 +492,25 @@ for old in os.listdir(modes_dir):
         os.remove(os.path.join(modes_dir, old))
 # the camera of each family: as the programs have it, but close enough to fill the frame
 camera = lambda d, h: ["--set", f"camera.distance={d}", "--set", f"camera.height={h}"]
-families = [("legged", "dog or hippodog", [f"dog_s{s}" for s in range(11, 31)] + [f"hippodog_s{s}" for s in range(11, 21)], []),
-            ("snake", "snake", [f"snake_{k}_s{s}" for k in ("planar", "servo3d", "flatfoot", "hurling") for s in range(11, 21)],
-             camera(9, 6)),
+families = [("legged", "dog or hippodog", held_out + hippodog, []),
+            ("snake", "snake", [r for k in kinds for r in snakes[k]], camera(9, 6)),
             ("sphere", "sphere", sphere, []),
-            ("wheeled", "wheeled robot", [f"wheeled_s{s}" for s in range(11, 21)], camera(1.6, 1.0)),
+            ("wheeled", "wheeled robot", wheeled, camera(1.6, 1.0)),
             ("stamper", "stamper", stamper, camera(1.2, 0.6))]
 lines.append("### Pictures of the modes\n")
 lines.append("Each from the first held-out seed that shows the mode, drawn in the middle of its longest "
              "stretch of windows under that label; a mode no seed shows has no picture.\n")
-for family, body, names, view in families:
+for family, body, family_runs, view in families:
     shown = []
     labels = []
-    for n in names:
-        s = load(n)
+    for r in family_runs:
+        s = load(r)
         if s and "modes" in s["metrics"]:
             labels = [l for l in s["metrics"]["modes"]["fractions"] if l != "irregular"]
             break
     for label in labels:
-        for n in names:
-            w = windows_of(n)
+        for r in family_runs:
+            w = windows_of(r)
             best, best_at, run, at = 0, None, 0, None
             for i, (start, l) in enumerate(w):
                 run, at = (run + 1, at) if l == label else (0, None)
@@ -432,10 +518,11 @@ for family, body, names, view in families:
                     at = i
                 if run > best:
                     best, best_at = run, at
-            if not best or n not in run_args:
+            if not best or r.row is None:
                 continue
             mid = (w[best_at][0] + w[best_at + best - 1][0]) / 2 + 2.5
-            prog, seed, extra = run_args[n]
+            prog, extra = picture_args(r)
+            seed = r.row["seed"]
             pic = os.path.join(out, "pictures", f"{family}_{label}")
             shutil.rmtree(pic, ignore_errors=True)
             cmd = [os.path.join(bin_dir, prog), "--quiet", "--simtime", f"{mid + 0.5:.2f}s", "--seed", seed,
@@ -446,30 +533,36 @@ for family, body, names, view in families:
             if os.path.exists(frame):
                 safe = label.replace("+", "p").replace("-", "m")
                 shutil.copyfile(frame, os.path.join(modes_dir, f"{family}_{safe}.png"))
-                shown.append(f"![{body} `{label}`: {n.rsplit('_s', 1)[0]}, seed {seed}, {mid / 60:.1f} min]"
+                shown.append(f"![{body} `{label}`: {r.label}, seed {seed}, {mid / 60:.1f} min]"
                              f"(images/modes/{family}_{safe}.png)")
             break
     lines.append(" ".join(shown) + "\n")
 
-# the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results
-pictures = [("dog_s11", "track.png", "dog, seed 11: track over the barrier rings"),
-            ("dog_s11", "learning.png", "dog, seed 11: feedback strength, TLE and model error"),
-            ("hippodog_s11", "track.png", "hippodog, seed 11: track"),
-            ("snake_servo3d_s11", "sensors.png", "3D servo snake, seed 11: joint angles"),
-            ("sphere_s11", "track.png", "sphere, seed 11: track in the walled square"),
-            ("wheeled_s11", "track.png", "wheeled robot, seed 11: track in the walled square"),
-            ("stamper_s12", "sensors.png", "rocking stamper, seed 12: the arm busy from about 3 minutes on; the rocks are the bursts of roll and roll rate")]
+# the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results; the
+# dog's survival curves are collect's (OUT/dog/survival.png)
+pictures = [(Run("dog", 11), "track.png", "dog, seed 11: track over the barrier rings"),
+            (Run("dog", 11), "learning.png", "dog, seed 11: feedback strength, TLE and model error"),
+            (Run("hippodog", 11), "track.png", "hippodog, seed 11: track"),
+            (Run("snake", 11, kind="servo3d"), "sensors.png", "3D servo snake, seed 11: joint angles"),
+            (Run("sphere", 11), "track.png", "sphere, seed 11: track in the walled square"),
+            (Run("wheeled", 11), "track.png", "wheeled robot, seed 11: track in the walled square"),
+            (Run("stamper", 12), "sensors.png", "rocking stamper, seed 12: the arm busy from about 3 minutes on; the rocks are the bursts of roll and roll rate")]
 images = os.path.join(os.path.dirname(doc), "images", "results")
 lines.append("### Plots\n")
 # the pictures of the last generation go: these are the ones the text shows
 for old in os.listdir(images):
     if old.endswith(".png"):
         os.remove(os.path.join(images, old))
+survival = os.path.join(out, "dog", "survival.png")
+if os.path.exists(survival):
+    shutil.copyfile(survival, os.path.join(images, "dog_survival.png"))
+    lines.append("![dog, held-out seeds 11-30: per barrier, the fraction of the runs that had not crossed it yet "
+                 "over simulated time (Kaplan-Meier; playful-sweep collect)](images/results/dog_survival.png)\n")
 for run, png, caption in pictures:
-    src = os.path.join(out, run, png)
-    if not os.path.exists(src):
+    src = None if run.dir is None else os.path.join(run.dir, png)
+    if src is None or not os.path.exists(src):
         continue
-    dst_name = f"{run}_{png}"
+    dst_name = f"{run.name}_{png}"
     dst = os.path.join(images, dst_name)
     shutil.copyfile(src, dst)
     lines.append(f"![{caption}](images/results/{dst_name})\n")
