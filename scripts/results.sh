@@ -394,11 +394,69 @@ motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simula
 rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)", stamper)
 
 # the brains side by side: the homeokinetic brain against the DEP brain (docs/controller.md,
-# "The second brain: DEP") on the same bodies and seeds. Its groups are to come, each a spec in
-# scripts/results/ (dog_dep, hexapod, hexapod_dep, snake_planar_dep) and a table here, e.g.
-#   barrier_table("Dog with the DEP brain, seeds 11-20", runs("dog_dep", range(11, 21)))
-#   motion_table("Hexapod with either brain, seeds 11-20 (5 simulated minutes)",
-#                runs("hexapod", range(11, 21)) + runs("hexapod_dep", range(11, 21)))
+# "The second brain: DEP") on the same bodies and held-out seeds, one row per body and brain
+def brains_table(title, rows):
+    lines.append(f"### {title}\n")
+    lines.append("| body | brain | seeds | left rest (s) | mean speed (m/s) | activity | fallen | barriers 1 / 2 / 3 "
+                 "crossed (median min) | modes (median fraction, 5 % or more) | steady gait | stride (s) "
+                 "| phase lock | dominant (Hz) |")
+    lines.append("|---" * 13 + "|")
+    for body, brain, group_runs in rows:
+        got = [(r, load(r)) for r in group_runs]
+        got = [(r, s) for r, s in got if s]
+        if not got:
+            lines.append(f"| {body} | {brain} | missing |" + " |" * 10)
+            continue
+        ms = [s["metrics"] for _, s in got]
+        med = lambda k, f=lambda m, k: m.get(k): median([v for v in (f(m, k) for m in ms) if v is not None])
+        mode = lambda m, k: (m.get("modes") or {}).get(k)
+        num = lambda v, d: "" if v is None else f"{v:.{d}f}"
+        crossed = ""
+        if any("barrier_crossed_s" in m for m in ms):
+            parts = []
+            for i in range(3):
+                c = [m["barrier_crossed_s"][i] for m in ms if len(m.get("barrier_crossed_s") or []) > i
+                     and m["barrier_crossed_s"][i] is not None]
+                parts.append(f"{len(c)} ({median(c) / 60:.1f})" if c else "0")
+            crossed = " / ".join(parts)
+        labels = list(ms[0].get("modes", {}).get("fractions", {}).keys())
+        fr = {l: median([(m.get("modes") or {}).get("fractions", {}).get(l) or 0 for m in ms]) for l in labels}
+        top = ", ".join(f"{l} {100 * v:.0f} %" for l, v in sorted(fr.items(), key=lambda x: -x[1]) if v >= 0.05)
+        # stride and lock: medians over the windows of every run that stepped
+        strides, locks = [], []
+        for r, _ in got:
+            try:
+                with open(os.path.join(r.dir, "modes.csv"), newline="") as f:
+                    for row in csv.DictReader(f):
+                        if row.get("stride_s"):
+                            strides.append(float(row["stride_s"]))
+                        if row.get("phase_lock"):
+                            locks.append(float(row["phase_lock"]))
+            except OSError:
+                pass
+        pct = lambda v, d: "" if v is None else f"{100 * v:.{d}f} %"
+        lines.append(f"| {body} | {brain} | {len(got)} | {num(med('left_rest_s'), 0)} | {num(med('mean_speed_mps'), 3)} "
+                     f"| {num(med('mean_activity'), 2)} | {pct(med('fallen_fraction'), 1)} | {crossed} | {top} "
+                     f"| {pct(med('steady_gait_fraction', mode), 0)} | {num(median(strides), 2)} "
+                     f"| {num(median(locks), 2)} | {num(med('mean_dominant_hz', mode), 2)} |")
+    lines.append("")
+    lines.append("Medians over the seeds; fallen: of the run's time; steady gait: windows moving on phase-locked "
+                 "footfalls (docs/modes.md), named pattern or not; stride and phase lock: medians over every window "
+                 "with a stride; dominant: the sensors' dominant frequency, the median of the runs' window means.\n")
+
+brains_table("The two brains side by side, held-out seeds 11-20", [
+    ("dog (2 h)", "homeokinesis", runs("dog", range(11, 21))),
+    ("dog (2 h)", "DEP, kappa 1.1", runs("dog_dep", range(11, 21))),
+    ("hexapod (30 min)", "homeokinesis", runs("hexapod", range(11, 21))),
+    ("hexapod (30 min)", "DEP, kappa 1.2, urate 0.05", runs("hexapod_dep", range(11, 21))),
+    ("planar snake (5 min)", "homeokinesis", snakes["planar"]),
+    ("planar snake (5 min)", "DEP, kappa 2, urate 0.05", runs("snake_planar_dep", range(11, 21)))])
+barrier_table("Dog with the DEP brain (controller.kind=dep, dep.kappa=1.1), held-out seeds 11-20", runs("dog_dep", range(11, 21)))
+window_line(runs("dog_dep", range(11, 21)))
+modes_table("Modes of the dog with the DEP brain, held-out seeds 11-20 (2 hours)", runs("dog_dep", range(11, 21)))
+modes_table("Modes of the hexapod, homeokinesis, held-out seeds 11-20 (30 minutes)", runs("hexapod", range(11, 21)))
+modes_table("Modes of the hexapod, DEP, held-out seeds 11-20 (30 minutes)", runs("hexapod_dep", range(11, 21)))
+modes_table("Modes of the planar snake, DEP, held-out seeds 11-20 (5 minutes)", runs("snake_planar_dep", range(11, 21)))
 
 # the modes, per body, and the paper's claims as rows
 modes_table("Modes of the dog, held-out seeds 11-30 (2 hours; windows of 5 s)", held_out, after=3600)
@@ -537,6 +595,31 @@ for family, body, family_runs, view in families:
                              f"(images/modes/{family}_{safe}.png)")
             break
     lines.append(" ".join(shown) + "\n")
+
+# the hexapod's steps under either brain: seed 11 run to 20 minutes with a checkpoint there, then
+# resumed for half a second with 16 frames a second, the eight frames tiled 4 x 2 by ffmpeg
+lines.append("### The hexapod's steps under either brain\n")
+lines.append("Seed 11 at 20 minutes, eight frames 1/16 s apart (left to right, then the second row).\n")
+shown = []
+for group, brain in (("hexapod", "homeokinesis"), ("hexapod_dep", "DEP")):
+    r = Run(group, 11)
+    if r.row is None or not shutil.which("ffmpeg"):
+        continue
+    prog, extra = picture_args(r)
+    common = [os.path.join(bin_dir, prog), "--quiet", "--seed", "11", "--no-plots", "--size", "400x300"] + extra + camera(1.2, 0.7)
+    pic = os.path.join(out, "pictures", f"{group}_steps")
+    shutil.rmtree(pic, ignore_errors=True)
+    ok = subprocess.run(common + ["--simtime", "1200s", "--checkpoint-every", "1200s", "--out", pic + "/a"],
+                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
+    ok = ok and subprocess.run(common + ["--simtime", "1200.5s", "--resume", pic + "/a/checkpoint.json", "--frames",
+                                         "--fps", "16", "--out", pic + "/b"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
+    dst = os.path.join(modes_dir, f"{group}_steps.png")
+    ok = ok and subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", pic + "/b/frames/frame_%06d.png",
+                                "-vf", "tile=4x2", "-frames:v", "1", dst]).returncode == 0
+    if ok:
+        shown.append(f"![hexapod, {brain}, seed 11, 20 min: eight frames 1/16 s apart](images/modes/{group}_steps.png)")
+lines.append("\n\n".join(shown) + "\n")
 
 # the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results; the
 # dog's survival curves are collect's (OUT/dog/survival.png)
