@@ -451,7 +451,7 @@ brains_table("The two brains side by side, held-out seeds 11-20", [
     ("hexapod (30 min)", "DEP, kappa 1.2, urate 0.05", runs("hexapod_dep", range(11, 21))),
     ("planar snake (5 min)", "homeokinesis", snakes["planar"]),
     ("planar snake (5 min)", "DEP, kappa 2, urate 0.05", runs("snake_planar_dep", range(11, 21)))])
-barrier_table("Dog with the DEP brain (controller.kind=dep, dep.kappa=1.1), held-out seeds 11-20", runs("dog_dep", range(11, 21)))
+barrier_table("Dog with the DEP brain (brain.kind=dep, dep.kappa=1.1), held-out seeds 11-20", runs("dog_dep", range(11, 21)))
 window_line(runs("dog_dep", range(11, 21)))
 modes_table("Modes of the dog with the DEP brain, held-out seeds 11-20 (2 hours)", runs("dog_dep", range(11, 21)))
 modes_table("Modes of the hexapod, homeokinesis, held-out seeds 11-20 (30 minutes)", runs("hexapod", range(11, 21)))

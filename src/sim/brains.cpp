@@ -5,17 +5,19 @@ namespace playful::sim {
 void BrainConfig::validate() const { validate_bound(*this); }
 
 void BrainConfig::bind(ParamTable& t) {
-  t.choice("controller.kind", kind,
+  t.choice("brain.kind", kind,
            {{"homeokinesis", BrainKind::homeokinesis},
             {"dep", BrainKind::dep},
             {"sine", BrainKind::sine},
             {"constant", BrainKind::constant}},
-           "which controller drives the robot");
+           "which brain drives the robot: the homeokinetic controller (controller.*), DEP (dep.*), "
+           "or a fixed sine or constant for comparison");
+  t.renamed("controller.kind", "brain.kind");
   homeokinesis.bind(t, "controller");
   dep.bind(t, "dep");
   sine.bind(t, "sine");
   t.real("constant.value", constant, {-1, 1}, "-",
-         "every motor's value when controller.kind=constant");
+         "every motor's value when brain.kind=constant");
 }
 
 std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,

@@ -132,7 +132,7 @@ grep -q '"status": "interrupted"' burst/summary.json 2>/dev/null && pass ||
   fail "the interrupted run's checkpoint does not resume"
 
 # absurd servo power on tiny segments: the world blows up within the first second
-err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set controller.kind=sine --set crawler.power=1e4 \
+err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set brain.kind=sine --set crawler.power=1e4 \
       --set crawler.mass=0.001 --set crawler.radius=0.001 2>&1 >/dev/null); code=$?
 [ $code -eq 3 ] && pass || fail "absurd power -> exit $code ($err)"
 [[ $err == error:*crawler.segment*"t = "* ]] && pass || fail "absurd power message: $err"

@@ -36,6 +36,7 @@ expect_bad "inf" --set world.gravity=inf
 expect_bad "world.timestep" --set world.timestep=
 # a renamed key names its new name
 expect_bad "world.step: renamed to world.timestep" --set world.step=0.01
+expect_bad "controller.kind: renamed to brain.kind" --set controller.kind=dep
 expect_bad "novalue" --set novalue
 expect_bad "1.5" --set world.quick_iterations=1.5
 expect_bad "maybe" --set experiment.learning=maybe
@@ -152,7 +153,7 @@ cmp -s "$out/series.csv" "$scratch/other/series.csv" && fail "other seed, same s
 
 # a blow-up: exit 3, a message with the time and the body, the summary written
 err=$("$prog" --quiet --simtime 5s --out "$scratch/boom" --set world.max_speed=0.01 --set crawler.power=50 \
-      --set controller.kind=sine 2>&1 >/dev/null); code=$?
+      --set brain.kind=sine 2>&1 >/dev/null); code=$?
 [ $code -eq 3 ] && passes=$((passes + 1)) || fail "blow-up -> exit $code ($err)"
 [[ $err == error:*crawler.segment* ]] && passes=$((passes + 1)) || fail "blow-up message: $err"
 grep -q '"status": "diverged"' "$scratch/boom/summary.json" 2>/dev/null && passes=$((passes + 1)) || fail "blow-up summary"

@@ -1,4 +1,4 @@
-// brains.hpp: the choice of controller an experiment program offers by --set controller.kind=...:
+// brains.hpp: the choice of controller an experiment program offers by --set brain.kind=...:
 // the homeokinetic brain (default), the DEP brain, a sine wave or constant motors (for
 // comparisons).
 #pragma once
@@ -26,7 +26,7 @@ struct BrainConfig {
   double constant = 0.0;                     ///< every motor's value for kind constant, -
   /// throws InputError naming the bad member
   void validate() const;
-  /// binds the kind as "controller.kind", the homeokinetic parameters under "controller.",
+  /// binds the kind as "brain.kind", the homeokinetic parameters under "controller.",
   /// DEP's under "dep.", the sine's under "sine." and the constant as "constant.value"
   void bind(ParamTable& table);
 };
