@@ -596,10 +596,11 @@ for family, body, family_runs, view in families:
             break
     lines.append(" ".join(shown) + "\n")
 
-# the hexapod's steps under either brain: seed 11 run to 20 minutes with a checkpoint there, then
-# resumed for half a second with 16 frames a second, the eight frames tiled 4 x 2 by ffmpeg
+# the hexapod's steps under either brain: seed 11 run to 10 minutes with a checkpoint there (before
+# the homeokinetic hexapod's falls, from 15 minutes on), then resumed for half a second with 16
+# frames a second, the eight frames tiled 4 x 2 by ffmpeg
 lines.append("### The hexapod's steps under either brain\n")
-lines.append("Seed 11 at 20 minutes, eight frames 1/16 s apart (left to right, then the second row).\n")
+lines.append("Seed 11 at 10 minutes, eight frames 1/16 s apart (left to right, then the second row).\n")
 shown = []
 for group, brain in (("hexapod", "homeokinesis"), ("hexapod_dep", "DEP")):
     r = Run(group, 11)
@@ -609,16 +610,16 @@ for group, brain in (("hexapod", "homeokinesis"), ("hexapod_dep", "DEP")):
     common = [os.path.join(bin_dir, prog), "--quiet", "--seed", "11", "--no-plots", "--size", "400x300"] + extra + camera(1.2, 0.7)
     pic = os.path.join(out, "pictures", f"{group}_steps")
     shutil.rmtree(pic, ignore_errors=True)
-    ok = subprocess.run(common + ["--simtime", "1200s", "--checkpoint-every", "1200s", "--out", pic + "/a"],
+    ok = subprocess.run(common + ["--simtime", "600s", "--checkpoint-every", "600s", "--out", pic + "/a"],
                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
-    ok = ok and subprocess.run(common + ["--simtime", "1200.5s", "--resume", pic + "/a/checkpoint.json", "--frames",
+    ok = ok and subprocess.run(common + ["--simtime", "600.5s", "--resume", pic + "/a/checkpoint.json", "--frames",
                                          "--fps", "16", "--out", pic + "/b"],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
     dst = os.path.join(modes_dir, f"{group}_steps.png")
     ok = ok and subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", pic + "/b/frames/frame_%06d.png",
                                 "-vf", "tile=4x2", "-frames:v", "1", dst]).returncode == 0
     if ok:
-        shown.append(f"![hexapod, {brain}, seed 11, 20 min: eight frames 1/16 s apart](images/modes/{group}_steps.png)")
+        shown.append(f"![hexapod, {brain}, seed 11, 10 min: eight frames 1/16 s apart](images/modes/{group}_steps.png)")
 lines.append("\n\n".join(shown) + "\n")
 
 # the pictures: copied as they are (gnuplot's PNGs are small) into docs/images/results; the

@@ -80,5 +80,14 @@ sweep collect s >collect.log 2>&1 || fail "collect: $(cat collect.log)"
 [ "$(wc -l <s/sweep.csv)" -eq 5 ] && pass || fail "sweep.csv has not 4 rows"
 grep -q '| mean_activity | 4 |' s/sweep.md && pass || fail "sweep.md has no statistics of 4 runs"
 
+# a changed spec planned first and then run: its rows run, whatever the old joblog says of the
+# same row numbers
+sed 's/^simtime = .*/simtime = "2m"/' sweep.toml >short.toml
+sweep plan short.toml --out s >plan2.log 2>&1 || fail "plan of the changed spec: $(cat plan2.log)"
+sweep run short.toml --out s --jobs 2 >run4.log 2>&1 || fail "run of the changed spec: $(cat run4.log)"
+grep -q '^run: 4 runs: 4 done, 0 running, 0 failed, 0 missing$' run4.log && pass ||
+  fail "the changed spec's runs did not run: $(cat run4.log)"
+[ "$(ls s/joblog.*.tsv 2>/dev/null | wc -l)" -eq 1 ] && pass || fail "the old plan's joblog was not kept apart"
+
 echo "sweep_parallel: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
