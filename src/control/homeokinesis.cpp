@@ -348,9 +348,13 @@ void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool lear
   ++t_;
 }
 
+void Homeokinesis::set_learning_factor(double factor) {
+  learning_factor_ = std::isfinite(factor) ? std::clamp(factor, 0.0, 10.0) : 1.0;
+}
+
 void Homeokinesis::learn_controller(double factor) {
   // descend the time loop error: dC = -epsC/2 dE/dC = epsC (mu v^T - 2 rho x^T), dh = -2 epsC rho
-  const double rate = -0.5 * cfg_.epsC * factor;
+  const double rate = -0.5 * cfg_.epsC * factor * learning_factor_;
   dC_ = rate * ws_.dE_dC;
   dh_ = rate * ws_.dE_dh;
 

@@ -16,8 +16,7 @@ void BrainConfig::bind(ParamTable& t) {
   homeokinesis.bind(t, "controller");
   dep.bind(t, "dep");
   sine.bind(t, "sine");
-  t.real("constant.value", constant, {-1, 1}, "-",
-         "every motor's value when brain.kind=constant");
+  t.real("constant.value", constant, {-1, 1}, "-", "every motor's value when brain.kind=constant");
 }
 
 std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,

@@ -72,7 +72,9 @@ std::string checkpoint_json(const Checkpoint& c) {
                      {"noise_means", c.experiment.noise_means},
                      {"x", c.experiment.x},
                      {"x_noisy", c.experiment.x_noisy},
-                     {"y", c.experiment.y}};
+                     {"y", c.experiment.y},
+                     {"reward", c.experiment.reward},
+                     {"reward_mean", c.experiment.reward_mean}};
   j["controller"] = json::parse(c.controller);
   j["recorder"] = {{"next_time", c.next_record}, {"row_at_checkpoint", c.row_at_checkpoint}};
   return j.dump(1) + "\n";
@@ -121,6 +123,9 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.experiment.x = ex.reals("x");
   c.experiment.x_noisy = ex.reals("x_noisy");
   c.experiment.y = ex.reals("y");
+  // a checkpoint from before the rewards has none
+  if (ex.value().contains("reward")) c.experiment.reward = ex.real("reward");
+  if (ex.value().contains("reward_mean")) c.experiment.reward_mean = ex.real("reward_mean");
   c.controller = r.object("controller").value().dump();
   const base::JsonReader recorder = r.object("recorder");
   c.next_record = recorder.real("next_time");

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+
+#include "playful/errors.hpp"
 
 namespace playful::sim {
 
@@ -14,6 +17,7 @@ void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
          "the robot's main body is held fixed this long at the start");
   t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
   noise.bind(t, "noise");
+  reward.bind(t, "reward");
 }
 
 Experiment::Experiment(physics::World& world, physics::Robot& robot,
@@ -41,6 +45,14 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
     robot_.hold(true);
     holding_ = true;
   }
+  reward_fn_ = make_reward(cfg_.reward);
+}
+
+void Experiment::set_reward(RewardFunction reward) {
+  reward_fn_ = std::move(reward);
+  reward_ = reward_mean_ = 0;
+  factor_ = 1;
+  controller_.set_learning_factor(1);
 }
 
 void Experiment::step() {
@@ -63,12 +75,22 @@ void Experiment::step() {
   robot_.act(y_);
   for (int i = 0; i < cfg_.control_interval; ++i) world_.step();
   ++steps_;
+  // the reward of the state reached scales the next learning step
+  if (reward_fn_) {
+    reward_ = reward_fn_(*this);
+    if (!std::isfinite(reward_))
+      throw NumericalError("reward: not finite at t = " + std::to_string(world_.time()) + " s");
+    reward_mean_ += cfg_.reward.average * (reward_ - reward_mean_);
+    factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
+    controller_.set_learning_factor(factor_);
+  }
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
 }
 
 ExperimentState Experiment::state() const {
-  return {steps_, holding_, noise_.rng_state(), noise_.means(), x_, x_noisy_, y_};
+  return {steps_, holding_, noise_.rng_state(), noise_.means(), x_, x_noisy_,
+          y_,     reward_,  reward_mean_};
 }
 
 void Experiment::restore(const ExperimentState& s) {
@@ -95,6 +117,13 @@ void Experiment::restore(const ExperimentState& s) {
   x_ = s.x;
   x_noisy_ = s.x_noisy;
   y_ = s.y;
+  // the learning factor of the saved mean reward, for the first step after the restore
+  reward_ = s.reward;
+  reward_mean_ = s.reward_mean;
+  if (reward_fn_) {
+    factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
+    controller_.set_learning_factor(factor_);
+  }
   // the controller was restored before: read its inspectables again when asked
   inspect_fresh_ = false;
 }

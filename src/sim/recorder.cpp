@@ -138,11 +138,15 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
                                double interval, SeriesFormat format)
     : interval_(interval), next_time_(e.time() + interval) {
   if (!(interval >= 0)) throw std::invalid_argument("recorder: negative interval");
-  // the columns: time, sensors, motors, inspectables, body pose, ring
+  // the columns: time, sensors, motors, inspectables, reward, body pose, ring
   columns_.push_back("t");
   for (const auto& n : e.robot().sensor_names()) columns_.push_back("x_" + n);
   for (const auto& n : e.robot().motor_names()) columns_.push_back("y_" + n);
   for (const auto& n : e.controller().inspectable_names()) columns_.push_back(n);
+  // a rewarded run's reward and learning factor (docs/guided.md)
+  rewarded_ = e.rewarded();
+  if (rewarded_)
+    for (const char* n : {"reward", "learning_factor"}) columns_.push_back(n);
   for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns_.push_back(n);
   for (const auto& c : columns_)
     if (c.find(',') != std::string::npos) throw std::logic_error("column name with a comma: " + c);
@@ -191,6 +195,10 @@ void SeriesRecorder::record(const Experiment& e) {
   for (double x : e.sensors()) *v++ = x;
   for (double y : e.motors()) *v++ = y;
   for (double i : e.inspectables()) *v++ = i;
+  if (rewarded_) {
+    *v++ = e.reward();
+    *v++ = e.learning_factor();
+  }
   const auto pose = e.robot().main_body().pose();
   *v++ = pose.position[0];
   *v++ = pose.position[1];

@@ -40,6 +40,10 @@ class Controller {
   /// the number of eigenvalues of the sensorimotor loop's matrix L with modulus above 1 (the
   /// directions the loop amplifies), for a controller that has such a matrix; none otherwise
   virtual std::optional<int> unstable_modes() const { return std::nullopt; }
+  /// scales the controller's coming learning steps by `factor` (1: plain learning), as the
+  /// behaviour-based reinforcement asks (sim::RewardConfig); a controller whose learning cannot
+  /// be scaled so ignores it
+  virtual void set_learning_factor(double factor) { (void)factor; }
   /// everything the controller has learned or counted, as JSON text (doubles round-trip
   /// exactly), for checkpoints; "{}" for a controller without state
   virtual std::string state_json() const;

@@ -198,6 +198,12 @@ class Homeokinesis : public Controller {
   /// the number of eigenvalues of L with modulus above 1, from the same sample and solve as
   /// feedback()
   std::optional<int> unstable_modes() const override;
+  /// scales the gradient part of the coming controller steps (C and h) by `factor` (clipped to
+  /// [0, 10]); the model's learning and the harmony term stay as they are. It holds until it is
+  /// set again and is not part of the saved state: the caller sets it before each step.
+  void set_learning_factor(double factor) override;
+  /// the factor set last (1 by default)
+  double learning_factor() const { return learning_factor_; }
   /// the loop Jacobian L = A G' C + S of the last evaluated step (n x n)
   const Eigen::MatrixXd& loop_jacobian() const { return ws_.L; }
   /// learning steps skipped because an update came out non-finite (never expected)
@@ -255,6 +261,7 @@ class Homeokinesis : public Controller {
 
   // monitoring
   double E_ = 0;
+  double learning_factor_ = 1;  // scales the gradient part of dC and dh (set_learning_factor)
   double xi_norm_ = 0;
   mutable double feedback_ = 0;
   mutable int unstable_ = 0;             // eigenvalues of the sampled L with modulus above 1

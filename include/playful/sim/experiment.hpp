@@ -14,6 +14,7 @@
 #include "playful/physics/arena.hpp"
 #include "playful/physics/robot.hpp"
 #include "playful/physics/world.hpp"
+#include "playful/sim/reward.hpp"
 
 namespace playful::sim {
 
@@ -23,9 +24,11 @@ struct ExperimentConfig {
   double hold_time = 0.0;      ///< the main body is held fixed this long at the start, s
   bool learning = true;        ///< false: the controller acts with its learned state frozen
   control::NoiseConfig noise;  ///< sensor noise added before the controller sees the sensors
+  RewardConfig reward;         ///< the reward that scales the brain's learning (docs/guided.md)
   /// throws InputError naming the bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "experiment") const;
-  /// declares every member under "<prefix>.<member>" and the noise under "noise."
+  /// declares every member under "<prefix>.<member>", the noise under "noise." and the reward
+  /// under "reward."
   void bind(ParamTable& table, const std::string& prefix = "experiment");
 };
 
@@ -40,6 +43,8 @@ struct ExperimentState {
   std::vector<double> x;            ///< the last sensor values (n)
   std::vector<double> x_noisy;      ///< the last noisy sensor values (n)
   std::vector<double> y;            ///< the last motor values (m)
+  double reward = 0;                ///< the last step's reward (0 without a reward)
+  double reward_mean = 0;           ///< the reward's running mean (0 without a reward)
 };
 
 /// Something that looks at the experiment after every control step (recorder, metric, renderer).
@@ -86,6 +91,16 @@ class Experiment {
   /// one of inspectables() (index into the controller's inspectable_names()); read alone unless
   /// the whole set was read in this step already
   double inspectable(std::size_t index) const;
+  /// replaces the reward (config().reward's built-in one, if any) by `reward`, called after
+  /// every control step; an empty function turns the reward off (the learning factor goes
+  /// back to 1). The averaging and the gain stay config().reward's.
+  void set_reward(RewardFunction reward);
+  /// true when a reward scales the learning
+  bool rewarded() const { return static_cast<bool>(reward_fn_); }
+  /// the reward of the last step (0 without one)
+  double reward() const { return reward_; }
+  /// the learning factor the brain's next step uses: 1 - gain tanh(mean reward); 1 without one
+  double learning_factor() const { return factor_; }
   /// the parts
   physics::World& world() const { return world_; }
   /// the robot
@@ -115,6 +130,8 @@ class Experiment {
   std::vector<StepObserver*> observers_;
   std::uint64_t steps_ = 0;
   bool holding_ = false;
+  RewardFunction reward_fn_;
+  double reward_ = 0, reward_mean_ = 0, factor_ = 1;
 };
 
 }  // namespace playful::sim

@@ -85,6 +85,7 @@ class SeriesRecorder : public StepObserver {
   std::unique_ptr<base::AtomicFile> file_;  // csv; null once finished
   std::unique_ptr<base::GzipFile> gzip_;    // csv.gz; null once finished
   double interval_;
+  bool rewarded_ = false;  // the run has a reward: its two columns are written
   double next_time_ = 0;
   std::vector<std::string> columns_;
   std::vector<char> buffer_;
