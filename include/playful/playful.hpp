@@ -24,4 +24,5 @@
 #include "playful/sim/modes.hpp"
 #include "playful/sim/presets.hpp"
 #include "playful/sim/program.hpp"
+#include "playful/sim/programs.hpp"
 #include "playful/sim/recorder.hpp"

@@ -1,5 +1,7 @@
-# playful::sim: the experiment loop, recording, metrics and the shared command line.
-file(GLOB PLAYFUL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# playful::sim: the experiment loop, recording, metrics, the shared command line and the bundled
+# programs' set-ups (programs/).
+file(GLOB PLAYFUL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp)
 playful_layer(sim ${PLAYFUL_SIM_SOURCES})
 target_link_libraries(playful_sim PUBLIC playful_control playful_physics playful_render
                       PRIVATE playful_base CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

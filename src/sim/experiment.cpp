@@ -16,12 +16,23 @@ void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
   noise.bind(t, "noise");
 }
 
+namespace {
+// the controller must fit the robot
+void check_controller_sizes(const control::Controller& c, const physics::Robot& robot) {
+  if (c.sensor_count() != robot.sensor_count() || c.motor_count() != robot.motor_count())
+    throw std::invalid_argument(
+        "experiment: the controller has " + std::to_string(c.sensor_count()) + " sensors and " +
+        std::to_string(c.motor_count()) + " motors, the robot " +
+        std::to_string(robot.sensor_count()) + " and " + std::to_string(robot.motor_count()));
+}
+}  // namespace
+
 Experiment::Experiment(physics::World& world, physics::Robot& robot,
                        control::Controller& controller, const physics::Arena* arena,
                        const ExperimentConfig& config, std::uint64_t seed)
     : world_(world),
       robot_(robot),
-      controller_(controller),
+      controller_(&controller),
       arena_(arena),
       cfg_(config),
       noise_(robot.sensor_count(), config.noise, seed ^ 0x9e3779b97f4a7c15ull),
@@ -30,12 +41,7 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
       y_(robot.motor_count(), 0.0),
       inspect_(controller.inspectable_names().size(), 0.0) {
   cfg_.validate();
-  if (controller.sensor_count() != robot.sensor_count() ||
-      controller.motor_count() != robot.motor_count())
-    throw std::invalid_argument(
-        "experiment: the controller has " + std::to_string(controller.sensor_count()) +
-        " sensors and " + std::to_string(controller.motor_count()) + " motors, the robot " +
-        std::to_string(robot.sensor_count()) + " and " + std::to_string(robot.motor_count()));
+  check_controller_sizes(controller, robot);
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);
@@ -55,9 +61,9 @@ void Experiment::step() {
   noise_.add(x_noisy_);
   // control
   if (cfg_.learning)
-    controller_.step(x_noisy_, y_);
+    controller_->step(x_noisy_, y_);
   else
-    controller_.step_no_learning(x_noisy_, y_);
+    controller_->step_no_learning(x_noisy_, y_);
   inspect_fresh_ = false;
   // act and step the physics
   robot_.act(y_);
@@ -65,6 +71,13 @@ void Experiment::step() {
   ++steps_;
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
+}
+
+void Experiment::set_controller(control::Controller& controller) {
+  check_controller_sizes(controller, robot_);
+  controller_ = &controller;
+  inspect_.assign(controller.inspectable_names().size(), 0.0);
+  inspect_fresh_ = false;
 }
 
 ExperimentState Experiment::state() const {
@@ -101,7 +114,7 @@ void Experiment::restore(const ExperimentState& s) {
 
 std::span<const double> Experiment::inspectables() const {
   if (!inspect_fresh_) {
-    controller_.inspectables(inspect_);
+    controller_->inspectables(inspect_);
     inspect_fresh_ = true;
   }
   return inspect_;
@@ -109,7 +122,7 @@ std::span<const double> Experiment::inspectables() const {
 
 double Experiment::inspectable(std::size_t index) const {
   return inspect_fresh_ && index < inspect_.size() ? inspect_[index]
-                                                   : controller_.inspectable(index);
+                                                   : controller_->inspectable(index);
 }
 
 }  // namespace playful::sim

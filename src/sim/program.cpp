@@ -133,23 +133,39 @@ Program::Program(std::string name, std::string description, std::string default_
       description_(std::move(description)),
       default_simtime_(std::move(default_simtime)) {}
 
+void Program::bind_shared() {
+  if (render_bound_) return;
+  render_.bind(params_, "render");
+  camera_.bind(params_, "camera");
+  video_.bind(params_, "video");
+  metrics_.bind(params_, "metrics");
+  modes_.bind(params_, "modes");
+  // the jump, rear and hop thresholds and the stamper's rocks moved under modes
+  for (const char* k : {"jump_min_air", "jump_speed", "rear_min", "rear_pitch", "hop_period"})
+    params_.renamed(std::string("legged.") + k, std::string("modes.legged.") + k);
+  for (const char* k : {"rock_angle", "min_air"})
+    params_.renamed(std::string("rocking.") + k, std::string("modes.rocking.") + k);
+  render_bound_ = true;
+}
+
 int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
+  // bad input is one line on stderr and exit 2; any other failure before the run exit 4
+  try {
+    return execute(argc, argv, body);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_code::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_code::failed;
+  }
+}
+
+int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body) {
   const auto started = std::chrono::steady_clock::now();
   // the renderer's and the metrics' parameters are bound last so that a program can change their
   // defaults first
-  if (!render_bound_) {
-    render_.bind(params_, "render");
-    camera_.bind(params_, "camera");
-    video_.bind(params_, "video");
-    metrics_.bind(params_, "metrics");
-    modes_.bind(params_, "modes");
-    // the jump, rear and hop thresholds and the stamper's rocks moved under modes
-    for (const char* k : {"jump_min_air", "jump_speed", "rear_min", "rear_pitch", "hop_period"})
-      params_.renamed(std::string("legged.") + k, std::string("modes.legged.") + k);
-    for (const char* k : {"rock_angle", "min_air"})
-      params_.renamed(std::string("rocking.") + k, std::string("modes.rocking.") + k);
-    render_bound_ = true;
-  }
+  bind_shared();
   RunOptions opts;
   Flags flags;
   flags.simtime = default_simtime_;
@@ -160,82 +176,73 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "error: " << e.what() << "\n";
-    return exit_code::bad_input;
+    throw InputError(e.what());
   }
 
-  try {
-    // the shared options
-    opts.seed = parse_seed(flags.seed);
-    opts.simtime = Duration::parse(flags.simtime);
-    if (app.count("--checkpoint-every") > 0) {
-      opts.checkpoint_every = Duration::parse(flags.checkpoint_every, "--checkpoint-every");
-      if (opts.checkpoint_every->seconds(1.0) <= 0)
-        throw InputError("--checkpoint-every: '" + flags.checkpoint_every +
-                         "' is not a positive duration");
-    }
-    if (!render::kFrameRate.contains(opts.fps))
-      throw InputError("--fps: " + format_real(opts.fps) + " is out of range " +
-                       render::kFrameRate.text());
-    if (!kRecordInterval.contains(opts.record_interval))
-      throw InputError("--record-interval: " + format_real(opts.record_interval) +
-                       " is out of range " + kRecordInterval.text());
-    const auto format = parse_series_format(flags.series_format);
-    if (!format)
-      throw InputError("--series-format: '" + flags.series_format + "' is not one of csv|csv.gz");
-    opts.series_format = *format;
-    opts.out = flags.out;
-    opts.plots = !flags.no_plots;
+  // the shared options
+  opts.seed = parse_seed(flags.seed);
+  opts.simtime = Duration::parse(flags.simtime);
+  if (app.count("--checkpoint-every") > 0) {
+    opts.checkpoint_every = Duration::parse(flags.checkpoint_every, "--checkpoint-every");
+    if (opts.checkpoint_every->seconds(1.0) <= 0)
+      throw InputError("--checkpoint-every: '" + flags.checkpoint_every +
+                       "' is not a positive duration");
+  }
+  if (!render::kFrameRate.contains(opts.fps))
+    throw InputError("--fps: " + format_real(opts.fps) + " is out of range " +
+                     render::kFrameRate.text());
+  if (!kRecordInterval.contains(opts.record_interval))
+    throw InputError("--record-interval: " + format_real(opts.record_interval) +
+                     " is out of range " + kRecordInterval.text());
+  const auto format = parse_series_format(flags.series_format);
+  if (!format)
+    throw InputError("--series-format: '" + flags.series_format + "' is not one of csv|csv.gz");
+  opts.series_format = *format;
+  opts.out = flags.out;
+  opts.plots = !flags.no_plots;
 
-    // the parameters: --set, then --size into render.width and render.height, then every
-    // value against its declaration and the checks across members
-    for (const auto& s : flags.sets) params_.set_assignment(s);
-    if (app.count("--size") > 0) {
-      const auto [w, h] = parse_size(flags.size);
-      try {
-        params_.set("render.width", std::to_string(w));
-        params_.set("render.height", std::to_string(h));
-      } catch (const InputError& e) {
-        throw InputError("--size: '" + flags.size + "': " + e.what());
-      }
-    }
-    params_.validate();
-    if (flags.list_params) {
-      std::cout << params_.listing();
-      return exit_code::ok;
-    }
-    opts.width = render_.width;
-    opts.height = render_.height;
-    if (opts.video)
-      render::check_even_size(opts.width, opts.height,
-                              app.count("--size") > 0 ? "--size" : "render.width x render.height");
-
-    // a checkpoint to resume must be readable and from this program with these parameters
-    std::optional<Checkpoint> resume;
-    if (app.count("--resume") > 0) {
-      if (flags.resume.empty()) throw InputError("--resume: empty path");
-      opts.resume = flags.resume;
-      resume = read_checkpoint(opts.resume);
-      check_checkpoint_run(*resume, name_, opts.seed, params_, flags.resume);
-    }
-
-    // the folder, last: bad input found by the body still leaves nothing behind
-    const OutputFolder folder(opts.out);
-    Run run(name_, opts, params_, render_, camera_, video_, metrics_, modes_);
-    run.resume_ = std::move(resume);
-    run.started_ = started;
+  // the parameters: --set, then --size into render.width and render.height, then every
+  // value against its declaration and the checks across members
+  for (const auto& s : flags.sets) params_.set_assignment(s);
+  if (app.count("--size") > 0) {
+    const auto [w, h] = parse_size(flags.size);
     try {
-      return body(run);
-    } catch (const InputError&) {
-      folder.take_back();
-      throw;
+      params_.set("render.width", std::to_string(w));
+      params_.set("render.height", std::to_string(h));
+    } catch (const InputError& e) {
+      throw InputError("--size: '" + flags.size + "': " + e.what());
     }
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return exit_code::bad_input;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return exit_code::failed;
+  }
+  params_.validate();
+  if (flags.list_params) {
+    std::cout << params_.listing();
+    return exit_code::ok;
+  }
+  opts.width = render_.width;
+  opts.height = render_.height;
+  if (opts.video)
+    render::check_even_size(opts.width, opts.height,
+                            app.count("--size") > 0 ? "--size" : "render.width x render.height");
+
+  // a checkpoint to resume must be readable and from this program with these parameters
+  std::optional<Checkpoint> resume;
+  if (app.count("--resume") > 0) {
+    if (flags.resume.empty()) throw InputError("--resume: empty path");
+    opts.resume = flags.resume;
+    resume = read_checkpoint(opts.resume);
+    check_checkpoint_run(*resume, name_, opts.seed, params_, flags.resume);
+  }
+
+  // the folder, last: bad input found by the body still leaves nothing behind
+  const OutputFolder folder(opts.out);
+  Run run(name_, opts, params_, render_, camera_, video_, metrics_, modes_);
+  run.resume_ = std::move(resume);
+  run.started_ = started;
+  try {
+    return body(run);
+  } catch (const InputError&) {
+    folder.take_back();
+    throw;
   }
 }
 

@@ -134,16 +134,40 @@ void write_series_file(const std::filesystem::path& csv_path, SeriesFormat forma
     base::write_file_atomically(csv_path, csv);
 }
 
+std::vector<std::string> series_columns(const Experiment& e) {
+  // time, sensors, motors, inspectables, body pose, ring
+  std::vector<std::string> columns{"t"};
+  for (const auto& n : e.robot().sensor_names()) columns.push_back("x_" + n);
+  for (const auto& n : e.robot().motor_names()) columns.push_back("y_" + n);
+  for (const auto& n : e.controller().inspectable_names()) columns.push_back(n);
+  for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns.push_back(n);
+  return columns;
+}
+
+void series_row(const Experiment& e, std::span<double> row) {
+  const std::size_t size =
+      1 + e.sensors().size() + e.motors().size() + e.controller().inspectable_names().size() + 5;
+  if (row.size() != size)
+    throw std::invalid_argument("series_row: " + std::to_string(row.size()) +
+                                " entries for a row of " + std::to_string(size));
+  double* v = row.data();
+  *v++ = e.time();
+  for (double x : e.sensors()) *v++ = x;
+  for (double y : e.motors()) *v++ = y;
+  for (double i : e.inspectables()) *v++ = i;
+  const auto pose = e.robot().main_body().pose();
+  *v++ = pose.position[0];
+  *v++ = pose.position[1];
+  *v++ = pose.position[2];
+  *v++ = pose.rotation[8];
+  *v++ = e.arena() ? e.arena()->ring(pose.position) : 0;
+}
+
 SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path& path,
                                double interval, SeriesFormat format)
     : interval_(interval), next_time_(e.time() + interval) {
   if (!(interval >= 0)) throw std::invalid_argument("recorder: negative interval");
-  // the columns: time, sensors, motors, inspectables, body pose, ring
-  columns_.push_back("t");
-  for (const auto& n : e.robot().sensor_names()) columns_.push_back("x_" + n);
-  for (const auto& n : e.robot().motor_names()) columns_.push_back("y_" + n);
-  for (const auto& n : e.controller().inspectable_names()) columns_.push_back(n);
-  for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns_.push_back(n);
+  columns_ = series_columns(e);
   for (const auto& c : columns_)
     if (c.find(',') != std::string::npos) throw std::logic_error("column name with a comma: " + c);
   // one row can take up to 32 bytes per column
@@ -186,17 +210,7 @@ void SeriesRecorder::append(double v) {
 void SeriesRecorder::record(const Experiment& e) {
   if (!file_ && !gzip_) return;
   // the row's values, then formatted into the buffer
-  double* v = row_.data();
-  *v++ = e.time();
-  for (double x : e.sensors()) *v++ = x;
-  for (double y : e.motors()) *v++ = y;
-  for (double i : e.inspectables()) *v++ = i;
-  const auto pose = e.robot().main_body().pose();
-  *v++ = pose.position[0];
-  *v++ = pose.position[1];
-  *v++ = pose.position[2];
-  *v++ = pose.rotation[8];
-  *v++ = e.arena() ? e.arena()->ring(pose.position) : 0;
+  series_row(e, row_);
   for (double x : row_) append(x);
   buffer_[used_ - 1] = '\n';
   if (listener_) listener_(row_);

@@ -91,7 +91,11 @@ class Experiment {
   /// the robot
   physics::Robot& robot() const { return robot_; }
   /// the controller
-  control::Controller& controller() const { return controller_; }
+  control::Controller& controller() const { return *controller_; }
+  /// drives the robot with `controller` from the next step on (not owned; it must outlive its
+  /// use here). Throws std::invalid_argument unless its sizes are the robot's. The
+  /// inspectables are then its own; the noise, the hold and the step count go on.
+  void set_controller(control::Controller& controller);
   /// the arena, or null
   const physics::Arena* arena() const { return arena_; }
   /// the configuration
@@ -105,7 +109,7 @@ class Experiment {
  private:
   physics::World& world_;
   physics::Robot& robot_;
-  control::Controller& controller_;
+  control::Controller* controller_;  // never null
   const physics::Arena* arena_;
   ExperimentConfig cfg_;
   control::Noise noise_;

@@ -131,6 +131,8 @@ class Program {
   Program(std::string name, std::string description, std::string default_simtime = "60s");
   /// the table every config is bound to (for --set and --params)
   ParamTable& params() { return params_; }
+  /// the table, read only
+  const ParamTable& params() const { return params_; }
   /// the renderer's settings, bound as "render.*" (--size sets width and height)
   render::RenderConfig& render() { return render_; }
   /// the camera, bound as "camera.*"
@@ -146,6 +148,16 @@ class Program {
   /// input (one line "error: ..." on stderr, nothing written), 3 diverged, 4 other failures,
   /// 130 interrupted.
   int main(int argc, char** argv, const std::function<int(Run&)>& body);
+  /// The same as main(), for callers in the same process (the Python module): bad input throws
+  /// InputError, whose what() is the line main() prints after "error: ", and any other failure
+  /// before the run its exception, instead of printing them; --help and --params print as
+  /// main() does. Returns the exit code: 0, or the run's 3, 4 or 130 (outputs written).
+  int execute(int argc, char** argv, const std::function<int(Run&)>& body);
+  /// Binds the render, camera, video, metrics and modes configs to params() (once; later calls
+  /// do nothing). main() and execute() call it; they are bound after the program's own configs
+  /// so that a program can change their defaults first. A caller that builds an experiment
+  /// from params() without main() calls it after binding its configs.
+  void bind_shared();
 
  private:
   std::string name_, description_, default_simtime_;

@@ -44,6 +44,15 @@ std::filesystem::path series_path(const std::filesystem::path& csv_path, SeriesF
 void write_series_file(const std::filesystem::path& csv_path, SeriesFormat format,
                        std::string_view csv);
 
+/// The columns of series.csv for `experiment`: "t", the sensors "x_<name>", the motors
+/// "y_<name>", the controller's inspectables, "body_x", "body_y", "body_z", "body_up_z" and
+/// "ring".
+std::vector<std::string> series_columns(const Experiment& experiment);
+
+/// The current row of series.csv: the values of series_columns(), in order, written into `row`
+/// (which must have that many entries; std::invalid_argument otherwise). Allocates nothing.
+void series_row(const Experiment& experiment, std::span<double> row);
+
 /// Writes series.csv, or series.csv.gz. The file is written under "<name>.part" (a
 /// base::AtomicFile, or a base::GzipFile on one) and renamed when finished, so a crash never
 /// leaves a truncated file that looks complete. Rows are formatted into a buffer sized once; the
