@@ -9,6 +9,9 @@ option(PLAYFUL_BUILD_TESTS "Build the tests (top-level builds only)" ${PROJECT_I
 option(PLAYFUL_BUILD_BENCHMARKS "Build the benchmarks (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(PLAYFUL_BUILD_SIMULATIONS "Build the experiment programs" ${PROJECT_IS_TOP_LEVEL})
 option(PLAYFUL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+set(PLAYFUL_PYTHON AUTO CACHE STRING
+    "Build the Python module in python/: AUTO (when pybind11, Python 3 and numpy are found), ON, OFF")
+set_property(CACHE PLAYFUL_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -50,6 +53,22 @@ endif()
 if(PLAYFUL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# the Python bindings (docs/python.md). Not in a sanitizer build: a Python extension under ASan
+# needs libasan preloaded into the interpreter, so there its tests are reported as skipped
+if(PLAYFUL_SANITIZE OR PLAYFUL_FUZZ)
+  if(PLAYFUL_BUILD_TESTS)
+    find_program(BASH bash REQUIRED)
+    add_test(NAME python.sanitizer_build
+             COMMAND ${BASH} -c "echo 'SKIP: the Python module is not built with the sanitizers'; exit 77")
+    set_tests_properties(python.sanitizer_build PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+else()
+  include(PlayfulPython)
+  if(PLAYFUL_PYTHON_ENABLED)
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(PLAYFUL_BUILD_BENCHMARKS)

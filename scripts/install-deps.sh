@@ -2,7 +2,9 @@
 # Installs, with apt-get, exactly the Debian packages playful needs that are missing:
 # the compiler, CMake, pkg-config, the libraries, ffmpeg and gnuplot as programs,
 # clang-format-14 for the format check, and for playful-sweep Python 3 (3.11 on Debian 12),
-# GNU parallel, Slurm and munge (scripts/slurm-local.sh).
+# GNU parallel, Slurm and munge (scripts/slurm-local.sh), and for the Python module
+# (docs/python.md) pybind11, the Python headers, numpy, pytest, venv, setuptools and wheel (pip
+# install offline), pandas and matplotlib (load_run's DataFrames, the docs' sweep example).
 # Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
 set -euo pipefail
 
@@ -12,6 +14,8 @@ packages=(
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox clang-format-14
   python3 parallel slurm-wlm munge
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-setuptools
+  python3-wheel python3-pandas python3-matplotlib
 )
 
 missing=()

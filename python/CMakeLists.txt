@@ -1,0 +1,43 @@
+# The Python module playful._playful (pybind11) and the package it belongs to, laid out in the
+# build tree as <build>/python/playful/ (PYTHONPATH=<build>/python imports it), and its pytest
+# suite, one ctest per file python/tests/test_*.py.
+pybind11_add_module(_playful MODULE src/module.cpp)
+target_link_libraries(_playful PRIVATE playful::playful)
+target_compile_definitions(_playful PRIVATE PLAYFUL_VERSION="${PROJECT_VERSION}")
+set_target_properties(_playful PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/playful)
+playful_warnings(_playful)
+
+# the package's Python files beside the module, copied when they change
+file(GLOB PLAYFUL_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/playful/*.py)
+set(copied)
+foreach(src IN LISTS PLAYFUL_PY_FILES)
+  get_filename_component(name ${src} NAME)
+  set(dst ${PROJECT_BINARY_DIR}/python/playful/${name})
+  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${dst}
+                     DEPENDS ${src} COMMENT "playful: python/playful/${name}")
+  list(APPEND copied ${dst})
+endforeach()
+add_custom_target(playful_python_files ALL DEPENDS ${copied})
+add_dependencies(_playful playful_python_files)
+
+if(PLAYFUL_BUILD_TESTS)
+  find_program(BASH bash REQUIRED)
+  # pytest (python3-pytest); without it each test is skipped
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(src IN LISTS tests)
+    get_filename_component(name ${src} NAME_WE)
+    if(no_pytest)
+      add_test(NAME python.${name} COMMAND ${BASH} -c "echo 'SKIP: pytest not found'; exit 77")
+    else()
+      # no cache nor bytecode written into the source tree
+      add_test(NAME python.${name}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PLAYFUL_BIN=${PROJECT_BINARY_DIR}/bin;PLAYFUL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endif()
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
