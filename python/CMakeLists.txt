@@ -3,6 +3,9 @@
 # suite, one ctest per file python/tests/test_*.py.
 pybind11_add_module(_playful MODULE src/module.cpp)
 target_link_libraries(_playful PRIVATE playful::playful)
+# the static libraries' symbols stay inside the module: calls among them are direct, as in the
+# programs, not through the PLT, and nothing clashes with other extensions
+target_link_options(_playful PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_definitions(_playful PRIVATE PLAYFUL_VERSION="${PROJECT_VERSION}")
 set_target_properties(_playful PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/playful)
 playful_warnings(_playful)
