@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -31,6 +32,15 @@ namespace py = pybind11;
 using namespace playful;
 
 namespace {
+
+// ODE keeps process-wide state (its random numbers, its threading implementation), so one
+// experiment at a time builds, steps, restores or goes: the lock is taken with the GIL released
+// (a Python controller takes the GIL while it is held), and is recursive (a controller may step
+// another experiment)
+std::recursive_mutex& ode_lock() {
+  static std::recursive_mutex lock;
+  return lock;
+}
 
 // playful.Diverged, made at import: a RuntimeError with the simulated time and the body at fault
 PyObject* g_diverged = nullptr;
@@ -98,7 +108,9 @@ class PythonController final : public control::Controller {
 class BusyGuard {
  public:
   explicit BusyGuard(std::atomic<bool>& busy) : busy_(busy) {
-    if (busy_.exchange(true)) throw std::runtime_error("experiment: in use by another thread");
+    if (busy_.exchange(true))
+      throw std::runtime_error(
+          "experiment: already in use (by another thread, or by its own Python controller)");
   }
   ~BusyGuard() { busy_ = false; }
   BusyGuard(const BusyGuard&) = delete;
@@ -125,11 +137,25 @@ class PyExperiment {
     program_.bind_shared();
     for (const auto& [key, value] : sets) program_.params().set(key, value);
     program_.params().validate();
-    parts_ = setup_->build(seed);
+    {
+      py::gil_scoped_release release;
+      const std::lock_guard lock(ode_lock());
+      parts_ = setup_->build(seed);
+    }
     brain_ = parts_.controller.get();
     columns_ = sim::series_columns(e());
     row_.assign(columns_.size(), 0.0);
   }
+
+  ~PyExperiment() {
+    // the parts go with the lock held; the Python controller takes the GIL back to go
+    py::gil_scoped_release release;
+    const std::lock_guard lock(ode_lock());
+    { const sim::Assembly gone = std::move(parts_); }  // its members in reverse order
+    python_.reset();
+  }
+  PyExperiment(const PyExperiment&) = delete;
+  PyExperiment& operator=(const PyExperiment&) = delete;
 
   sim::Experiment& e() const { return *parts_.experiment; }
 
@@ -144,6 +170,7 @@ class PyExperiment {
     std::optional<StepDiverged> fault;
     {
       py::gil_scoped_release release;
+      const std::lock_guard lock(ode_lock());
       try {
         for (long long i = 0; i < n; ++i) {
           e().step();
@@ -231,6 +258,8 @@ class PyExperiment {
     BusyGuard guard(busy_);
     const auto c = sim::read_checkpoint(path);
     sim::check_checkpoint_run(c, info_.name, seed_, program_.params(), path);
+    py::gil_scoped_release release;
+    const std::lock_guard lock(ode_lock());
     // the brain takes the saved controller state; a Python controller keeps driving after
     control::Controller& active = e().controller();
     e().set_controller(*brain_);
@@ -322,6 +351,7 @@ int run_program(const std::string& name, const std::vector<std::string>& args) {
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   py::gil_scoped_release release;
+  const std::lock_guard lock(ode_lock());
   return sim::bundled_execute(name, static_cast<int>(words.size()), argv.data());
 }
 

@@ -304,3 +304,26 @@ def test_render_is_a_headless_frame():
     big = e.render()
     assert big.shape == (480, 640, 3)
     assert e.render(320, 240).shape == (240, 320, 3)
+
+
+def test_threads_step_one_experiment_at_a_time_and_stay_deterministic():
+    import threading
+
+    a = playful.Experiment("dog_barriers", seed=1)
+    b = playful.Experiment("dog_barriers", seed=1)
+    threads = [threading.Thread(target=x.step, args=(1500,)) for x in (a, b)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    alone = playful.Experiment("dog_barriers", seed=1).step(1500)
+    assert np.array_equal(a.sensors, alone.sensors) and np.array_equal(b.sensors, alone.sensors)
+    # a controller may step another experiment, not its own
+    inner = playful.Experiment("crawler", seed=2)
+    outer = playful.Experiment("crawler", seed=1)
+    outer.set_controller(lambda x: (inner.step(1), [0.1, 0.2])[1])
+    outer.step(20)
+    assert inner.steps == 20
+    outer.set_controller(lambda x: outer.step(1))
+    with pytest.raises(RuntimeError, match="already in use"):
+        outer.step(1)
