@@ -43,4 +43,9 @@ if(PLAYFUL_BUILD_TESTS)
     endif()
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
   endforeach()
+  # pip install into a venv, the module taken from this build
+  add_test(NAME python.pip_install
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip_install ${Python3_EXECUTABLE})
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()

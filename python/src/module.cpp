@@ -478,44 +478,68 @@ PYBIND11_MODULE(_playful, m) {
           "state_json", [](const BrainView& b) { return b.owner->brain().state_json(); },
           "everything the brain has learned, as the JSON text a checkpoint holds");
 
-  py::class_<PyExperiment>(m, "Experiment")
+  py::class_<PyExperiment>(m, "Experiment", "a bundled program's experiment (playful.Experiment)")
       .def(py::init<const std::string&, std::uint64_t,
                     const std::vector<std::pair<std::string, std::string>>&>(),
-           py::arg("name"), py::arg("seed"), py::arg("sets"))
-      .def("step", &PyExperiment::step, py::arg("n") = 1)
-      .def_property_readonly("time", [](const PyExperiment& x) { return x.e().time(); })
-      .def_property_readonly("steps", [](const PyExperiment& x) { return x.e().control_steps(); })
-      .def_property_readonly("physics_steps",
-                             [](const PyExperiment& x) { return x.e().world().steps(); })
-      .def_property_readonly("control_period",
-                             [](const PyExperiment& x) { return x.e().control_period(); })
-      .def_property_readonly("sensors",
-                             [](const PyExperiment& x) { return to_array(x.e().sensors()); })
-      .def_property_readonly("noisy_sensors",
-                             [](const PyExperiment& x) { return to_array(x.e().noisy_sensors()); })
-      .def_property_readonly("motors",
-                             [](const PyExperiment& x) { return to_array(x.e().motors()); })
-      .def_property_readonly("sensor_names",
-                             [](const PyExperiment& x) { return x.e().robot().sensor_names(); })
-      .def_property_readonly("motor_names",
-                             [](const PyExperiment& x) { return x.e().robot().motor_names(); })
-      .def_property_readonly("robot", [](const PyExperiment& x) { return x.e().robot().name(); })
-      .def_property_readonly("program", [](const PyExperiment& x) { return x.info().name; })
-      .def_property_readonly("seed", &PyExperiment::seed)
-      .def_property_readonly("position",
-                             [](const PyExperiment& x) {
-                               const auto p = x.e().robot().main_body().position();
-                               return to_array(std::span<const double>(p.data(), 3));
-                             })
+           py::arg("name"), py::arg("seed"), py::arg("sets"),
+           "program `name`, `seed`, settings [(key, text)] as --set takes them")
+      .def("step", &PyExperiment::step, py::arg("n") = 1, "n control steps, without the GIL")
       .def_property_readonly(
-          "brain", [](PyExperiment& x) { return BrainView{&x}; }, py::keep_alive<0, 1>())
-      .def_property_readonly("python_controller", &PyExperiment::python_controller)
-      .def("inspectables", &PyExperiment::inspectables)
-      .def("_record", &PyExperiment::record, py::arg("n"), py::arg("every"))
-      .def_property_readonly("columns", &PyExperiment::columns)
-      .def("render", &PyExperiment::render, py::arg("width") = 640, py::arg("height") = 480)
-      .def("save", &PyExperiment::save, py::arg("path"))
-      .def("restore", &PyExperiment::restore, py::arg("path"))
-      .def("set_controller", &PyExperiment::set_controller, py::arg("fn"))
-      .def("params", [](const PyExperiment& x) { return param_listing(x.params()); });
+          "time", [](const PyExperiment& x) { return x.e().time(); }, "simulated time, s")
+      .def_property_readonly(
+          "steps", [](const PyExperiment& x) { return x.e().control_steps(); },
+          "control steps taken")
+      .def_property_readonly(
+          "physics_steps", [](const PyExperiment& x) { return x.e().world().steps(); },
+          "physics steps taken")
+      .def_property_readonly(
+          "control_period", [](const PyExperiment& x) { return x.e().control_period(); },
+          "simulated time of one control step, s")
+      .def_property_readonly(
+          "sensors", [](const PyExperiment& x) { return to_array(x.e().sensors()); },
+          "the sensor values of the last step as the body gave them, (n,) float64, a copy")
+      .def_property_readonly(
+          "noisy_sensors", [](const PyExperiment& x) { return to_array(x.e().noisy_sensors()); },
+          "the sensor values with the noise, what the controller saw, (n,) float64, a copy")
+      .def_property_readonly(
+          "motors", [](const PyExperiment& x) { return to_array(x.e().motors()); },
+          "the motor values of the last step, (m,) float64, a copy")
+      .def_property_readonly(
+          "sensor_names", [](const PyExperiment& x) { return x.e().robot().sensor_names(); },
+          "the sensors' names")
+      .def_property_readonly(
+          "motor_names", [](const PyExperiment& x) { return x.e().robot().motor_names(); },
+          "the motors' names")
+      .def_property_readonly(
+          "robot", [](const PyExperiment& x) { return x.e().robot().name(); }, "the body's name")
+      .def_property_readonly(
+          "program", [](const PyExperiment& x) { return x.info().name; }, "the program's name")
+      .def_property_readonly("seed", &PyExperiment::seed, "the seed")
+      .def_property_readonly(
+          "position",
+          [](const PyExperiment& x) {
+            const auto p = x.e().robot().main_body().position();
+            return to_array(std::span<const double>(p.data(), 3));
+          },
+          "the main body's position, (3,) m")
+      .def_property_readonly(
+          "brain", [](PyExperiment& x) { return BrainView{&x}; }, py::keep_alive<0, 1>(),
+          "the program's brain (its matrices as copies)")
+      .def_property_readonly("python_controller", &PyExperiment::python_controller,
+                             "True while a Python controller drives")
+      .def("inspectables", &PyExperiment::inspectables,
+           "the series.csv row now, as a dict by column name")
+      .def("_record", &PyExperiment::record, py::arg("n"), py::arg("every"),
+           "n steps, a row (as inspectables) after every `every`: an array (rows, columns)")
+      .def_property_readonly("columns", &PyExperiment::columns, "the series.csv column names")
+      .def("render", &PyExperiment::render, py::arg("width") = 640, py::arg("height") = 480,
+           "the frame --frames would draw now, (height, width, 3) uint8")
+      .def("save", &PyExperiment::save, py::arg("path"), "the state as checkpoint.json")
+      .def("restore", &PyExperiment::restore, py::arg("path"),
+           "continues from a checkpoint.json of the same program, seed and parameters")
+      .def("set_controller", &PyExperiment::set_controller, py::arg("fn"),
+           "drives the robot with fn(x) -> y from the next step on; None: the brain again")
+      .def(
+          "params", [](const PyExperiment& x) { return param_listing(x.params()); },
+          "the parameters, as playful.params lists them");
 }

@@ -111,3 +111,38 @@ def test_load_run_with_pandas(finished):
 def test_load_run_of_a_folder_without_a_run(tmp_path):
     with pytest.raises(FileNotFoundError):
         playful.load_run(tmp_path)
+
+
+def test_ctrl_c_stops_a_run_with_its_outputs_written(tmp_path):
+    import os
+    import signal
+    import threading
+
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            playful.run("dog_barriers", simtime="2h", out=tmp_path, plots=False)
+    finally:
+        timer.cancel()
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["status"] == "interrupted" and 0 < summary["simulated_s"] < 7200
+    # Python's own handler is back
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_stops_a_step():
+    import os
+    import signal
+    import threading
+
+    e = playful.Experiment("dog_barriers", seed=1)
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            e.step(10**8)
+    finally:
+        timer.cancel()
+    assert 0 < e.steps < 10**8
+    e.step(10)  # and it goes on
