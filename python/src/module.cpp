@@ -34,7 +34,8 @@ using namespace playful;
 namespace {
 
 // ODE keeps process-wide state (its random numbers, its threading implementation), so one
-// experiment at a time builds, steps, restores or goes: the lock is taken with the GIL released
+// experiment at a time builds, steps, restores, renders or goes (and one program runs): the lock
+// is taken with the GIL released
 // (a Python controller takes the GIL while it is held), and is recursive (a controller may step
 // another experiment)
 std::recursive_mutex& ode_lock() {
@@ -233,6 +234,7 @@ class PyExperiment {
     const render::Image* image = nullptr;
     {
       py::gil_scoped_release release;
+      const std::lock_guard lock(ode_lock());  // one GL context drawing at a time, too
       scene_.clear();
       e().world().export_scene(scene_);
       scene_.focus = e().robot().main_body().position();
