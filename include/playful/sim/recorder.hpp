@@ -44,6 +44,15 @@ std::filesystem::path series_path(const std::filesystem::path& csv_path, SeriesF
 void write_series_file(const std::filesystem::path& csv_path, SeriesFormat format,
                        std::string_view csv);
 
+/// The columns of series.csv for `experiment`: "t", the sensors "x_<name>", the motors
+/// "y_<name>", the controller's inspectables, "body_x", "body_y", "body_z", "body_up_z" and
+/// "ring".
+std::vector<std::string> series_columns(const Experiment& experiment);
+
+/// The current row of series.csv: the values of series_columns(), in order, written into `row`
+/// (which must have that many entries; std::invalid_argument otherwise). Allocates nothing.
+void series_row(const Experiment& experiment, std::span<double> row);
+
 /// Writes series.csv, or series.csv.gz. The file is written under "<name>.part" (a
 /// base::AtomicFile, or a base::GzipFile on one) and renamed when finished, so a crash never
 /// leaves a truncated file that looks complete. Rows are formatted into a buffer sized once; the
@@ -85,7 +94,6 @@ class SeriesRecorder : public StepObserver {
   std::unique_ptr<base::AtomicFile> file_;  // csv; null once finished
   std::unique_ptr<base::GzipFile> gzip_;    // csv.gz; null once finished
   double interval_;
-  bool rewarded_ = false;  // the run has a reward: its two columns are written
   double next_time_ = 0;
   std::vector<std::string> columns_;
   std::vector<char> buffer_;
