@@ -148,9 +148,8 @@ std::vector<std::string> series_columns(const Experiment& e) {
 }
 
 void series_row(const Experiment& e, std::span<double> row) {
-  const std::size_t size =
-      1 + e.sensors().size() + e.motors().size() + e.controller().inspectable_names().size() +
-      (e.rewarded() ? 2 : 0) + 5;
+  const std::size_t size = 1 + e.sensors().size() + e.motors().size() +
+                           e.controller().inspectable_names().size() + (e.rewarded() ? 2 : 0) + 5;
   if (row.size() != size)
     throw std::invalid_argument("series_row: " + std::to_string(row.size()) +
                                 " entries for a row of " + std::to_string(size));
