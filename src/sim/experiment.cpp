@@ -58,7 +58,7 @@ void Experiment::set_reward(RewardFunction reward) {
   reward_fn_ = std::move(reward);
   reward_ = reward_mean_ = 0;
   factor_ = 1;
-  controller_.set_learning_factor(1);
+  controller_->set_learning_factor(1);
 }
 
 void Experiment::step() {
@@ -88,7 +88,7 @@ void Experiment::step() {
       throw NumericalError("reward: not finite at t = " + std::to_string(world_.time()) + " s");
     reward_mean_ += cfg_.reward.average * (reward_ - reward_mean_);
     factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
-    controller_.set_learning_factor(factor_);
+    controller_->set_learning_factor(factor_);
   }
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
@@ -99,6 +99,8 @@ void Experiment::set_controller(control::Controller& controller) {
   controller_ = &controller;
   inspect_.assign(controller.inspectable_names().size(), 0.0);
   inspect_fresh_ = false;
+  // the new brain learns at the factor the reward has reached
+  if (reward_fn_) controller_->set_learning_factor(factor_);
 }
 
 ExperimentState Experiment::state() const {
@@ -135,7 +137,7 @@ void Experiment::restore(const ExperimentState& s) {
   reward_mean_ = s.reward_mean;
   if (reward_fn_) {
     factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
-    controller_.set_learning_factor(factor_);
+    controller_->set_learning_factor(factor_);
   }
   // the controller was restored before: read its inspectables again when asked
   inspect_fresh_ = false;
