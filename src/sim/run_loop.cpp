@@ -35,8 +35,6 @@ StopSignals::StopSignals() {
 }
 
 StopSignals::~StopSignals() {
-  // after a stop signal the program is winding down to exit 130: more signals must not kill it
-  if (g_stop_signal) return;
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
 }

@@ -12,16 +12,16 @@
 
 namespace playful::sim {
 
-/// Catches SIGINT and SIGTERM while it lives and restores the old handlers after, unless one of
-/// them came: then its handler stays, so that the program winds down to its exit status 130. It
-/// spans the whole run, the outputs included: a second signal while the summary is written (a
-/// batch system signals every process of a job, and the sweep runner forwards the same signal)
-/// must not kill the program before its summary is on disk, nor after.
+/// Catches SIGINT and SIGTERM while it lives and restores the old handlers after (a program
+/// embedding the library, Python's for one, gets its own back). It spans the whole run, the
+/// outputs included: a second signal while the summary is written (a batch system signals every
+/// process of a job, and the sweep runner forwards the same signal) must not kill the program
+/// before its summary is on disk.
 class StopSignals {
  public:
   /// installs the handlers and clears any earlier signal
   StopSignals();
-  /// restores the handlers that were there before, if no stop signal came
+  /// restores the handlers that were there before
   ~StopSignals();
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;

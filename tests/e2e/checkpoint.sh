@@ -117,15 +117,19 @@ wait $pid; code=$?
   fail "interrupted csv.gz run: series.csv.gz missing, damaged or left as .part"
 [ "$(zcat long_gz/series.csv.gz | wc -l)" -gt 2 ] && pass || fail "interrupted series.csv.gz has no rows"
 # a burst of SIGTERMs (a batch system signals every process of the job, and a runner forwards
-# the same signal): the later ones, which come while the outputs are written, do not kill it
+# the same signal): the later ones, which come while the outputs are written, do not stop them
+# being written. One that comes after, once the handlers are given back on the way out, may
+# still end the process by the signal (143) rather than with 130: the summary is there either way
 "$prog" --quiet --seed 1 --simtime 1h --out burst & pid=$!
 for _ in $(seq 1 300); do [ -e burst/series.csv.part ] && break; sleep 0.1; done
 sleep 1
 for _ in $(seq 1 400); do kill -TERM $pid 2>/dev/null || break; sleep 0.005; done
 wait $pid; code=$?
-[ $code -eq 130 ] && pass || fail "a burst of SIGTERMs -> exit $code, expected 130"
+[ $code -eq 130 ] || [ $code -eq 143 ] && pass || fail "a burst of SIGTERMs -> exit $code, expected 130 or 143"
 grep -q '"status": "interrupted"' burst/summary.json 2>/dev/null && pass ||
   fail "a burst of SIGTERMs: no summary with status interrupted"
+[ -s burst/series.csv ] && [ ! -e burst/series.csv.part ] && pass ||
+  fail "a burst of SIGTERMs: series.csv not finished"
 # the interrupted run saved where it stopped, and that checkpoint can be resumed
 [ -s long/checkpoint.json ] && pass || fail "the interrupted run wrote no checkpoint"
 "$prog" --quiet --seed 1 --no-plots --simtime 0s --resume long/checkpoint.json --out long_resumed && pass ||
