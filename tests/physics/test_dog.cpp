@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "playful/physics/bodies/dog.hpp"
+#include "rig.hpp"
 
 namespace playful::physics {
 namespace {
@@ -21,22 +22,8 @@ WorldConfig reference_world(Stepper stepper = Stepper::quick) {
   return w;
 }
 
-// steps `seconds` of simulated time with constant motor values
-void run(World& world, Robot& robot, const std::vector<double>& y, double seconds) {
-  robot.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
-  for (int i = 0; i < n; ++i) world.step();
-}
-
-// the fastest linear speed of any of the robot's bodies, m/s
-double max_speed(const ServoRobot& robot) {
-  double v = 0;
-  for (const Body* b : robot.bodies()) {
-    const Vec3 u = b->linear_velocity();
-    v = std::max(v, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
-  }
-  return v;
-}
+using test::max_speed;
+using test::run;
 
 // the z component of the main body's up axis: 1 upright, 0 on its side
 double uprightness(const Robot& robot) { return robot.main_body().pose().rotation[8]; }

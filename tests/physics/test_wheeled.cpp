@@ -12,6 +12,7 @@
 
 #include "playful/physics/bodies/wheeled.hpp"
 #include "playful/physics/robot.hpp"
+#include "rig.hpp"
 
 // the user-side example of docs/bodies.md, verbatim (a test below checks that the page has it)
 // [crawler]
@@ -62,20 +63,8 @@ WorldConfig world_config(Stepper stepper = Stepper::quick) {
   return w;
 }
 
-void run(World& world, Robot& robot, const std::vector<double>& y, double seconds) {
-  robot.act(y);
-  const int n = static_cast<int>(std::lround(seconds / world.config().timestep));
-  for (int i = 0; i < n; ++i) world.step();
-}
-
-double max_speed(const ServoRobot& robot) {
-  double v = 0;
-  for (const Body* b : robot.bodies()) {
-    const Vec3 u = b->linear_velocity();
-    v = std::max(v, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
-  }
-  return v;
-}
+using test::max_speed;
+using test::run;
 
 // heading of the chassis' x axis in the plane, rad
 double heading(const Body& b) {
