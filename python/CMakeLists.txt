@@ -23,6 +23,14 @@ endforeach()
 add_custom_target(playful_python_files ALL DEPENDS ${copied})
 add_dependencies(_playful playful_python_files)
 
+# cmake --install puts the package, module and Python files, under the prefix's site-packages
+# (for the interpreter it was built for): PYTHONPATH=<prefix>/<that folder> imports it
+set(PLAYFUL_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    CACHE STRING "where cmake --install puts the playful Python package, below the prefix")
+install(TARGETS _playful LIBRARY DESTINATION ${PLAYFUL_PYTHON_INSTALL_DIR}/playful)
+install(FILES ${PLAYFUL_PY_FILES} DESTINATION ${PLAYFUL_PYTHON_INSTALL_DIR}/playful)
+
 if(PLAYFUL_BUILD_TESTS)
   find_program(BASH bash REQUIRED)
   # pytest (python3-pytest); without it each test is skipped

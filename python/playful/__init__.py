@@ -174,6 +174,16 @@ class Experiment(_playful.Experiment):
         docs/python.md)."""
         super().set_controller(fn)
 
+    def set_reward(self, fn: Optional[Callable[["Experiment"], float]]) -> None:
+        """Scales the brain's learning by a reward written in Python, as ``reward.kind`` does
+        with a built-in one: ``fn(experiment) -> r`` is called after every control step (read
+        ``position``, ``velocity``, ``angular_velocity``, ``sensors``, ``motors``, ``time``;
+        do not step it from there), its running mean (``reward.average``) gives the learning
+        factor 1 - ``reward.gain`` tanh(mean), and ``reward`` and ``learning_factor`` join the
+        columns. A reward that is not a finite number raises Diverged. None goes back to the
+        configured ``reward.kind``. Each call costs a few microseconds (docs/python.md)."""
+        super().set_reward(fn)
+
     def render(self, width: int = 640, height: int = 480) -> np.ndarray:
         """The frame the program's ``--frames`` would draw now, (height, width, 3) uint8,
         headless (OSMesa); the follow camera moves on in simulated time as in a video."""

@@ -27,6 +27,7 @@
 #include "playful/sim/checkpoint.hpp"
 #include "playful/sim/programs.hpp"
 #include "playful/sim/recorder.hpp"
+#include "playful/sim/reward.hpp"
 
 namespace py = pybind11;
 using namespace playful;
@@ -102,6 +103,29 @@ class PythonController final : public control::Controller {
       y[i] = std::clamp(v[i], -1.0, 1.0);
     }
   }
+  py::object fn_;
+};
+
+// A reward written in Python: fn(experiment) -> a finite number, called after every control
+// step with the GIL taken; the function goes with the GIL held.
+class PythonReward {
+ public:
+  explicit PythonReward(py::object fn) : fn_(std::move(fn)) {}
+  ~PythonReward() {
+    py::gil_scoped_acquire gil;
+    fn_ = py::object();
+  }
+  PythonReward(const PythonReward&) = delete;
+  PythonReward& operator=(const PythonReward&) = delete;
+  // the reward of the step just taken, `owner` being the Python experiment it is given
+  double operator()(const py::handle& owner) const {
+    py::gil_scoped_acquire gil;
+    const double r = fn_(owner).cast<double>();
+    if (!std::isfinite(r)) throw NumericalError("reward: the Python reward is not finite");
+    return r;
+  }
+
+ private:
   py::object fn_;
 };
 
@@ -289,6 +313,26 @@ class PyExperiment {
       python_ = std::move(c);
     }
     // the inspectables are the active controller's
+    columns_ = sim::series_columns(e());
+    row_.assign(columns_.size(), 0.0);
+  }
+
+  // fn(experiment) -> reward after each step, or None for the configured reward (reward.*)
+  void set_reward(const py::object& fn) {
+    BusyGuard guard(busy_);
+    if (fn.is_none()) {
+      e().set_reward(sim::make_reward(e().config().reward));
+    } else {
+      if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_reward: not callable");
+      auto reward = std::make_shared<PythonReward>(fn);
+      e().set_reward([this, reward](const sim::Experiment&) {
+        py::gil_scoped_acquire gil;
+        // the existing Python object of this experiment, not a new one
+        const py::object owner = py::cast(this, py::return_value_policy::reference);
+        return (*reward)(owner);
+      });
+    }
+    // the reward's columns come and go with it
     columns_ = sim::series_columns(e());
     row_.assign(columns_.size(), 0.0);
   }
@@ -525,6 +569,29 @@ PYBIND11_MODULE(_playful, m) {
           },
           "the main body's position, (3,) m")
       .def_property_readonly(
+          "velocity",
+          [](const PyExperiment& x) {
+            const auto v = x.e().robot().main_body().linear_velocity();
+            return to_array(std::span<const double>(v.data(), 3));
+          },
+          "the main body's linear velocity, (3,) m/s")
+      .def_property_readonly(
+          "angular_velocity",
+          [](const PyExperiment& x) {
+            const auto w = x.e().robot().main_body().angular_velocity();
+            return to_array(std::span<const double>(w.data(), 3));
+          },
+          "the main body's angular velocity, (3,) rad/s, world frame")
+      .def_property_readonly(
+          "rewarded", [](const PyExperiment& x) { return x.e().rewarded(); },
+          "True when a reward scales the learning")
+      .def_property_readonly(
+          "reward", [](const PyExperiment& x) { return x.e().reward(); },
+          "the reward of the last step (0 without one)")
+      .def_property_readonly(
+          "learning_factor", [](const PyExperiment& x) { return x.e().learning_factor(); },
+          "the factor on the brain's next learning step: 1 - reward.gain tanh(mean reward)")
+      .def_property_readonly(
           "brain", [](PyExperiment& x) { return BrainView{&x}; }, py::keep_alive<0, 1>(),
           "the program's brain (its matrices as copies)")
       .def_property_readonly("python_controller", &PyExperiment::python_controller,
@@ -541,6 +608,8 @@ PYBIND11_MODULE(_playful, m) {
            "continues from a checkpoint.json of the same program, seed and parameters")
       .def("set_controller", &PyExperiment::set_controller, py::arg("fn"),
            "drives the robot with fn(x) -> y from the next step on; None: the brain again")
+      .def("set_reward", &PyExperiment::set_reward, py::arg("fn"),
+           "scales the learning by fn(experiment) -> reward after each step; None: reward.*")
       .def(
           "params", [](const PyExperiment& x) { return param_listing(x.params()); },
           "the parameters, as playful.params lists them");

@@ -285,6 +285,59 @@ def test_python_controller_errors():
     assert e.motors.tolist() == [1.0, -1.0]
 
 
+def test_python_reward_reproduces_the_speed_reward():
+    settings = {"reward.average": 0.05, "reward.scale": 0.5}
+    builtin = playful.Experiment("sphere", seed=3, set={**settings, "reward.kind": "speed"})
+    py = playful.Experiment("sphere", seed=3, set=settings)
+    assert not py.rewarded and "reward" not in py.columns
+
+    # the speed reward of sim::make_reward, written in Python
+    seen = []
+
+    def speed(e):
+        seen.append(e.time)
+        v = e.velocity
+        return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / 0.5 - 1
+
+    py.set_reward(speed)
+    assert py.rewarded and py.columns == builtin.columns
+    builtin.step(400)
+    py.step(400)
+    assert len(seen) == 400 and seen[-1] == py.time
+    assert py.reward == builtin.reward and py.learning_factor == builtin.learning_factor
+    assert py.learning_factor != 1.0
+    assert np.array_equal(py.brain.C, builtin.brain.C)
+    assert np.array_equal(py.position, builtin.position)
+    assert py.inspectables() == builtin.inspectables()
+    # None goes back to the configured reward: here none, and the factor to 1
+    py.set_reward(None)
+    assert not py.rewarded and py.learning_factor == 1.0 and "reward" not in py.columns
+    py.step(5)
+    assert py.reward == 0.0
+
+
+def test_python_reward_errors():
+    e = playful.Experiment("sphere", seed=1)
+    with pytest.raises(TypeError):
+        e.set_reward(3)
+    e.set_reward(lambda e: math.nan)
+    with pytest.raises(playful.Diverged, match="reward: the Python reward is not finite"):
+        e.step(1)
+
+    def boom(e):
+        raise ZeroDivisionError("boom")
+
+    e = playful.Experiment("sphere", seed=1)
+    e.set_reward(boom)
+    with pytest.raises(ZeroDivisionError, match="boom"):
+        e.step(2)
+    # stepping from inside the reward is refused
+    e = playful.Experiment("sphere", seed=1)
+    e.set_reward(lambda x: x.step(1) and 0.0)
+    with pytest.raises(RuntimeError, match="already in use"):
+        e.step(1)
+
+
 def test_dep_brain_has_its_matrices():
     kind = brain_kind_key("sphere")
     e = playful.Experiment("sphere", seed=1, set={kind: "dep"})

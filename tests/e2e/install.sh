@@ -16,4 +16,18 @@ cmake --build "$scratch/build" -j 2 >/dev/null
 "$scratch/build/my_robot" --simtime 3s --quiet --out "$scratch/run" --no-plots
 grep -q '"status": "ok"' "$scratch/run/summary.json"
 test "$(wc -l < "$scratch/run/series.csv")" -gt 10
+# the Python package, when the build has it, imports from the prefix and steps an experiment
+module=$(find "$build/python/playful" -maxdepth 1 -name '_playful*.so' 2>/dev/null | head -n 1)
+if [ -n "$module" ]; then
+  site=$(find "$scratch/prefix" -type d -name site-packages | head -n 1)
+  test -f "$site/playful/__init__.py" && test -f "$site/playful/$(basename "$module")"
+  python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+  (cd "$scratch" && PYTHONPATH="$site" "$python" -c '
+import playful, sys
+assert playful.__file__.startswith(sys.argv[1]), playful.__file__
+e = playful.Experiment("sphere", seed=1).step(50)
+assert e.steps == 50 and e.sensors.shape == (6,)
+' "$site")
+  echo "install: the Python package imported from the prefix and stepped"
+fi
 echo "install: the outside project built against the installed package and ran"
