@@ -1,10 +1,12 @@
 // cost of one control step with learning, for n = m = 2 ... 36 (25: the long snake): the
-// homeokinetic brain, frozen and learning, and the DEP brain (docs/performance.md).
+// homeokinetic brain, frozen and learning, taught by a cross-motor coupling, and the DEP brain
+// (docs/performance.md, docs/guided.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "playful/control/coupling.hpp"
 #include "playful/control/dep.hpp"
 #include "playful/control/homeokinesis.hpp"
 
@@ -32,6 +34,25 @@ void BM_Step(benchmark::State& state) {
   state.SetLabel("n=m=" + std::to_string(n));
 }
 
+// the homeokinetic step taught each time by the shift coupling of its last output
+void BM_HomeokinesisCoupledStep(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  pc::Homeokinesis brain(n, n);
+  const auto coupling = pc::MotorCoupling::shift(n, 1, 0.4);
+  std::vector<double> x(n), y(n), target(n);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = 0.5 * std::sin(0.01 * static_cast<double>(t + 7 * i)) + 0.5 * y[i];
+    coupling.targets(y, target);
+    brain.set_motor_teaching(target, 1.0);
+    brain.step(x, y);
+    benchmark::DoNotOptimize(y.data());
+    ++t;
+  }
+  state.SetLabel("n=m=" + std::to_string(n));
+}
+
 // the names the benchmark tables use
 void BM_HomeokinesisStep(benchmark::State& s) { BM_Step<pc::Homeokinesis, true>(s); }
 void BM_HomeokinesisFrozenStep(benchmark::State& s) { BM_Step<pc::Homeokinesis, false>(s); }
@@ -41,6 +62,7 @@ void BM_DepStep(benchmark::State& s) { BM_Step<pc::Dep, true>(s); }
 
 BENCHMARK(BM_HomeokinesisStep)->Arg(2)->Arg(6)->Arg(12)->Arg(18)->Arg(25)->Arg(36);
 BENCHMARK(BM_HomeokinesisFrozenStep)->Arg(12)->Arg(36);
+BENCHMARK(BM_HomeokinesisCoupledStep)->Arg(2)->Arg(6)->Arg(12)->Arg(18)->Arg(25)->Arg(36);
 BENCHMARK(BM_DepStep)->Arg(2)->Arg(12)->Arg(25)->Arg(36);
 
 BENCHMARK_MAIN();

@@ -29,6 +29,18 @@ double Controller::inspectable(std::size_t index) const {
   return inspect_buffer_[index];
 }
 
+void Controller::set_motor_teaching(std::span<const double> target, double) {
+  if (target.size() != m_)
+    throw std::invalid_argument("controller: motor teaching of " + std::to_string(target.size()) +
+                                " values for " + std::to_string(m_) + " motors");
+}
+
+void Controller::set_sensor_teaching(std::span<const double> target, double) {
+  if (target.size() != n_)
+    throw std::invalid_argument("controller: sensor teaching of " + std::to_string(target.size()) +
+                                " values for " + std::to_string(n_) + " sensors");
+}
+
 std::string Controller::state_json() const { return "{}"; }
 
 void Controller::restore_state_json(const std::string& text) {

@@ -190,6 +190,14 @@ Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfi
   dS_.setZero(n_, n_);
   dh_.setZero(m_);
   db_.setZero(n_);
+  teach_y_.setZero(m_);
+  teach_delta_.setZero(m_);
+  teach_step_.setZero(m_);
+  teach_rhs_.setZero(n_);
+  teach_R_.setZero(m_, m_);
+  teach_M_.setZero(m_, m_);
+  teach_AtA_.setZero(m_, m_);
+  teach_llt_ = Eigen::LLT<Eigen::MatrixXd>(m_);
 
   // the loop as it stands at rest, its feedback solved once (a brain is copied on restore, and
   // an eigen solver that never ran has no status to copy)
@@ -345,11 +353,53 @@ void Homeokinesis::run(std::span<const double> x, std::span<double> y, bool lear
     y_buf_(i, now) = yi;
     y[static_cast<std::size_t>(i)] = yi;
   }
+  // a teaching signal holds for one step, learned from or not
+  teach_gain_ = 0;
   ++t_;
 }
 
 void Homeokinesis::set_learning_factor(double factor) {
   learning_factor_ = std::isfinite(factor) ? std::clamp(factor, 0.0, 10.0) : 1.0;
+}
+
+void Homeokinesis::set_motor_teaching(std::span<const double> target, double gain) {
+  Controller::set_motor_teaching(target, gain);
+  for (Eigen::Index i = 0; i < m_; ++i)
+    teach_y_(i) = std::clamp(target[static_cast<std::size_t>(i)], -kTeachLimit, kTeachLimit);
+  teach_gain_ = std::isfinite(gain) && gain > 0 && teach_y_.allFinite() ? gain : 0.0;
+}
+
+void Homeokinesis::set_sensor_teaching(std::span<const double> target, double gain) {
+  Controller::set_sensor_teaching(target, gain);
+  // the motor output that the self-model says gives `target` from the last sensors
+  teach_rhs_ = Eigen::Map<const Eigen::VectorXd>(target.data(), n_) - b_;
+  if (t_ >= 1) teach_rhs_.noalias() -= S_ * x_buf_.col(slot(t_ - 1));
+  teach_AtA_.noalias() = A_.transpose() * A_;
+  teach_AtA_.diagonal().array() += kTeachRegulariser;
+  teach_llt_.compute(teach_AtA_);
+  teach_step_.noalias() = A_.transpose() * teach_rhs_;
+  teach_llt_.solveInPlace(teach_step_);
+  set_motor_teaching(std::span<const double>(teach_step_.data(), teach_step_.size()), gain);
+}
+
+void Homeokinesis::add_teaching() {
+  // the error of the last motor output, through g': delta = G' (y_G - y)
+  const Eigen::Index last = slot(t_ - 1);
+  const auto y = y_buf_.col(last);
+  teach_delta_ = (1.0 - y.array().square()) * (teach_y_ - y).array();
+  // the metric P = ((G' R)(G' R)^T + reg I)^{-1}, R = C A: the step in motor space that moves
+  // the motor output the most for its size, as in lpzrobots' SeMoX and InvertMotorNStep
+  teach_R_.noalias() = C_ * A_;
+  for (Eigen::Index i = 0; i < m_; ++i) teach_R_.row(i) *= 1.0 - y(i) * y(i);
+  teach_M_.noalias() = teach_R_ * teach_R_.transpose();
+  teach_M_.diagonal().array() += kTeachRegulariser;
+  teach_llt_.compute(teach_M_);
+  teach_step_ = teach_delta_;
+  teach_llt_.solveInPlace(teach_step_);
+  // dC += gain epsC P delta x^T, dh += gain epsC P delta
+  const double rate = teach_gain_ * cfg_.epsC;
+  dC_.noalias() += rate * teach_step_ * x_buf_.col(last).transpose();
+  dh_ += rate * teach_step_;
 }
 
 void Homeokinesis::learn_controller(double factor) {
@@ -365,6 +415,9 @@ void Homeokinesis::learn_controller(double factor) {
     dC_.noalias() += (cfg_.epsC * cfg_.harmony) * Atxi_ * x_learn_.transpose();
     dh_ += (cfg_.epsC * cfg_.harmony) * Atxi_;
   }
+
+  // a teaching signal joins the step, unscaled by the reward
+  if (teach_gain_ > 0 && t_ >= 1) add_teaching();
 
   // clip elementwise and apply
   if (!finite(dC_) || !finite(dh_)) {

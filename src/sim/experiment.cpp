@@ -18,6 +18,7 @@ void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
   t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
   noise.bind(t, "noise");
   reward.bind(t, "reward");
+  guide.bind(t, "guide");
 }
 
 namespace {
@@ -43,7 +44,8 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
       x_(robot.sensor_count(), 0.0),
       x_noisy_(robot.sensor_count(), 0.0),
       y_(robot.motor_count(), 0.0),
-      inspect_(controller.inspectable_names().size(), 0.0) {
+      inspect_(controller.inspectable_names().size(), 0.0),
+      teach_(robot.motor_count(), 0.0) {
   cfg_.validate();
   check_controller_sizes(controller, robot);
   // hold the robot at the start if asked
@@ -52,6 +54,13 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
     holding_ = true;
   }
   reward_fn_ = make_reward(cfg_.reward);
+  if (auto coupling = cfg_.guide.coupling_for(robot.motor_count()))
+    teacher_fn_ = make_teacher(std::move(*coupling), cfg_.guide.gain);
+}
+
+void Experiment::set_teacher(TeacherFunction teacher) {
+  teacher_fn_ = std::move(teacher);
+  teach_gain_ = 0;
 }
 
 void Experiment::set_reward(RewardFunction reward) {
@@ -71,6 +80,15 @@ void Experiment::step() {
   robot_.sense(x_);
   x_noisy_ = x_;
   noise_.add(x_noisy_);
+  // the teaching target, from the state the last step reached
+  teach_gain_ = 0;
+  if (teacher_fn_ && steps_ > 0) {
+    teach_gain_ = teacher_fn_(*this, teach_);
+    if (!std::isfinite(teach_gain_) || teach_gain_ < 0)
+      throw NumericalError("teacher: gain " + format_real(teach_gain_) + " at t = " +
+                           format_real(world_.time()) + " s is not a finite number >= 0");
+    if (teach_gain_ > 0) controller_->set_motor_teaching(teach_, teach_gain_);
+  }
   // control
   if (cfg_.learning)
     controller_->step(x_noisy_, y_);

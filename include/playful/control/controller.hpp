@@ -44,6 +44,15 @@ class Controller {
   /// behaviour-based reinforcement asks (sim::RewardConfig); a controller whose learning cannot
   /// be scaled so ignores it
   virtual void set_learning_factor(double factor) { (void)factor; }
+  /// a teaching signal for the coming learning step only: pulls the motor output of the last
+  /// step towards `target` (m values, each clipped to [-0.95, 0.95]) with strength `gain` (0:
+  /// none), added to the controller's own learning (guided self-organisation); a controller
+  /// that cannot be taught ignores it. Throws std::invalid_argument on a wrong size.
+  virtual void set_motor_teaching(std::span<const double> target, double gain);
+  /// distal teaching for the coming learning step: a sensor target (n values) that the
+  /// controller turns into a motor target through its self-model, then as set_motor_teaching;
+  /// a controller without a self-model ignores it. Throws std::invalid_argument on a wrong size.
+  virtual void set_sensor_teaching(std::span<const double> target, double gain);
   /// everything the controller has learned or counted, as JSON text (doubles round-trip
   /// exactly), for checkpoints; "{}" for a controller without state
   virtual std::string state_json() const;

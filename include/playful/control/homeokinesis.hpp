@@ -204,6 +204,23 @@ class Homeokinesis : public Controller {
   void set_learning_factor(double factor) override;
   /// the factor set last (1 by default)
   double learning_factor() const { return learning_factor_; }
+  /// motor teaching for the coming learning step (then dropped): with y the last motor output,
+  /// x the sensors it came from and G' = diag(1 - y^2), the error delta = G' (target - y) is
+  /// sent through the metric P = ((G' R)(G' R)^T + kTeachRegulariser I)^{-1}, R = C A, and
+  /// dC += gain epsC P delta x^T, dh += gain epsC P delta are added to the step before its clip.
+  /// Not scaled by the learning factor. Throws std::invalid_argument on a wrong size.
+  void set_motor_teaching(std::span<const double> target, double gain) override;
+  /// distal teaching: the motor target y_G = A^+ (target - S x - b), A^+ = (A^T A +
+  /// kTeachRegulariser I)^{-1} A^T, x the last sensors, then as set_motor_teaching
+  void set_sensor_teaching(std::span<const double> target, double gain) override;
+  /// the motor target of the pending teaching, clipped (valid while teaching_gain() > 0)
+  const Eigen::VectorXd& teaching_target() const { return teach_y_; }
+  /// the gain of the pending teaching (0: none)
+  double teaching_gain() const { return teach_gain_; }
+  /// the regulariser of the teaching metric and of A^+
+  static constexpr double kTeachRegulariser = 1e-3;
+  /// motor targets are clipped to [-kTeachLimit, kTeachLimit]
+  static constexpr double kTeachLimit = 0.95;
   /// the loop Jacobian L = A G' C + S of the last evaluated step (n x n)
   const Eigen::MatrixXd& loop_jacobian() const { return ws_.L; }
   /// learning steps skipped because an update came out non-finite (never expected)
@@ -228,6 +245,7 @@ class Homeokinesis : public Controller {
  private:
   void run(std::span<const double> x, std::span<double> y, bool learn);
   void learn_controller(double factor);
+  void add_teaching();
   void learn_model(Eigen::Index past, double factor);
   void sample_feedback();
   void build_inspectables();
@@ -256,6 +274,12 @@ class Homeokinesis : public Controller {
   Eigen::MatrixXd dC_, dA_, dS_;
   Eigen::VectorXd dh_, db_;
   Eigen::MatrixXd feedback_L_;  // L at the last feedback sample
+
+  // teaching: the pending target and gain, and the metric's workspace (m x m, n x n)
+  Eigen::VectorXd teach_y_, teach_delta_, teach_step_, teach_rhs_;
+  double teach_gain_ = 0;
+  Eigen::MatrixXd teach_R_, teach_M_, teach_AtA_;
+  Eigen::LLT<Eigen::MatrixXd> teach_llt_;
   mutable Eigen::EigenSolver<Eigen::MatrixXd>
       eig_;  // the solve, run by feedback() when the sample is new
 

@@ -14,6 +14,7 @@
 #include "playful/physics/arena.hpp"
 #include "playful/physics/robot.hpp"
 #include "playful/physics/world.hpp"
+#include "playful/sim/guide.hpp"
 #include "playful/sim/reward.hpp"
 
 namespace playful::sim {
@@ -25,10 +26,11 @@ struct ExperimentConfig {
   bool learning = true;        ///< false: the controller acts with its learned state frozen
   control::NoiseConfig noise;  ///< sensor noise added before the controller sees the sensors
   RewardConfig reward;         ///< the reward that scales the brain's learning (docs/guided.md)
+  GuideConfig guide;           ///< the teaching by cross-motor coupling (docs/guided.md)
   /// throws InputError naming the bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "experiment") const;
-  /// declares every member under "<prefix>.<member>", the noise under "noise." and the reward
-  /// under "reward."
+  /// declares every member under "<prefix>.<member>", the noise under "noise.", the reward
+  /// under "reward." and the teaching under "guide."
   void bind(ParamTable& table, const std::string& prefix = "experiment");
 };
 
@@ -101,6 +103,16 @@ class Experiment {
   double reward() const { return reward_; }
   /// the learning factor the brain's next step uses: 1 - gain tanh(mean reward); 1 without one
   double learning_factor() const { return factor_; }
+  /// replaces the teaching (config().guide's coupling, if any) by `teacher`, called before
+  /// every control step but the first to fill the motor target; the gain it returns (0: none)
+  /// scales the brain's step towards it. An empty function turns the teaching off.
+  void set_teacher(TeacherFunction teacher);
+  /// true when a coupling or a teacher teaches the brain
+  bool taught() const { return static_cast<bool>(teacher_fn_); }
+  /// the motor target given before the last step (valid when taught() and teaching_gain() > 0)
+  std::span<const double> teaching_target() const { return teach_; }
+  /// the teaching gain given before the last step (0: none)
+  double teaching_gain() const { return teach_gain_; }
   /// the parts
   physics::World& world() const { return world_; }
   /// the robot
@@ -136,6 +148,9 @@ class Experiment {
   bool holding_ = false;
   RewardFunction reward_fn_;
   double reward_ = 0, reward_mean_ = 0, factor_ = 1;
+  TeacherFunction teacher_fn_;
+  std::vector<double> teach_;  // the motor target, m values
+  double teach_gain_ = 0;
 };
 
 }  // namespace playful::sim

@@ -1,0 +1,150 @@
+// test_guide.cpp: teaching by cross-motor coupling in the experiment loop. The target handed to
+// the brain before each step is the coupling's map of the last motors, the taught brain learns
+// otherwise than its untaught twin, a teacher function replaces the coupling, a taught run is
+// restored bit for bit, and bad settings are refused by name.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "playful/control/coupling.hpp"
+#include "playful/errors.hpp"
+#include "playful/params.hpp"
+#include "playful/physics/bodies/snake.hpp"
+#include "playful/sim/brains.hpp"
+#include "playful/sim/experiment.hpp"
+#include "playful/sim/guide.hpp"
+
+namespace {
+
+using namespace playful;
+
+// a homeokinetic snake on the floor
+struct Rig {
+  explicit Rig(sim::GuideConfig guide) : world(physics::WorldConfig{}, 1), robot(world, {}) {
+    brain.kind = sim::BrainKind::homeokinesis;
+    brain.homeokinesis.c0 = 1.2;
+    controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
+    cfg.guide = guide;
+    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr, cfg, 3);
+  }
+  physics::World world;
+  physics::Snake robot;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig cfg;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+sim::GuideConfig shift_by(int k, double gain = 2.0) {
+  sim::GuideConfig g;
+  g.coupling = sim::CouplingKind::shift;
+  g.shift = k;
+  g.gain = gain;
+  return g;
+}
+
+}  // namespace
+
+TEST(Guide, TheTargetIsTheCouplingOfTheLastMotors) {
+  Rig rig(shift_by(2));
+  ASSERT_TRUE(rig.experiment->taught());
+  const std::size_t m = rig.robot.motor_count();
+  const auto coupling = control::MotorCoupling::shift(m, 2, 0.4);
+  std::vector<double> last(m), want(m);
+  rig.experiment->step();
+  EXPECT_EQ(rig.experiment->teaching_gain(), 0.0) << "nothing to copy before the first step";
+  int pulled = 0;
+  for (int k = 0; k < 200; ++k) {
+    const auto y = rig.experiment->motors();
+    last.assign(y.begin(), y.end());
+    rig.experiment->step();
+    coupling.targets(last, want);
+    const auto t = rig.experiment->teaching_target();
+    ASSERT_EQ(std::vector<double>(t.begin(), t.end()), want) << "step " << k;
+    EXPECT_EQ(rig.experiment->teaching_gain(), 2.0);
+    for (std::size_t i = 0; i < m; ++i) pulled += want[i] != std::clamp(last[i], -0.95, 0.95);
+  }
+  EXPECT_GT(pulled, 0) << "some motors were pulled towards their sources";
+}
+
+TEST(Guide, ATaughtBrainLearnsOtherwiseThanItsTwin) {
+  Rig taught(shift_by(2)), plain(sim::GuideConfig{});
+  EXPECT_FALSE(plain.experiment->taught());
+  for (int k = 0; k < 300; ++k) {
+    taught.experiment->step();
+    plain.experiment->step();
+  }
+  EXPECT_NE(taught.controller->state_json(), plain.controller->state_json());
+  // gain 0 is no teaching at all: the same run bit for bit
+  Rig zero(shift_by(2, 0.0));
+  Rig none(sim::GuideConfig{});
+  for (int k = 0; k < 300; ++k) {
+    zero.experiment->step();
+    none.experiment->step();
+  }
+  EXPECT_EQ(zero.controller->state_json(), none.controller->state_json());
+}
+
+TEST(Guide, ATeacherFunctionReplacesTheCoupling) {
+  Rig rig(shift_by(2));
+  int calls = 0;
+  rig.experiment->set_teacher([&calls](const sim::Experiment&, std::span<double> target) {
+    ++calls;
+    for (double& t : target) t = 0.5;
+    return 0.25;
+  });
+  for (int k = 0; k < 10; ++k) rig.experiment->step();
+  EXPECT_EQ(calls, 9) << "called before every step but the first";
+  EXPECT_EQ(rig.experiment->teaching_gain(), 0.25);
+  EXPECT_EQ(rig.experiment->teaching_target()[0], 0.5);
+  // a teacher's bad gain stops the run
+  rig.experiment->set_teacher([](const sim::Experiment&, std::span<double>) { return -1.0; });
+  EXPECT_THROW(rig.experiment->step(), NumericalError);
+  rig.experiment->set_teacher({});
+  EXPECT_FALSE(rig.experiment->taught());
+}
+
+TEST(Guide, ATaughtRunRestoresBitForBit) {
+  Rig a(shift_by(-2));
+  for (int k = 0; k < 80; ++k) a.experiment->step();
+  const auto saved = a.experiment->state();
+  const std::string brain = a.controller->state_json();
+  const auto world = a.world.state();
+  for (int k = 0; k < 80; ++k) a.experiment->step();
+
+  Rig b(shift_by(-2));
+  b.world.restore(world);
+  b.controller->restore_state_json(brain);
+  b.experiment->restore(saved);
+  for (int k = 0; k < 80; ++k) b.experiment->step();
+  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+}
+
+TEST(Guide, BadSettingsAreRefusedByName) {
+  ParamTable t;
+  sim::GuideConfig g;
+  g.bind(t);
+  EXPECT_THROW(t.set("guide.coupling", "wave"), InputError);
+  EXPECT_THROW(t.set("guide.threshold", "1.5"), InputError);
+  EXPECT_THROW(t.set("guide.shift", "100"), InputError);
+  t.set("guide.coupling", "perm");
+  t.set("guide.perm", "1,0,2");
+  EXPECT_EQ(g.coupling, sim::CouplingKind::perm);
+  // the permutation must fit the robot
+  try {
+    (void)g.coupling_for(4);
+    FAIL() << "3 values for 4 motors";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("guide.perm: 3 values for 4 motors"), std::string::npos);
+  }
+  t.set("guide.perm", "1,0,2.5");
+  EXPECT_THROW((void)g.coupling_for(3), InputError);
+  t.set("guide.perm", "1,0,3");
+  EXPECT_THROW((void)g.coupling_for(3), InputError);
+  t.set("guide.perm", "1,2,0");
+  EXPECT_EQ(g.coupling_for(3)->permutation(), (std::vector<std::size_t>{1, 2, 0}));
+}
