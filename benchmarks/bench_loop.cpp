@@ -9,7 +9,8 @@
 // - BM_LongSnake*: the long_snake program's setup (sim::long_snake_setup, n = m = 25, one physics
 //   step per control step): its bare physics, its whole control step and its brain step alone,
 //   fed the noisy sensor values of the running snake; the brain's share of the control step is
-//   BM_LongSnakeBrain / BM_LongSnakeControlStep.
+//   BM_LongSnakeBrain / BM_LongSnakeControlStep; BM_LongSnakeControlStep/1 is the same step taught
+//   by a cross-motor coupling (docs/guided.md).
 // Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid),
 // QuickStep's over-relaxation in tenths (13 = ODE's 1.3, the dog's; 10 = plain Gauss-Seidel).
 // Counter "x_realtime": simulated seconds per wall second.
@@ -190,8 +191,14 @@ struct LongSnake {
   std::unique_ptr<playful::control::Controller> brain;
   std::unique_ptr<sim::Experiment> experiment;
 
-  LongSnake() {
+  // guided: taught by the shift coupling of docs/guided.md (shift 1, delay 25, gain 5)
+  explicit LongSnake(bool guided = false) {
     sim::long_snake_setup(world_config, snake_config, brain_config, experiment_config);
+    if (guided) {
+      experiment_config.guide.coupling = sim::CouplingKind::shift;
+      experiment_config.guide.delay = 25;
+      experiment_config.guide.gain = 5;
+    }
     world = std::make_unique<ph::World>(world_config, 1);
     floor = std::make_unique<ph::FlatFloor>(*world);
     snake = std::make_unique<ph::Snake>(*world, snake_config);
@@ -217,11 +224,13 @@ void BM_LongSnakeBare(benchmark::State& state) {
   state.counters["contacts"] = s.world->last_contacts();
 }
 
+// arg: 0 plain, 1 taught by a cross-motor coupling
 void BM_LongSnakeControlStep(benchmark::State& state) {
   const auto file = std::filesystem::temp_directory_path() /
                     ("playful_bench_snake_" + std::to_string(getpid()) + ".csv");
   {
-    LongSnake s;
+    LongSnake s(state.range(0) == 1);
+    state.SetLabel(state.range(0) == 1 ? "guided" : "plain");
     // the observers of a run: series.csv every 0.05 s, the standard metrics
     sim::SeriesRecorder series(*s.experiment, file, 0.05);
     sim::StandardMetrics standard(*s.experiment);
@@ -263,7 +272,7 @@ BENCHMARK(BM_BareDogArena)->Apply(loop_args);
 BENCHMARK(BM_FullControlStep)->Apply(loop_args);
 BENCHMARK(BM_DogTracking)->Apply(loop_args);
 BENCHMARK(BM_LongSnakeBare)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LongSnakeControlStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LongSnakeControlStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LongSnakeBrain)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

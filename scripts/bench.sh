@@ -91,7 +91,8 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
         split(name, p, "/"); sub("w:", "", p[2]); sub("h:", "", p[3]); sub("shadows:", "", p[4])
         row("frame " p[2] "x" p[3] (p[4] == "1" ? ", shadows" : ", no shadows") " (wall)", sprintf("%.1f ms", ms), "")
       } else if (name ~ /^BM_LongSnake/) {
-        what = name ~ /Bare/ ? "bare ODE floor, long snake (1 physics step)" : name ~ /Brain/ ? "controller step, the long snake brain, n = m = 25" : "full control step, long snake (1 physics step)"
+        what = name ~ /Bare/ ? "bare ODE floor, long snake (1 physics step)" : name ~ /Brain/ ? "controller step, the long snake brain, n = m = 25" : name ~ /\/1$/ ? "full control step, long snake, taught by a coupling (1 physics step)" : "full control step, long snake (1 physics step)"
+        sub("/0$", "", name)
         row(what, sprintf("%.1f us", t), name ~ /Brain/ ? "" : sprintf("%.0f", 0.01 / (t * 1e-6)))
         snake[name] = t
       } else if (name ~ /^BM_(BareDogArena|FullControlStep)/) {
@@ -113,6 +114,8 @@ awk -v wall="$wall" -v factor="$factor" -v simulated="$simulated" -v user="$user
     if (rss != "" && rss != "-") row("whole run, maximum resident set size", sprintf("%.1f MB", rss / 1024), "")
     if (snake["BM_LongSnakeControlStep"] > 0)
       row("ratio controller / full control step (long snake)", sprintf("%.3f", snake["BM_LongSnakeBrain"] / snake["BM_LongSnakeControlStep"]), "")
+    if (snake["BM_LongSnakeControlStep"] > 0 && snake["BM_LongSnakeControlStep/1"] > 0)
+      row("ratio taught / plain full control step (long snake)", sprintf("%.3f", snake["BM_LongSnakeControlStep/1"] / snake["BM_LongSnakeControlStep"]), "")
     for (cfg in cfgs) {
       if (v["bare " cfg] > 0) row("ratio full / bare ODE (" cfg ")", sprintf("%.2f", v["full " cfg] / v["bare " cfg]), "")
       if (v["bare " cfg] > 0) row("ratio controller n = m = 12 / physics (" cfg ")", sprintf("%.3f", c12 / v["bare " cfg]), "")

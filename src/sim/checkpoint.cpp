@@ -75,6 +75,9 @@ std::string checkpoint_json(const Checkpoint& c) {
                      {"y", c.experiment.y},
                      {"reward", c.experiment.reward},
                      {"reward_mean", c.experiment.reward_mean}};
+  // a cross-motor coupling's remembered commands, when there is one
+  if (!c.experiment.coupling_history.empty())
+    j["experiment"]["coupling_history"] = c.experiment.coupling_history;
   j["controller"] = json::parse(c.controller);
   j["recorder"] = {{"next_time", c.next_record}, {"row_at_checkpoint", c.row_at_checkpoint}};
   return j.dump(1) + "\n";
@@ -126,6 +129,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   // a checkpoint from before the rewards has none
   if (ex.value().contains("reward")) c.experiment.reward = ex.real("reward");
   if (ex.value().contains("reward_mean")) c.experiment.reward_mean = ex.real("reward_mean");
+  if (ex.value().contains("coupling_history"))
+    c.experiment.coupling_history = ex.reals("coupling_history");
   c.controller = r.object("controller").value().dump();
   const base::JsonReader recorder = r.object("recorder");
   c.next_record = recorder.real("next_time");

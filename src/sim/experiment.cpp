@@ -54,8 +54,7 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
     holding_ = true;
   }
   reward_fn_ = make_reward(cfg_.reward);
-  if (auto coupling = cfg_.guide.coupling_for(robot.motor_count()))
-    teacher_fn_ = make_teacher(std::move(*coupling), cfg_.guide.gain);
+  coupling_ = cfg_.guide.coupling_for(robot.motor_count());
 }
 
 void Experiment::set_teacher(TeacherFunction teacher) {
@@ -82,8 +81,13 @@ void Experiment::step() {
   noise_.add(x_noisy_);
   // the teaching target, from the state the last step reached
   teach_gain_ = 0;
-  if (teacher_fn_ && steps_ > 0) {
-    teach_gain_ = teacher_fn_(*this, teach_);
+  if (taught() && steps_ > 0) {
+    if (teacher_fn_) {
+      teach_gain_ = teacher_fn_(*this, teach_);
+    } else {
+      coupling_->push(y_, teach_);
+      teach_gain_ = cfg_.guide.gain;
+    }
     if (!std::isfinite(teach_gain_) || teach_gain_ < 0)
       throw NumericalError("teacher: gain " + format_real(teach_gain_) + " at t = " +
                            format_real(world_.time()) + " s is not a finite number >= 0");
@@ -122,8 +126,16 @@ void Experiment::set_controller(control::Controller& controller) {
 }
 
 ExperimentState Experiment::state() const {
-  return {steps_, holding_, noise_.rng_state(), noise_.means(), x_, x_noisy_,
-          y_,     reward_,  reward_mean_};
+  return {steps_,
+          holding_,
+          noise_.rng_state(),
+          noise_.means(),
+          x_,
+          x_noisy_,
+          y_,
+          reward_,
+          reward_mean_,
+          coupling_ ? coupling_->history() : std::vector<double>{}};
 }
 
 void Experiment::restore(const ExperimentState& s) {
@@ -156,6 +168,14 @@ void Experiment::restore(const ExperimentState& s) {
   if (reward_fn_) {
     factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
     controller_->set_learning_factor(factor_);
+  }
+  // the coupling's remembered commands (none in a checkpoint from before the couplings)
+  if (coupling_) {
+    try {
+      coupling_->restore_history(s.coupling_history);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("experiment state: ") + e.what());
+    }
   }
   // the controller was restored before: read its inspectables again when asked
   inspect_fresh_ = false;

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "playful/errors.hpp"
-#include "playful/sim/experiment.hpp"
 
 namespace playful::sim {
 
@@ -18,6 +17,8 @@ void GuideConfig::bind(ParamTable& t, const std::string& p) {
             "shift: motor i is pulled towards motor (i + shift) mod m's last command");
   t.reals(p + ".perm", perm, {0, 63}, {0, 64}, "motors",
           "perm: the source motor of each motor, m whole numbers (e.g. 1,0,3,2)");
+  t.integer(p + ".delay", delay, {1, 1000}, "control steps",
+            "the source motor's command of this many control steps before (1: the last one)");
   t.real(p + ".threshold", threshold, {0, 1}, "-",
          "a source motor's command weaker than this pulls nothing");
   t.real(p + ".gain", gain, {0, 1000}, "-",
@@ -31,7 +32,7 @@ std::optional<control::MotorCoupling> GuideConfig::coupling_for(std::size_t m,
     case CouplingKind::none:
       return std::nullopt;
     case CouplingKind::shift:
-      return control::MotorCoupling::shift(m, shift, threshold);
+      return control::MotorCoupling::shift(m, shift, threshold, delay);
     case CouplingKind::perm: {
       // m whole numbers below m
       if (perm.size() != m)
@@ -44,17 +45,10 @@ std::optional<control::MotorCoupling> GuideConfig::coupling_for(std::size_t m,
                            std::to_string(m - 1));
         sources[i] = static_cast<std::size_t>(perm[i]);
       }
-      return control::MotorCoupling(std::move(sources), threshold);
+      return control::MotorCoupling(std::move(sources), threshold, delay);
     }
   }
   return std::nullopt;
-}
-
-TeacherFunction make_teacher(control::MotorCoupling coupling, double gain) {
-  return [coupling = std::move(coupling), gain](const Experiment& e, std::span<double> target) {
-    coupling.targets(e.motors(), target);
-    return gain;
-  };
 }
 
 }  // namespace playful::sim

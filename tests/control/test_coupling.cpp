@@ -1,6 +1,7 @@
 // cross-motor coupling: the shift and permutation maps, the threshold, the clip and the sizes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -43,4 +44,42 @@ TEST(MotorCoupling, PermutationPairsAndBadInput) {
   EXPECT_THROW(pc::MotorCoupling({0, 1}, -0.1), std::invalid_argument);
   std::vector<double> three(3);
   EXPECT_THROW(pairs.targets(y, three), std::invalid_argument);
+}
+
+TEST(MotorCoupling, DelayedSourcesComeFromTheRememberedCommands) {
+  auto c = pc::MotorCoupling::shift(2, 1, 0.0, 3);
+  EXPECT_EQ(c.delay(), 3);
+  std::vector<double> t(2);
+  // pushes of (k, -k) / 10: motor 0 copies motor 1 and motor 1 motor 0, three pushes back
+  for (int k = 1; k <= 6; ++k) {
+    const std::vector<double> y{0.1 * k, -0.1 * k};
+    c.push(y, t);
+    const int back = std::max(1, k - 2);  // the oldest remembered while fewer than 3
+    EXPECT_DOUBLE_EQ(t[0], -0.1 * back) << k;
+    EXPECT_DOUBLE_EQ(t[1], 0.1 * back) << k;
+  }
+  // the history, oldest first, and a copy restored from it gives the same targets on
+  const auto h = c.history();
+  ASSERT_EQ(h.size(), 6u);
+  EXPECT_DOUBLE_EQ(h[0], 0.4);
+  EXPECT_DOUBLE_EQ(h[5], -0.6);
+  auto d = pc::MotorCoupling::shift(2, 1, 0.0, 3);
+  d.restore_history(h);
+  std::vector<double> t2(2);
+  for (int k = 7; k <= 9; ++k) {
+    const std::vector<double> y{0.1 * k, -0.1 * k};
+    c.push(y, t);
+    d.push(y, t2);
+    EXPECT_EQ(t, t2) << k;
+  }
+  EXPECT_THROW(d.restore_history(std::vector<double>(5)), std::invalid_argument);
+  EXPECT_THROW(d.restore_history(std::vector<double>(8)), std::invalid_argument);
+  EXPECT_THROW(pc::MotorCoupling::shift(2, 1, 0.0, 0), std::invalid_argument);
+  // delay 1 is targets() of the last commands
+  auto one = pc::MotorCoupling::shift(3, 1, 0.4, 1);
+  const std::vector<double> y{0.5, -0.2, 0.9};
+  std::vector<double> a(3), b(3);
+  one.push(y, a);
+  one.targets(y, b);
+  EXPECT_EQ(a, b);
 }

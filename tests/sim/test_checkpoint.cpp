@@ -17,8 +17,10 @@ namespace {
 
 // a crawler in a walled square (walls give contacts with static geoms), all parameters bound
 struct Rig {
-  Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0) {
+  Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0,
+      const sim::GuideConfig& guide = {}) {
     world_cfg.stepper = stepper;
+    exp_cfg.guide = guide;
     brain.kind = kind;
     exp_cfg.hold_time = hold;
     exp_cfg.control_interval = 2;
@@ -53,14 +55,14 @@ struct Rig {
 // runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
 // runs `after` steps; both hashes and the controllers' states must agree exactly
 void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before,
-                          int after) {
-  Rig a(stepper, kind, hold);
+                          int after, const sim::GuideConfig& guide = {}) {
+  Rig a(stepper, kind, hold, guide);
   a.run(before);
   const std::string text = a.checkpoint();
   const double saved_time = a.world->time();
   a.run(after);
 
-  Rig b(stepper, kind, hold);
+  Rig b(stepper, kind, hold, guide);
   sim::restore_checkpoint(sim::parse_checkpoint(text, "test"), *b.experiment, "test");
   EXPECT_EQ(b.world->time(), saved_time);
   b.run(after);
@@ -70,7 +72,7 @@ void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double 
   EXPECT_EQ(a.experiment->control_steps(), b.experiment->control_steps());
 
   // a rig that was not restored differs: the comparison can fail
-  Rig c(stepper, kind, hold);
+  Rig c(stepper, kind, hold, guide);
   c.run(after);
   EXPECT_NE(a.world->state_hash(), c.world->state_hash());
 }
@@ -93,6 +95,26 @@ TEST(Checkpoint, HoldIsReleasedOrKeptAsSaved) {
   // saved while held (hold 4 s, saved at 2 s) and after the release (hold 1 s)
   expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 4.0, 100, 250);
   expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 1.0, 100, 250);
+}
+
+// a cross-motor coupling with a delay: its remembered commands are saved and read back
+sim::GuideConfig delayed_coupling() {
+  sim::GuideConfig g;
+  g.coupling = sim::CouplingKind::shift;
+  g.delay = 5;
+  g.gain = 3;
+  g.threshold = 0;
+  return g;
+}
+
+TEST(Checkpoint, CoupledRunContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 300, 300,
+                       delayed_coupling());
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
+  a.run(50);
+  const std::string text = a.checkpoint();
+  EXPECT_NE(text.find("coupling_history"), std::string::npos);
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
 }
 
 TEST(Checkpoint, TextRoundTrips) {

@@ -39,11 +39,12 @@ struct Rig {
   std::unique_ptr<sim::Experiment> experiment;
 };
 
-sim::GuideConfig shift_by(int k, double gain = 2.0) {
+sim::GuideConfig shift_by(int k, double gain = 2.0, int delay = 1) {
   sim::GuideConfig g;
   g.coupling = sim::CouplingKind::shift;
   g.shift = k;
   g.gain = gain;
+  g.delay = delay;
   return g;
 }
 
@@ -104,24 +105,41 @@ TEST(Guide, ATeacherFunctionReplacesTheCoupling) {
   // a teacher's bad gain stops the run
   rig.experiment->set_teacher([](const sim::Experiment&, std::span<double>) { return -1.0; });
   EXPECT_THROW(rig.experiment->step(), NumericalError);
+  // an empty teacher gives the teaching back to the coupling
   rig.experiment->set_teacher({});
-  EXPECT_FALSE(rig.experiment->taught());
+  EXPECT_TRUE(rig.experiment->taught());
+  rig.experiment->step();
+  EXPECT_EQ(rig.experiment->teaching_gain(), 2.0);
+  Rig plain(sim::GuideConfig{});
+  EXPECT_FALSE(plain.experiment->taught());
+  EXPECT_EQ(plain.experiment->coupling(), nullptr);
 }
 
 TEST(Guide, ATaughtRunRestoresBitForBit) {
-  Rig a(shift_by(-2));
+  // a delayed coupling: its remembered commands are part of the saved state
+  Rig a(shift_by(-2, 2.0, 7));
   for (int k = 0; k < 80; ++k) a.experiment->step();
   const auto saved = a.experiment->state();
   const std::string brain = a.controller->state_json();
   const auto world = a.world.state();
   for (int k = 0; k < 80; ++k) a.experiment->step();
 
-  Rig b(shift_by(-2));
+  EXPECT_EQ(saved.coupling_history.size(), 7 * a.robot.motor_count());
+  Rig b(shift_by(-2, 2.0, 7));
   b.world.restore(world);
   b.controller->restore_state_json(brain);
   b.experiment->restore(saved);
   for (int k = 0; k < 80; ++k) b.experiment->step();
   EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+  // without the history the run goes otherwise
+  Rig c(shift_by(-2, 2.0, 7));
+  c.world.restore(world);
+  c.controller->restore_state_json(brain);
+  auto forgetful = saved;
+  forgetful.coupling_history.clear();
+  c.experiment->restore(forgetful);
+  for (int k = 0; k < 80; ++k) c.experiment->step();
+  EXPECT_NE(a.controller->state_json(), c.controller->state_json());
 }
 
 TEST(Guide, BadSettingsAreRefusedByName) {
@@ -131,6 +149,7 @@ TEST(Guide, BadSettingsAreRefusedByName) {
   EXPECT_THROW(t.set("guide.coupling", "wave"), InputError);
   EXPECT_THROW(t.set("guide.threshold", "1.5"), InputError);
   EXPECT_THROW(t.set("guide.shift", "100"), InputError);
+  EXPECT_THROW(t.set("guide.delay", "0"), InputError);
   t.set("guide.coupling", "perm");
   t.set("guide.perm", "1,0,2");
   EXPECT_EQ(g.coupling, sim::CouplingKind::perm);

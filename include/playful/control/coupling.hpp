@@ -14,22 +14,42 @@ namespace playful::control {
 /// least the threshold, else y_i (no pull), each clipped to [-0.95, 0.95].
 class MotorCoupling {
  public:
-  /// motor i copies motor perm[i] (any map of 0 .. m-1 into itself); throws
-  /// std::invalid_argument on an entry past m-1, no motors or a negative threshold
-  MotorCoupling(std::vector<std::size_t> perm, double threshold);
+  /// motor i copies motor perm[i]'s command of `delay` steps before (any map of 0 .. m-1 into
+  /// itself; delay >= 1); throws std::invalid_argument on an entry past m-1, no motors, a
+  /// negative threshold or a delay under 1
+  MotorCoupling(std::vector<std::size_t> perm, double threshold, int delay = 1);
   /// the shift coupling of m motors: perm(i) = (i + shift) mod m (shift may be negative)
-  static MotorCoupling shift(std::size_t m, long shift, double threshold);
+  static MotorCoupling shift(std::size_t m, long shift, double threshold, int delay = 1);
   /// the source motor of each motor
   const std::vector<std::size_t>& permutation() const { return perm_; }
   /// the threshold under which a source's command pulls nothing
   double threshold() const { return threshold_; }
+  /// how many steps back the source's command is taken from
+  int delay() const { return delay_; }
   /// writes the targets for the last motor commands y into `target` (both m values; they may
-  /// not be the same storage); no allocation. Throws std::invalid_argument on wrong sizes.
+  /// not be the same storage), the sources' commands taken from y itself (as for delay 1);
+  /// no allocation. Throws std::invalid_argument on wrong sizes.
   void targets(std::span<const double> y, std::span<double> target) const;
+  /// remembers the last motor commands y (m values) and writes the targets into `target`: the
+  /// sources' commands of `delay` steps before (while fewer are remembered, the oldest); no
+  /// allocation. Throws std::invalid_argument on wrong sizes.
+  void push(std::span<const double> y, std::span<double> target);
+  /// the remembered commands, oldest first (delay x m values; fewer before delay pushes), for
+  /// checkpoints
+  std::vector<double> history() const;
+  /// continues from history(); throws std::invalid_argument on a length that is not a multiple
+  /// of m up to delay x m
+  void restore_history(std::span<const double> values);
 
  private:
   std::vector<std::size_t> perm_;
   double threshold_;
+  int delay_;
+  std::vector<double> ring_;  // delay rows of m commands; row (next_ + k) % delay is k-th oldest
+  std::size_t next_ = 0;      // the row the next push writes
+  std::size_t filled_ = 0;    // rows written so far, at most delay
+  void fill(std::span<const double> sources, std::span<const double> y,
+            std::span<double> target) const;
 };
 
 }  // namespace playful::control

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ struct ExperimentState {
   std::vector<double> y;            ///< the last motor values (m)
   double reward = 0;                ///< the last step's reward (0 without a reward)
   double reward_mean = 0;           ///< the reward's running mean (0 without a reward)
+  /// the cross-motor coupling's remembered motor commands, oldest first (empty without one)
+  std::vector<double> coupling_history;
 };
 
 /// Something that looks at the experiment after every control step (recorder, metric, renderer).
@@ -103,12 +106,15 @@ class Experiment {
   double reward() const { return reward_; }
   /// the learning factor the brain's next step uses: 1 - gain tanh(mean reward); 1 without one
   double learning_factor() const { return factor_; }
-  /// replaces the teaching (config().guide's coupling, if any) by `teacher`, called before
-  /// every control step but the first to fill the motor target; the gain it returns (0: none)
-  /// scales the brain's step towards it. An empty function turns the teaching off.
+  /// teaches the brain with `teacher` instead of config().guide's coupling: called before every
+  /// control step but the first to fill the motor target; the gain it returns (0: none) scales
+  /// the brain's step towards it. An empty function gives the teaching back to the coupling
+  /// (none without one).
   void set_teacher(TeacherFunction teacher);
   /// true when a coupling or a teacher teaches the brain
-  bool taught() const { return static_cast<bool>(teacher_fn_); }
+  bool taught() const { return static_cast<bool>(teacher_fn_) || coupling_.has_value(); }
+  /// the cross-motor coupling of config().guide, or null
+  const control::MotorCoupling* coupling() const { return coupling_ ? &*coupling_ : nullptr; }
   /// the motor target given before the last step (valid when taught() and teaching_gain() > 0)
   std::span<const double> teaching_target() const { return teach_; }
   /// the teaching gain given before the last step (0: none)
@@ -149,6 +155,7 @@ class Experiment {
   RewardFunction reward_fn_;
   double reward_ = 0, reward_mean_ = 0, factor_ = 1;
   TeacherFunction teacher_fn_;
+  std::optional<control::MotorCoupling> coupling_;
   std::vector<double> teach_;  // the motor target, m values
   double teach_gain_ = 0;
 };

@@ -24,10 +24,6 @@ class Experiment;
 /// allocate.
 using TeacherFunction = std::function<double(const Experiment&, std::span<double> target)>;
 
-/// The teacher of a cross-motor coupling: the coupling's targets from the last motor commands,
-/// at `gain`.
-TeacherFunction make_teacher(control::MotorCoupling coupling, double gain);
-
 /// Which cross-motor coupling teaches the brain.
 enum class CouplingKind {
   none,   ///< no coupling
@@ -40,6 +36,7 @@ struct GuideConfig {
   CouplingKind coupling = CouplingKind::none;  ///< the cross-motor coupling; none: no teaching
   int shift = 1;                               ///< shift: the source of motor i is i + shift
   std::vector<double> perm;  ///< perm: the source motor of each motor (m whole numbers)
+  int delay = 1;             ///< the source's command of this many control steps before
   double threshold = 0.4;    ///< a source command weaker than this pulls nothing
   double gain = 1.0;         ///< the teaching's strength against the brain's own step
   /// throws InputError naming the bad member (its full key under `prefix`)
