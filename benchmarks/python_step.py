@@ -12,6 +12,9 @@
    returns a fixed array, and a one-layer rule tanh(C x + h) in numpy) against the C++
    constant brain (brain.kind=constant, which does no work); the difference per step is
    the cost of calling Python each step.
+3. The Python reward: the same rewarded steps with the reward written in Python (a trivial one
+   that returns 0, and the speed reward read from e.velocity) against the built-in
+   reward.kind=speed; the difference per step is the cost of calling Python each step.
 
     PYTHONPATH=build/python python3 benchmarks/python_step.py build/bin [--repeats 7]
 """
@@ -55,6 +58,32 @@ def controller_costs(name: str, kind_key: str, blocks: int, block: int) -> dict:
     runs["trivial"].set_controller(lambda x: y)
     C, h = np.full((m, n), 0.1), np.zeros(m)
     runs["numpy"].set_controller(lambda x: np.tanh(C @ x + h))
+    times = {mode: [] for mode in runs}
+    for _ in range(blocks):
+        for mode, e in runs.items():
+            start = time.process_time()
+            e.step(block)
+            times[mode].append(time.process_time() - start)
+    return {mode: statistics.median(t) / block * 1e6 for mode, t in times.items()}
+
+
+def reward_costs(name: str, blocks: int, block: int) -> dict:
+    """CPU microseconds per control step with the built-in speed reward, a trivial Python
+    reward and the speed reward in Python, timed as controller_costs times them."""
+    import math
+
+    import playful
+
+    runs = {"built-in": playful.Experiment(name, seed=1, set={"reward.kind": "speed"}),
+            "trivial": playful.Experiment(name, seed=1),
+            "speed": playful.Experiment(name, seed=1)}
+    runs["trivial"].set_reward(lambda e: 0.0)
+
+    def speed(e):
+        v = e.velocity
+        return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / 0.5 - 1
+
+    runs["speed"].set_reward(speed)
     times = {mode: [] for mode in runs}
     for _ in range(blocks):
         for mode, e in runs.items():
@@ -118,6 +147,14 @@ def main() -> None:
         c = us["constant"]
         print(f"{name:14} {c:15.2f} {us['trivial']:9.2f} (+{us['trivial'] - c:5.2f}) "
               f"{us['numpy']:9.2f} (+{us['numpy'] - c:5.2f})")
+
+    print("\n3. a Python reward: CPU us per control step, blocks of 1000 steps in turn")
+    print(f"{'program':14} {'built-in speed':>15} {'trivial fn':>18} {'speed in Python':>18}")
+    for name, _ in CASES:
+        us = reward_costs(name, blocks=10 * args.repeats, block=1000)
+        c = us["built-in"]
+        print(f"{name:14} {c:15.2f} {us['trivial']:9.2f} (+{us['trivial'] - c:5.2f}) "
+              f"{us['speed']:9.2f} (+{us['speed'] - c:5.2f})")
 
 
 if __name__ == "__main__":

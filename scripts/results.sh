@@ -451,6 +451,48 @@ brains_table("The two brains side by side, held-out seeds 11-20", [
     ("hexapod (30 min)", "DEP, kappa 1.2, urate 0.05", runs("hexapod_dep", range(11, 21))),
     ("planar snake (5 min)", "homeokinesis", snakes["planar"]),
     ("planar snake (5 min)", "DEP, kappa 2, urate 0.05", runs("snake_planar_dep", range(11, 21)))])
+def lags_of(run):
+    # (label, lag rad or None) of each window of a run's modes.csv
+    try:
+        with open(os.path.join(run.dir, "modes.csv"), newline="") as f:
+            return [(w["label"], float(w["lag_rad"]) if w.get("lag_rad") not in (None, "", "nan") else None)
+                    for w in csv.DictReader(f)]
+    except (OSError, TypeError):
+        return []
+
+def coupling_table(title, rows):
+    # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
+    # behind the next towards the tail, so the wave runs from the tail to the head), the speed
+    summaries = [(name, [r for r in group_runs if load(r)]) for name, group_runs in rows]
+    if not any(rs for _, rs in summaries):
+        return
+    lines.append(f"### {title}\n")
+    lines.append("| coupling | seeds | `wave` windows (median, range) | windows with a lag: > 0 / < 0 | "
+                 "`wave` windows: lag > 0 / < 0 | mean speed (median, range) |")
+    lines.append("|---|---|---|---|---|---|")
+    for name, rs in summaries:
+        if not rs:
+            continue
+        waves, pos, neg, wpos, wneg = [], 0, 0, 0, 0
+        for r in rs:
+            w = lags_of(r)
+            waves.append(sum(1 for l, _ in w if l == "wave") / len(w) if w else 0)
+            pos += sum(1 for _, g in w if g is not None and g > 0)
+            neg += sum(1 for _, g in w if g is not None and g < 0)
+            wpos += sum(1 for l, g in w if l == "wave" and g is not None and g > 0)
+            wneg += sum(1 for l, g in w if l == "wave" and g is not None and g < 0)
+        sp = [load(r)["metrics"]["mean_speed_mps"] for r in rs]
+        lines.append(f"| {name} | {len(rs)} | {100 * median(waves):.1f} % ({100 * min(waves):.1f}-{100 * max(waves):.1f} %) "
+                     f"| {pos} / {neg} | {wpos} / {wneg} | {median(sp):.3f} m/s ({min(sp):.3f}-{max(sp):.3f}) |")
+    lines.append("")
+    lines.append("Windows of 5 s over every seed's run. The lag is the mean phase difference between neighbouring joints "
+                 "in the window's dominant frequency (docs/modes.md); it is defined in a window only when most neighbours "
+                 "agree on its sign. Settings chosen on tuning seeds (scripts/results/tuning/guide_snake.toml).\n")
+
+coupling_table("Planar snake taught by a cross-motor coupling, held-out seeds 11-20 (15 minutes; delay 25 steps, gain 5)", [
+    ("none", runs("guide_snake", range(11, 21), coupling="none", shift=1)),
+    ("shift +1", runs("guide_snake", range(11, 21), coupling="shift", shift=1)),
+    ("shift -1", runs("guide_snake", range(11, 21), coupling="shift", shift=-1))])
 barrier_table("Dog with the DEP brain (brain.kind=dep, dep.kappa=1.1), held-out seeds 11-20", runs("dog_dep", range(11, 21)))
 window_line(runs("dog_dep", range(11, 21)))
 modes_table("Modes of the dog with the DEP brain, held-out seeds 11-20 (2 hours)", runs("dog_dep", range(11, 21)))
