@@ -43,6 +43,18 @@ print(json.dumps({"seconds": time.process_time() - start, "simulated_s": e.time}
 """
 
 
+def time_blocks(runs: dict, blocks: int, block: int) -> dict:
+    """CPU microseconds per control step of each experiment, stepped `block` steps at a time in
+    turn, the median over `blocks` blocks each."""
+    times = {mode: [] for mode in runs}
+    for _ in range(blocks):
+        for mode, e in runs.items():
+            start = time.process_time()
+            e.step(block)
+            times[mode].append(time.process_time() - start)
+    return {mode: statistics.median(t) / block * 1e6 for mode, t in times.items()}
+
+
 def controller_costs(name: str, kind_key: str, blocks: int, block: int) -> dict:
     """CPU microseconds per control step: the C++ constant brain, and a trivial and a numpy
     Python controller over the same brain, timed in blocks of `block` steps taken in turn
@@ -58,13 +70,7 @@ def controller_costs(name: str, kind_key: str, blocks: int, block: int) -> dict:
     runs["trivial"].set_controller(lambda x: y)
     C, h = np.full((m, n), 0.1), np.zeros(m)
     runs["numpy"].set_controller(lambda x: np.tanh(C @ x + h))
-    times = {mode: [] for mode in runs}
-    for _ in range(blocks):
-        for mode, e in runs.items():
-            start = time.process_time()
-            e.step(block)
-            times[mode].append(time.process_time() - start)
-    return {mode: statistics.median(t) / block * 1e6 for mode, t in times.items()}
+    return time_blocks(runs, blocks, block)
 
 
 def reward_costs(name: str, blocks: int, block: int) -> dict:
@@ -84,13 +90,7 @@ def reward_costs(name: str, blocks: int, block: int) -> dict:
         return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / 0.5 - 1
 
     runs["speed"].set_reward(speed)
-    times = {mode: [] for mode in runs}
-    for _ in range(blocks):
-        for mode, e in runs.items():
-            start = time.process_time()
-            e.step(block)
-            times[mode].append(time.process_time() - start)
-    return {mode: statistics.median(t) / block * 1e6 for mode, t in times.items()}
+    return time_blocks(runs, blocks, block)
 
 
 def program_cpu(bin_dir: Path, name: str, steps: int) -> float:

@@ -460,6 +460,80 @@ def lags_of(run):
     except (OSError, TypeError):
         return []
 
+def wilcoxon_p(differences):
+    # the exact two-sided p of Wilcoxon's signed-rank test: zero differences dropped, ties given
+    # their mean rank; the distribution of the positive ranks' sum by counting (ranks doubled to
+    # stay whole numbers)
+    d = [x for x in differences if x != 0]
+    n = len(d)
+    if n == 0:
+        return 1.0
+    order = sorted(range(n), key=lambda i: abs(d[i]))
+    ranks = [0] * n
+    i = 0
+    while i < n:
+        j = i
+        while j + 1 < n and abs(d[order[j + 1]]) == abs(d[order[i]]):
+            j += 1
+        for k in range(i, j + 1):
+            ranks[order[k]] = i + j + 2  # twice the mean rank (i + 1 + j + 1) / 2
+        i = j + 1
+    total = sum(ranks)
+    counts = {0: 1}
+    for r in ranks:
+        nxt = dict(counts)
+        for s, c in counts.items():
+            nxt[s + r] = nxt.get(s + r, 0) + c
+        counts = nxt
+    w = sum(r for r, x in zip(ranks, d) if x > 0)
+    extreme = min(w, total - w)
+    tail = sum(c for s, c in counts.items() if s <= extreme)
+    return min(1.0, 2 * tail / 2 ** n)
+
+def reward_table(title, base, rows):
+    # per barrier: the seeds that cross it and their median time, for the unrewarded runs
+    # `base` and each rewarded group of `rows` (name, runs on the same seeds); a rewarded group
+    # also has, per barrier, the seeds earlier / later than their unrewarded twin and the exact
+    # Wilcoxon signed-rank p of the paired times (a barrier not crossed counts as the run's end)
+    def times(runs_):
+        out = []
+        for r in runs_:
+            s = load(r)
+            if s is None:
+                out.append(None)
+                continue
+            c = s["metrics"].get("barrier_crossed_s", [])
+            out.append([c[i] if i < len(c) and c[i] is not None else None for i in range(3)] + [s["simulated_s"]])
+        return out
+    t0 = times(base)
+    if not any(t0):
+        return
+    lines.append(f"### {title}\n")
+    lines.append("| reward | seeds | " + " | ".join(f"barrier {i + 1}: crossed, median" for i in range(3))
+                 + " | " + " | ".join(f"barrier {i + 1}: earlier / later, p" for i in range(3)) + " |")
+    lines.append("|---" * 8 + "|")
+    def cells(ts):
+        out = []
+        for i in range(3):
+            got = [t[i] for t in ts if t and t[i] is not None]
+            out.append(f"{len(got)} of {sum(1 for t in ts if t)}, " + (f"{median(got) / 60:.1f} min" if got else "never"))
+        return out
+    lines.append(f"| none | {sum(1 for t in t0 if t)} | " + " | ".join(cells(t0)) + " | | | |")
+    for name, runs_ in rows:
+        t1 = times(runs_)
+        pairs = [(a, b) for a, b in zip(t0, t1) if a and b]
+        if not pairs:
+            continue
+        tests = []
+        for i in range(3):
+            d = [(b[i] if b[i] is not None else b[3]) - (a[i] if a[i] is not None else a[3]) for a, b in pairs]
+            tests.append(f"{sum(1 for x in d if x < 0)} / {sum(1 for x in d if x > 0)}, p = {wilcoxon_p(d):.3f}")
+        lines.append(f"| {name} | {len(pairs)} | " + " | ".join(cells(t1)) + " | " + " | ".join(tests) + " |")
+    lines.append("")
+    lines.append("Medians over the seeds that crossed; earlier / later: seeds whose rewarded run crossed before / after "
+                 "its unrewarded twin (same seed); p: the exact two-sided Wilcoxon signed-rank test of the paired times, "
+                 "a barrier not crossed counted at the run's end.\n")
+
 def coupling_table(title, rows):
     # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
     # behind the next towards the tail, so the wave runs from the tail to the head), the speed
@@ -489,6 +563,8 @@ def coupling_table(title, rows):
                  "in the window's dominant frequency (docs/modes.md); it is defined in a window only when most neighbours "
                  "agree on its sign. Settings chosen on tuning seeds (scripts/results/tuning/guide_snake.toml).\n")
 
+reward_table("Dog rewarded for moving outward (reward.kind=outward, scale 0.1 m/s), held-out seeds 11-30 (2 hours)",
+             runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31)))])
 coupling_table("Planar snake taught by a cross-motor coupling, held-out seeds 11-20 (15 minutes; delay 25 steps, gain 5)", [
     ("none", runs("guide_snake", range(11, 21), coupling="none", shift=1)),
     ("shift +1", runs("guide_snake", range(11, 21), coupling="shift", shift=1)),
