@@ -318,6 +318,10 @@ void World::ignore_collision(const Body& a, const Body& b) {
   impl_->ignored.emplace_back(ode_body(a), ode_body(b));
 }
 
+void World::collide_joined(const Body& a, const Body& b) {
+  impl_->joined_colliding.emplace_back(ode_body(a), ode_body(b));
+}
+
 // ---------------------------------------------------------------------------------------------
 // collision and stepping
 
@@ -334,13 +338,18 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
   const GeomSpec& ia = info_of(a).spec;
   const GeomSpec& ib = info_of(b).spec;
 
-  // filters: collision flags, categories both ways, same body, joined, ignored
+  // filters: collision flags, categories both ways, same body, joined (unless the pair is one
+  // that collides all the same), ignored
   if (!ia.collides || !ib.collides) return;
   if (!(ia.mask & ib.category) || !(ib.mask & ia.category)) return;
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
   if (ba == bb) return;
-  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact) &&
+      std::none_of(joined_colliding.begin(), joined_colliding.end(), [&](const auto& pair) {
+        return (pair.first == ba && pair.second == bb) || (pair.first == bb && pair.second == ba);
+      }))
+    return;
   for (const auto& [p, q] : ignored)
     if ((p == ba && q == bb) || (p == bb && q == ba)) return;
 

@@ -129,7 +129,8 @@ struct World::Impl {
   std::vector<std::function<void()>> hooks;          ///< step hooks, in the order added
   std::vector<std::unique_ptr<GeomInfo>> geoms;      ///< every geom, in creation order
   std::vector<std::pair<dBodyID, dBodyID>> ignored;  ///< pairs that never collide
-  std::vector<dContact> contact_buffer;              ///< max_contacts contacts, sized once
+  std::vector<std::pair<dBodyID, dBodyID>> joined_colliding;  ///< joined pairs that collide
+  std::vector<dContact> contact_buffer;                       ///< max_contacts contacts, sized once
 };
 
 /// the World's ODE-facing state (for code and tests of src/physics)

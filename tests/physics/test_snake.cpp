@@ -1,5 +1,6 @@
 // test_snake.cpp: the five snakes: sensors and motors, rest, servo tracking, a drop, the
-// hurling snake's push and displacement sensors, and the long snake's alternating hinges.
+// hurling snake's push and displacement sensors and its coiled start, and the long snake's
+// alternating hinges.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -88,7 +89,7 @@ TEST(Snake, ConfigValidatesAndBinds) {
   SnakeConfig c;
   ParamTable table;
   c.bind(table);
-  EXPECT_EQ(table.params().size(), 19u);
+  EXPECT_EQ(table.params().size(), 21u);
   table.set("snake.kind", "alternating");
   EXPECT_EQ(c.kind, SnakeKind::alternating);
   table.set("snake.kind", "hurling");
@@ -276,6 +277,71 @@ TEST(HurlingSnake, PushStopsWhenTheSnakeIsGone) {
   }
   world.step();
   EXPECT_EQ(head->linear_velocity()[0], 0.0);
+}
+
+// lays a hurling snake in the plane with its ball joints bent by `bend` (rad, head to tail, + to
+// the left), the head at `head`: each ball's pose is set so that its two joint anchors, fixed in
+// the ball 0.19 m either side of its centre, meet the neighbours' anchors exactly
+void coil(Snake& snake, const std::vector<double>& bend, const Vec3& head) {
+  const double half = snake.config().ball_spacing / 2;
+  const auto& balls = snake.bodies();
+  Vec3 centre = head;
+  double heading = 0;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    if (i > 0) {
+      const Vec3 anchor = sub(centre, scale({std::cos(heading), std::sin(heading), 0}, half));
+      heading += bend[i - 1];
+      centre = sub(anchor, scale({std::cos(heading), std::sin(heading), 0}, half));
+    }
+    balls[i]->set_pose({centre, axis_angle({0, 0, 1}, heading)});
+    balls[i]->set_velocity({0, 0, 0}, {0, 0, 0});
+  }
+}
+
+TEST(HurlingSnake, CoiledStartUncoils) {
+  // the pose the jam left the snake in (seeds 1-3 of the snake program, after about 150 s): the
+  // head folded back over its neighbour (joint 0 bent by 150 degrees, the two balls' centres
+  // 0.1 m apart) and pressed against the third ball, the rest of the chain curled; then 10 s of
+  // a weak push (0.3 N, a brain at its noise level) towards the coil. Before the fix (no
+  // neighbour contacts, the balls' friction 0.8) the joined balls overlap, the body holds the
+  // pose and the head stays wedged against ball 2; now (neighbour contacts and the original's
+  // friction) the fold cannot last: the head comes out of it and swings about its neighbour
+  struct Outcome {
+    double head_moved;  // m, from the start of the push to its end
+    double head_to_2;   // m, between the centres of the head and ball 2 at the end
+  };
+  auto from_coil = [](bool before_the_fix) {
+    World world(world_config());
+    world.add_ground();
+    SnakeConfig c = snake_config(SnakeKind::hurling);
+    if (before_the_fix) {
+      c.neighbour_contacts = false;
+      c.ball_friction = 0.8;
+    }
+    Snake snake(world, c);
+    // joint 0 folded by 150 degrees, joint 1 by 48 so that the head meets ball 2, the rest 20
+    constexpr double deg = std::numbers::pi / 180;
+    std::vector<double> bend(9, 20 * deg);
+    bend[0] = 150 * deg;
+    bend[1] = 48 * deg;
+    coil(snake, bend, {0, 0, c.ball_radius + 0.001});
+    EXPECT_LT(distance(snake.bodies()[0]->position(), snake.bodies()[2]->position()),
+              2 * c.ball_radius + 0.001);
+    run(world, snake, {0.0, 0.0}, 0.5);
+    const Vec3 start = snake.head().position();
+    run(world, snake, {0.0, -0.1}, 10.0);
+    return Outcome{distance(start, snake.head().position()),
+                   distance(snake.bodies()[0]->position(), snake.bodies()[2]->position())};
+  };
+  const double touching = 2 * SnakeConfig{}.ball_radius;
+  // the body as it is: the head leaves the coil
+  const Outcome free = from_coil(false);
+  EXPECT_GT(free.head_moved, 0.2);
+  EXPECT_GT(free.head_to_2, touching + 0.2);
+  // the body before the fix: the head stays wedged
+  const Outcome jammed = from_coil(true);
+  EXPECT_LT(jammed.head_moved, 0.05);
+  EXPECT_LT(jammed.head_to_2, touching + 0.01);
 }
 
 TEST(LongSnake, TwentySixSegmentsGiveTwentyFiveServos) {

@@ -313,6 +313,10 @@ class World {
   Servo& add_servo(Joint& joint, int axis, const ServoConfig& config);
   /// the two bodies never collide with each other (e.g. neighbours on a joint)
   void ignore_collision(const Body& a, const Body& b);
+  /// the two bodies collide although a joint joins them (joined bodies otherwise never touch),
+  /// e.g. the hurling snake's neighbouring balls, whose contact limits how far their ball joint
+  /// bends
+  void collide_joined(const Body& a, const Body& b);
   /// calls `hook` at the start of every physics step, after the servos (e.g. a body's own
   /// forces, which ODE clears after each step); it must not allocate. Hooks run in the order added.
   void add_step_hook(std::function<void()> hook);

@@ -19,7 +19,8 @@ void SnakeConfig::bind(ParamTable& t, const std::string& prefix) {
             {"alternating", SnakeKind::alternating}},
            "which snake");
   t.integer(p + "segments", segments, {2, 200}, "-", "number of segments (balls)");
-  t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
+  t.real(p + "friction", friction, {0, 100}, "-",
+         "friction coefficient of every capsule and foot (not the balls)");
   t.real(p + "segment_radius", segment_radius, {0.01, 5}, "m", "capsule radius");
   t.real(p + "segment_length", segment_length, {0.02, 20}, "m", "capsule length, joint to joint");
   t.real(p + "segment_mass", segment_mass, {0.001, 100}, "kg", "capsule mass");
@@ -37,9 +38,14 @@ void SnakeConfig::bind(ParamTable& t, const std::string& prefix) {
   t.real(p + "ball_radius", ball_radius, {0.01, 5}, "m", "hurling snake ball radius");
   t.real(p + "ball_spacing", ball_spacing, {0.02, 20}, "m", "distance between ball centres");
   t.real(p + "ball_mass", ball_mass, {0.001, 100}, "kg", "hurling snake ball mass");
+  t.real(p + "ball_friction", ball_friction, {0, 100}, "-",
+         "friction coefficient of the hurling snake's balls");
   t.real(p + "push_force", push_force, {0, 1000}, "N", "force on the head per unit motor value");
   t.real(p + "displacement_gain", displacement_gain, Range::positive(1e4), "1/m",
          "head displacement per control step to sensor value");
+  t.flag(p + "neighbour_contacts", neighbour_contacts,
+         "hurling snake: neighbouring balls touch each other (false: joined balls pass through "
+         "each other)");
 }
 
 namespace {
@@ -74,9 +80,9 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
   const SnakeConfig& c = cfg_;
   const int n = c.segments;
   const std::string prefix = name() + ".";
-  Material surface;
-  surface.friction = c.friction;
   const bool balls = c.kind == SnakeKind::hurling;
+  Material surface;
+  surface.friction = balls ? c.ball_friction : c.friction;
   const double spacing = balls ? c.ball_spacing : c.segment_length;
   const double feet_height = c.kind == SnakeKind::flatfoot ? c.foot_height / 2 : 0;
   const double axis_z =
@@ -114,7 +120,8 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
   head_ = parts.front();
   set_main_body(*parts[static_cast<std::size_t>(n / 2)]);
 
-  // joints between neighbours (jointed bodies never collide), servos head to tail
+  // joints between neighbours (jointed bodies never collide, but the hurling snake's balls may),
+  // servos head to tail
   ServoConfig sc;
   sc.min = -c.joint_range;
   sc.max = c.joint_range;
@@ -139,6 +146,7 @@ Snake::Snake(World& world, const SnakeConfig& config, Vec3 position, int group)
       }
       case SnakeKind::hurling:
         add_ball(a, b, anchor);
+        if (c.neighbour_contacts) this->world().collide_joined(a, *b);
         break;
       case SnakeKind::alternating:
         // even joints turn about the vertical, odd ones about the lateral axis

@@ -48,12 +48,15 @@ std::unique_ptr<ProgramSetup> hippodog() {
 
 std::unique_ptr<ProgramSetup> snake() {
   // the reference snakes (docs/bodies.md) under full gravity, coloured sensor noise 0.05, the
-  // root normalisation
+  // root normalisation; the hurling snake's head motion (does it keep hurling?)
   auto s = std::make_unique<
       BodyOnArena<physics::FlatFloor, physics::FloorConfig, physics::Snake, physics::SnakeConfig>>(
       "snake");
   root_normalisation(s->brain);
   s->experiment.noise.strength = 0.05;
+  s->head_metrics = [](const physics::SnakeConfig& c) {
+    return c.kind == physics::SnakeKind::hurling;
+  };
   return s;
 }
 

@@ -26,6 +26,8 @@ class BodyOnArena final : public ProgramSetup {
   std::string body_prefix;       ///< the body's parameter prefix, e.g. "dog"
   bool barrier_metrics = false;  ///< report the barrier crossings (BarrierMetrics)
   bool fall_metrics = false;     ///< report falls and recoveries (FallMetrics)
+  /// report how the head keeps moving (HeadMotionMetrics) for the bodies this says yes to
+  bool (*head_metrics)(const RobotConfig&) = nullptr;
   std::optional<double> camera_distance, camera_height;  ///< the program's own camera defaults
 
   /// the body's parameters are bound under `prefix`
@@ -52,6 +54,8 @@ class BodyOnArena final : public ProgramSetup {
                                                 experiment, seed);
     if (barrier_metrics) a.metrics.push_back(std::make_unique<BarrierMetrics>(*a.arena));
     if (fall_metrics) a.metrics.push_back(std::make_unique<FallMetrics>());
+    if (head_metrics && head_metrics(body))
+      a.metrics.push_back(std::make_unique<HeadMotionMetrics>());
     return a;
   }
 };

@@ -28,7 +28,7 @@ struct SnakeConfig {
   SnakeKind kind = SnakeKind::planar;
   /// number of segments (or balls), -
   int segments = 10;
-  /// friction coefficient of every part, -
+  /// friction coefficient of every capsule and foot (the hurling snake's balls: ball_friction), -
   double friction = 0.8;
 
   // capsule segments (planar, servo3d, flatfoot, alternating)
@@ -64,10 +64,20 @@ struct SnakeConfig {
   double ball_spacing = 0.38;
   /// ball mass, kg
   double ball_mass = 1.0;
+  /// friction coefficient of the balls, -. With the floor's 1.0 (the geometric mean) a ball
+  /// slides on the floor at 0.3 and on another ball at 0.09: the original's (lpzrobots'
+  /// frictionGround 0.3, multiplied by the other surface's), under which a full push (3 N) can
+  /// drag the head (1 kg, 2.9 N of friction at 9.81)
+  double ball_friction = 0.09;
   /// force on the head per unit motor value, N
   double push_force = 3.0;
   /// sensor = head displacement per control step x this, 1/m
   double displacement_gain = 20;
+  /// neighbouring balls touch each other, as in the original (lpzrobots' HurlingSnake joins them
+  /// without ignoring their collision): a ball joint then bends at most about 49 degrees before
+  /// the two balls meet. false lets joined balls pass through each other, so that the head can
+  /// fold back over its neighbour and wedge itself against the next ball (docs/bodies.md), -
+  bool neighbour_contacts = true;
 
   /// throws InputError naming the first bad member (its full key under `prefix`) and its value
   void validate(const std::string& prefix = "snake") const;
