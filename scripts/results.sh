@@ -224,6 +224,35 @@ def motion_table(title, group_runs):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
+def head_table(title, group_runs):
+    # the hurling snake's head (the HeadMotionMetrics of summary.json): its path per minute, the
+    # least minute against the median, still and jammed minutes, head speed bursts; the goal of
+    # issue 17: no minute under 5 % of the median and a burst in the last 10 minutes
+    lines.append(f"### {title}\n")
+    lines.append("| seed | left rest | head path | median per minute | least minute / median | still minutes "
+                 "| jammed minutes | bursts | bursts, last 10 min | goal |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    met = done = 0
+    for r in group_runs:
+        s = load(r)
+        if s is None:
+            lines.append(f"| {r.seed} | missing | | | | | | | | |")
+            continue
+        m = s["metrics"]
+        ratio, last, rest = m.get("head_window_min_ratio"), m.get("head_bursts_last"), m.get("left_rest_s")
+        good = ratio is not None and ratio >= 0.05 and (last or 0) > 0
+        done += 1
+        met += good
+        lines.append(
+            f"| {s['seed']} | {fmt(rest)}{'' if rest is None else ' s'} | {fmt(m.get('head_distance_m'))} m "
+            f"| {fmt(m.get('head_window_median_m'))} m | {fmt(ratio)} | {fmt(m.get('head_still_windows'))} "
+            f"| {fmt(m.get('head_jammed_windows'))} | {fmt(m.get('head_bursts'))} | {fmt(last)} "
+            f"| {'met' if good else 'not met'} |")
+    lines.append("")
+    lines.append(f"Goal met in {met} of {done} seeds. Still: a minute under 5 % of the run's median minute; jammed: "
+                 "a minute under 0.35 m (a ball's diameter), whatever the median; bursts: the head's mean speed over "
+                 "0.5 s rising past 0.3 m/s and 3 x the previous minute's median (docs/bodies.md).\n")
+
 def median(values):
     v = sorted(values)
     return None if not v else (v[len(v) // 2] if len(v) % 2 else (v[len(v) // 2 - 1] + v[len(v) // 2]) / 2)
@@ -359,7 +388,9 @@ kinds = ("planar", "servo3d", "flatfoot", "hurling")
 held_out = runs("dog", range(11, 31))
 tuning = runs("dog_tuning", range(1, 11))
 hippodog = runs("hippodog", range(11, 21))
-snakes = {k: runs("snake", range(11, 21), kind=k) for k in kinds}
+snakes = {k: runs("snake", range(11, 21), kind=k) for k in kinds if k != "hurling"}
+# the hurling snake runs for 30 minutes in a group of its own (snake_hurling.toml)
+snakes["hurling"] = runs("snake_hurling", range(11, 21))
 sphere = runs("sphere", range(11, 21))
 wheeled = runs("wheeled", range(11, 21))
 stamper = runs("stamper", range(11, 21))
@@ -389,7 +420,13 @@ barrier_table("Hippodog in the barrier arena, held-out seeds 11-20 (1 simulated 
 barrier_table("Hippodog on the tuning seeds 1-5, apart", runs("hippodog_tuning", range(1, 6)))
 barrier_table("Hippodog under full gravity (world.gravity=9.81), seeds 11-13, for comparison",
               runs("hippodog_g981", range(11, 14)))
-motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes)", [r for k in kinds for r in snakes[k]])
+motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes; the hurling snake 30)",
+             [r for k in kinds for r in snakes[k]])
+head_table("The hurling snake's head, held-out seeds 11-20 (30 simulated minutes)", snakes["hurling"])
+head_table("The hurling snake's head on the tuning seeds 1-10 (the fix was chosen on these), apart",
+           runs("snake_hurling_tuning", range(1, 11)))
+head_table("The hurling snake's head before the fix (snake.neighbour_contacts=false, snake.ball_friction=0.8, "
+           "the model's bias learned), held-out seeds 11-20, for comparison", runs("snake_hurling_before", range(11, 21)))
 motion_table("Sphere and wheeled robot in a walled square, seeds 11-20 (5 simulated minutes)", sphere + wheeled)
 rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minutes)", stamper)
 
@@ -462,7 +499,7 @@ modes_table("Modes of the planar snake, DEP, held-out seeds 11-20 (5 minutes)", 
 modes_table("Modes of the dog, held-out seeds 11-30 (2 hours; windows of 5 s)", held_out, after=3600)
 modes_table("Modes of the hippodog, held-out seeds 11-20 (1 hour)", hippodog)
 for k in kinds:
-    modes_table(f"Modes of the {k} snake, seeds 11-20 (5 minutes)", snakes[k])
+    modes_table(f"Modes of the {k} snake, seeds 11-20 ({30 if k == 'hurling' else 5} minutes)", snakes[k])
 modes_table("Modes of the 25-servo long snake, seeds 11-20 (5 minutes)", runs("long_snake", range(11, 21)))
 modes_table("Modes of the sphere, seeds 11-20 (5 minutes)", sphere)
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -83,10 +86,57 @@ TEST(Programs, TheProgramsMetricsAndDefaults) {
   EXPECT_EQ(Built("dog_barriers").parts.metrics.size(), 2u);  // barriers and falls
   EXPECT_EQ(Built("hexapod").parts.metrics.size(), 1u);       // falls
   EXPECT_TRUE(Built("sphere").parts.metrics.empty());
+  // the head's motion, for the hurling snake alone (its golden sums stay apart from the others')
+  EXPECT_TRUE(Built("snake").parts.metrics.empty());
+  EXPECT_EQ(Built("snake", 1, {{"snake.kind", "hurling"}}).parts.metrics.size(), 1u);
   EXPECT_EQ(Built("hexapod").program.camera().distance, 1.4);
   EXPECT_EQ(Built("stamper").program.params().get("experiment.control_interval"), "2");
   EXPECT_EQ(Built("dog_barriers").program.params().get("world.gravity"), "3");
   EXPECT_THROW(sim::bundled_program("one_dim").make()->build(1), std::logic_error);
+}
+
+// a sink that keeps the numbers by name
+struct MapSink : sim::MetricsSink {
+  std::map<std::string, std::optional<double>> one;
+  std::map<std::string, std::vector<std::optional<double>>> many;
+  void number(const std::string& name, std::optional<double> value) override { one[name] = value; }
+  void numbers(const std::string& name, std::span<const std::optional<double>> values) override {
+    many[name].assign(values.begin(), values.end());
+  }
+};
+
+TEST(Programs, TheHurlingSnakesHeadMotion) {
+  // 130 s of the hurling snake: two full minutes, their paths adding up to at most the whole path
+  Built b("snake", 1, {{"snake.kind", "hurling"}, {"controller.factorb", "0"}});
+  auto& metric = *b.parts.metrics.at(0);
+  auto& e = *b.parts.experiment;
+  while (e.time() < 130) {
+    e.step();
+    metric.observe(e);
+  }
+  MapSink sink;
+  metric.report(sink);
+  const auto& paths = sink.many.at("head_window_paths_m");
+  ASSERT_EQ(paths.size(), 2u);
+  const double total = *sink.one.at("head_distance_m");
+  EXPECT_GT(total, 0);
+  EXPECT_LE(*paths[0] + *paths[1], total + 1e-9);
+  EXPECT_GT(total, *paths[0] + *paths[1]);  // and the 10 s after them
+  EXPECT_NEAR(*sink.one.at("head_window_median_m"), (*paths[0] + *paths[1]) / 2, 1e-9);
+  const double ratio = *sink.one.at("head_window_min_ratio");
+  EXPECT_GT(ratio, 0);
+  EXPECT_LE(ratio, 1.0 + 1e-9);
+  EXPECT_TRUE(sink.one.at("head_bursts").has_value());
+  EXPECT_LE(*sink.one.at("head_bursts_last"), *sink.one.at("head_bursts"));
+  // a bad setting is named
+  sim::HeadMotionMetrics::Config bad;
+  bad.burst_span = 0;
+  try {
+    sim::HeadMotionMetrics m(bad);
+    FAIL() << "no error";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("burst_span"), std::string::npos) << err.what();
+  }
 }
 
 TEST(Programs, TheSameSeedAndSettingsGiveTheSameRun) {
