@@ -4,7 +4,9 @@
 # clang-format-14 for the format check, and for playful-sweep Python 3 (3.11 on Debian 12),
 # GNU parallel, Slurm and munge (scripts/slurm-local.sh), and for the Python module
 # (docs/python.md) pybind11, the Python headers, numpy, pytest, venv, setuptools and wheel (pip
-# install offline), pandas and matplotlib (load_run's DataFrames, the docs' sweep example).
+# install offline), pandas and matplotlib (load_run's DataFrames, the docs' sweep example), and
+# for the replay viewer (docs/viewer.md) chromium, nodejs and npm; then scripts/install-web.sh
+# installs the viewer's npm packages (three, playwright-core) into build/web.
 # Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
 set -euo pipefail
 
@@ -16,17 +18,21 @@ packages=(
   python3 parallel slurm-wlm munge
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-setuptools
   python3-wheel python3-pandas python3-matplotlib
+  chromium nodejs npm
 )
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 missing=()
 for p in "${packages[@]}"; do
+  # a node.js that brings its own npm (not Debian's package) conflicts with Debian's npm
+  if [ "$p" = npm ] && command -v npm >/dev/null; then continue; fi
   status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
   [ "$status" = "installed" ] || missing+=("$p")
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages are installed"
-  exit 0
+  exec "$root/scripts/install-web.sh"
 fi
 
 as_root=()
@@ -39,3 +45,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${as_root[@]}" apt-get update -qq
 "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+"$root/scripts/install-web.sh"

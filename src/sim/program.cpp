@@ -8,6 +8,8 @@
 #include <charconv>
 #include <iostream>
 
+#include "playful/sim/replay.hpp"
+
 namespace playful::sim {
 
 namespace {
@@ -48,6 +50,11 @@ void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
         "simulated seconds between rows of series.csv (0: every control step)")
       ->capture_default_str();
   value("--series-format", f.series_format, "csv, or csv.gz: series.csv.gz, gzip-compressed")
+      ->capture_default_str();
+  app.add_flag("--replay", o.replay,
+               "write replay/: poses, series and brain matrices, with a page to watch them "
+               "(docs/viewer.md)");
+  value("--replay-fps", o.replay_fps, "replay frames per simulated second (with --replay)")
       ->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress line and no closing line");
   app.add_flag("--no-plots", f.no_plots, "do not write plot.gp nor run gnuplot");
@@ -191,6 +198,9 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
   if (!render::kFrameRate.contains(opts.fps))
     throw InputError("--fps: " + format_real(opts.fps) + " is out of range " +
                      render::kFrameRate.text());
+  if (!kReplayFrameRate.contains(opts.replay_fps))
+    throw InputError("--replay-fps: " + format_real(opts.replay_fps) + " is out of range " +
+                     kReplayFrameRate.text());
   if (!kRecordInterval.contains(opts.record_interval))
     throw InputError("--record-interval: " + format_real(opts.record_interval) +
                      " is out of range " + kRecordInterval.text());

@@ -12,6 +12,7 @@
 #include "playful/sim/program.hpp"
 #include "playful/sim/recorder.hpp"
 #include "plots.hpp"
+#include "replay_writer.hpp"
 #include "run_loop.hpp"
 #include "summary.hpp"
 
@@ -67,6 +68,13 @@ int Run::execute(Experiment& e) {
     frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_);
     e.add_observer(*frames);
   }
+  // the replay, its first frame now (docs/viewer.md)
+  std::unique_ptr<ReplayWriter> replay;
+  if (opts_.replay) {
+    replay = std::make_unique<ReplayWriter>(e, opts_.out / "replay", opts_.replay_fps, program_);
+    replay->record(e);
+    e.add_observer(*replay);
+  }
   // the plots: the rows reduced as they are recorded, gnuplot started now so that its start-up
   // overlaps the run
   std::optional<PlotData> plot;
@@ -101,6 +109,8 @@ int Run::execute(Experiment& e) {
   close([&] { series.finish(); });
   if (modes) close([&] { modes->write_csv(opts_.out); });
   if (frames) close([&] { frames->finish(); });
+  if (replay)
+    close([&] { replay->finish(modes ? opts_.out / "modes.csv" : std::filesystem::path()); });
   PlotContext context{program_, {}};
   if (e.arena()) context.rings.assign(e.arena()->rings().begin(), e.arena()->rings().end());
   if (plot) write_plot_script(opts_.out, plot_scripts(*plot, context), &*gnuplot);

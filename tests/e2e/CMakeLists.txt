@@ -22,6 +22,13 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/golden)
   set_tests_properties(e2e.golden PROPERTIES TIMEOUT 600)
+  # the replay viewer in chromium (docs/viewer.md); its npm packages from scripts/install-web.sh
+  set(PLAYFUL_WEB_MODULES "${PROJECT_SOURCE_DIR}/build/web/node_modules"
+      CACHE PATH "three and playwright-core for the replay viewer's browser test")
+  add_test(NAME e2e.replay_browser
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser.sh ${PROJECT_BINARY_DIR}/bin
+                   ${PLAYFUL_WEB_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/replay_browser)
+  set_tests_properties(e2e.replay_browser PROPERTIES TIMEOUT 300)
   # playful-sweep (docs/sweeps.md): plan, bad specs, the lock, exec and collect without a
   # scheduler; a sweep with GNU parallel; a sweep on a local Slurm cluster the test starts
   find_program(PYTHON3 python3)

@@ -58,6 +58,8 @@ struct RunOptions {
   bool plots = true;                         ///< write plot.gp and, with gnuplot, the PNG plots
   std::optional<Duration> checkpoint_every;  ///< --checkpoint-every; none: no checkpoints
   std::filesystem::path resume;              ///< --resume FILE; empty: a fresh run
+  bool replay = false;                       ///< --replay: write replay/ (docs/viewer.md)
+  double replay_fps = 25;                    ///< --replay-fps, replay frames per simulated second
 };
 
 /// One run of a program: what the body function gets.

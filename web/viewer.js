@@ -1,0 +1,476 @@
+// viewer.js: the replay viewer (docs/viewer.md). manifest.js hands over the manifest; each
+// chunk's script (chunks/chunk_NNNNNN.js) hands over its frames as base64 of zlib-compressed
+// bytes, loaded when the time shown needs them. Each channel is quantised between its minimum
+// and maximum in the chunk and delta-coded along time (the layout is in src/sim/replay.cpp and
+// docs/viewer.md).
+'use strict';
+
+(function () {
+  const kPlotSeconds = 10;      // the plots show the last this many simulated seconds
+  const kCachedChunks = 8;      // decoded chunks kept
+  const kPalette = ['#e6194b', '#3cb44b', '#ffe119', '#4363d8', '#f58231', '#911eb4', '#46f0f0',
+                    '#f032e6', '#bcf60c', '#fabebe', '#008080', '#e6beff', '#9a6324', '#fffac8'];
+
+  let manifest = null;
+  let threeMissing = false;
+  const waiting = new Map();    // chunk index -> resolve of its script's data
+  const decoded = new Map();    // chunk index -> Promise of Float32Array (frames x channels)
+
+  function message(text) {
+    const m = document.getElementById('message');
+    m.textContent = text;
+    m.style.display = 'block';
+  }
+
+  // ---- chunks
+
+  function chunkName(i) { return 'chunks/chunk_' + String(i).padStart(6, '0') + '.js'; }
+
+  function chunkScript(i) {
+    return new Promise((resolve, reject) => {
+      waiting.set(i, resolve);
+      const s = document.createElement('script');
+      s.src = chunkName(i);
+      s.onerror = () => reject(new Error('cannot load ' + chunkName(i)));
+      s.onload = () => s.remove();
+      document.head.appendChild(s);
+    });
+  }
+
+  async function decode(i, base64) {
+    const packed = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('deflate'));
+    const raw = new Uint8Array(await new Response(stream).arrayBuffer());
+    const view = new DataView(raw.buffer);
+    if (view.getUint32(0, true) !== 0x43524c50) throw new Error(chunkName(i) + ': not a chunk');
+    const n = view.getUint32(4, true), c = view.getUint32(8, true);
+    if (c !== manifest.channels) throw new Error(chunkName(i) + ': wrong channel count');
+    const levels = 12 + 8 * c, low = levels + 2 * c, high = low + c * n;
+    const out = new Float32Array(n * c);
+    // the differences summed back, then scaled into each channel's range
+    for (let ch = 0; ch < c; ++ch) {
+      const lo = view.getFloat32(12 + 4 * ch, true), hi = view.getFloat32(12 + 4 * (c + ch), true);
+      const step = (hi - lo) / view.getUint16(levels + 2 * ch, true);
+      let q = 0;
+      for (let f = 0; f < n; ++f) {
+        const d = raw[low + ch * n + f] | (raw[high + ch * n + f] << 8);
+        q = (q + ((d >>> 1) ^ -(d & 1))) & 0xffff;
+        out[f * c + ch] = lo + step * q;
+      }
+    }
+    // the robot shapes after the first were stored relative to it
+    const shapes = manifest.shapes.length;
+    for (let f = 0; f < n; ++f)
+      for (let s = 1; s < shapes; ++s)
+        for (let j = 0; j < 3; ++j) out[f * c + 7 * s + j] += out[f * c + j];
+    return out;
+  }
+
+  const ready = new Map();       // chunk index -> its decoded frames, once decoded
+
+  function chunk(i) {
+    if (!decoded.has(i)) {
+      decoded.set(i, chunkScript(i).then((b64) => decode(i, b64)));
+      // forget the oldest decoded chunks
+      while (decoded.size > kCachedChunks) {
+        const oldest = decoded.keys().next().value;
+        decoded.delete(oldest);
+        ready.delete(oldest);
+      }
+    }
+    return decoded.get(i);
+  }
+
+  // the decoded frames of chunk i when ready, else null (and start loading it)
+  function chunkNow(i) {
+    if (i < 0 || i >= manifest.chunks) return null;
+    if (ready.has(i) && decoded.has(i)) return ready.get(i);
+    chunk(i).then((v) => {
+      if (decoded.has(i)) ready.set(i, v);
+      draw();
+    }, (e) => message(String(e)));
+    return null;
+  }
+
+  // the values of frame f, or null while its chunk loads
+  function frameValues(f) {
+    const k = Math.floor(f / manifest.chunk_frames);
+    const v = chunkNow(k);
+    if (!v) return null;
+    const c = manifest.channels, at = (f - k * manifest.chunk_frames) * c;
+    return v.subarray(at, at + c);
+  }
+
+  // ---- the 3-D scene
+
+  let renderer = null, scene = null, camera = null;
+  const meshes = [];
+  const view = { mode: 'follow', azimuth: -2.4, elevation: 0.45, distance: 2.5, target: null };
+
+  function colour(c) { return new THREE.Color(c[0], c[1], c[2]); }
+
+  function geometry(s) {
+    const T = THREE, z = s.size;
+    let g;
+    if (s.kind === 'box') g = new T.BoxGeometry(z[0], z[1], z[2]);
+    else if (s.kind === 'sphere') g = new T.SphereGeometry(z[0], 24, 16);
+    else if (s.kind === 'capsule') g = new T.CapsuleGeometry(z[0], z[1], 8, 16);
+    else if (s.kind === 'cylinder') g = new T.CylinderGeometry(z[0], z[0], z[1], 24);
+    else g = new T.PlaneGeometry(2 * z[0], 2 * z[1]);
+    // three's capsules and cylinders lie along y, playful's along z
+    if (s.kind === 'capsule' || s.kind === 'cylinder') g.rotateX(Math.PI / 2);
+    return g;
+  }
+
+  function mesh(s) {
+    const material = new THREE.MeshPhongMaterial({
+      color: colour(s.colour), shininess: 30, transparent: s.colour[3] < 1, opacity: s.colour[3] });
+    const m = new THREE.Mesh(geometry(s), material);
+    m.castShadow = true;
+    m.receiveShadow = true;
+    if (s.position) {
+      m.position.set(s.position[0], s.position[1], s.position[2]);
+      m.quaternion.set(s.quaternion[1], s.quaternion[2], s.quaternion[3], s.quaternion[0]);
+    }
+    return m;
+  }
+
+  // the checkered ground: 1 m tiles in the renderer's two albedos
+  function ground() {
+    const c = document.createElement('canvas');
+    c.width = c.height = 64;
+    const g = c.getContext('2d');
+    g.fillStyle = '#a8aba1';
+    g.fillRect(0, 0, 64, 64);
+    g.fillStyle = '#707873';
+    g.fillRect(0, 0, 32, 32);
+    g.fillRect(32, 32, 32, 32);
+    const t = new THREE.CanvasTexture(c);
+    t.wrapS = t.wrapT = THREE.RepeatWrapping;
+    t.repeat.set(100, 100);
+    t.magFilter = THREE.NearestFilter;
+    t.anisotropy = 4;
+    const m = new THREE.Mesh(new THREE.PlaneGeometry(200, 200),
+                             new THREE.MeshLambertMaterial({ map: t }));
+    m.receiveShadow = true;
+    return m;
+  }
+
+  function buildScene(canvas) {
+    const T = THREE;
+    renderer = new T.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.shadowMap.enabled = true;
+    scene = new T.Scene();
+    const sky = new T.Color(0.70, 0.79, 0.88);
+    scene.background = sky;
+    scene.fog = new T.Fog(sky, 15, 60);
+    scene.add(new T.HemisphereLight(0xdde6f0, 0x60584c, 1.2));
+    const sun = new T.DirectionalLight(0xfff4e0, 2.0);
+    sun.position.set(4, 3, 10);
+    sun.castShadow = true;
+    sun.shadow.mapSize.set(1024, 1024);
+    for (const side of ['left', 'bottom']) sun.shadow.camera[side] = -8;
+    for (const side of ['right', 'top']) sun.shadow.camera[side] = 8;
+    scene.add(sun);
+    scene.add(sun.target);
+    view.sun = sun;
+    if (manifest.ground) scene.add(ground());
+    for (const s of manifest.environment) scene.add(mesh(s));
+    for (const s of manifest.shapes) {
+      const m = mesh(s);
+      meshes.push(m);
+      scene.add(m);
+    }
+    camera = new T.PerspectiveCamera(45, 1, 0.05, 200);
+    camera.up.set(0, 0, 1);
+    // dragging turns the camera, the wheel moves it nearer or farther
+    let drag = null;
+    canvas.addEventListener('pointerdown', (e) => { drag = [e.clientX, e.clientY]; });
+    window.addEventListener('pointerup', () => { drag = null; });
+    window.addEventListener('pointermove', (e) => {
+      if (!drag) return;
+      view.azimuth -= (e.clientX - drag[0]) * 0.01;
+      view.elevation = Math.min(1.5, Math.max(0.05, view.elevation + (e.clientY - drag[1]) * 0.01));
+      drag = [e.clientX, e.clientY];
+      draw();
+    });
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      view.distance = Math.min(80, Math.max(0.3, view.distance * Math.exp(e.deltaY * 0.001)));
+      draw();
+    }, { passive: false });
+  }
+
+  // the robot's size, to place the camera
+  function robotExtent() {
+    let r = 0.2;
+    for (const s of manifest.shapes) r = Math.max(r, s.size[0], s.size[1], s.size[2]);
+    return r;
+  }
+
+  function drawScene(values) {
+    const w = renderer.domElement.clientWidth, h = renderer.domElement.clientHeight;
+    const size = renderer.getSize(new THREE.Vector2());
+    if (size.x !== w || size.y !== h) {
+      renderer.setSize(w, h, false);
+      camera.aspect = w / Math.max(1, h);
+      camera.updateProjectionMatrix();
+    }
+    // the robot shapes' poses (x, y, z, qw, qx, qy, qz)
+    for (let i = 0; i < meshes.length; ++i) {
+      const v = 7 * i;
+      meshes[i].position.set(values[v], values[v + 1], values[v + 2]);
+      meshes[i].quaternion.set(values[v + 4], values[v + 5], values[v + 6], values[v + 3]);
+      meshes[i].quaternion.normalize();
+    }
+    // follow: the camera looks at the main body; orbit: at the middle of the scene
+    const focus = new THREE.Vector3();
+    const body = ['body_x', 'body_y', 'body_z'].map((n) => manifest.columns.indexOf(n));
+    if (view.mode === 'follow' && body.every((k) => k >= 0)) {
+      const at = manifest.layout.columns;
+      focus.set(values[at + body[0]], values[at + body[1]], values[at + body[2]]);
+    } else if (view.mode === 'follow' && meshes.length) {
+      focus.copy(meshes[0].position);
+    }
+    const d = view.mode === 'follow' ? view.distance * robotExtent() * 2 : view.distance * 4;
+    camera.position.set(focus.x + d * Math.cos(view.elevation) * Math.cos(view.azimuth),
+                        focus.y + d * Math.cos(view.elevation) * Math.sin(view.azimuth),
+                        focus.z + d * Math.sin(view.elevation));
+    camera.lookAt(focus);
+    view.sun.position.set(focus.x + 4, focus.y + 3, focus.z + 10);
+    view.sun.target.position.copy(focus);
+    renderer.render(scene, camera);
+  }
+
+  // ---- plots and heat maps
+
+  function fitCanvas(c) {
+    const r = window.devicePixelRatio || 1;
+    const w = Math.round(c.clientWidth * r), h = Math.round(c.clientHeight * r);
+    if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+    const g = c.getContext('2d');
+    g.setTransform(r, 0, 0, r, 0, 0);
+    return [g, c.clientWidth, c.clientHeight];
+  }
+
+  // the series columns of each plot
+  const plots = [];
+  function choosePlots() {
+    const cols = manifest.columns;
+    const pick = (test) => cols.map((n, i) => [n, i]).filter(([n]) => test(n));
+    plots.push({ id: 'plot-sensors', lines: pick((n) => n.startsWith('x_')), range: [-1, 1] });
+    plots.push({ id: 'plot-motors', lines: pick((n) => n.startsWith('y_')), range: [-1, 1] });
+    const brain = pick((n) => ['E', 'xi_norm', 'feedback', 'norming', 'reward',
+                               'learning_factor'].includes(n));
+    document.getElementById('brain-title').textContent =
+      brain.length ? brain.map(([n]) => n).join(', ') + ' (each scaled to its own range)' : 'brain';
+    plots.push({ id: 'plot-brain', lines: brain, range: null });
+  }
+
+  function drawPlot(p, frame) {
+    const [g, w, h] = fitCanvas(document.getElementById(p.id));
+    g.clearRect(0, 0, w, h);
+    g.fillStyle = '#111';
+    g.fillRect(0, 0, w, h);
+    const span = Math.round(kPlotSeconds * manifest.fps);
+    const first = Math.max(0, frame - span);
+    const at = manifest.layout.columns;
+    // the frames shown, from the chunks loaded
+    const rows = [];
+    for (let f = first; f <= frame; ++f) {
+      const v = frameValues(f);
+      if (v) rows.push([f, v]);
+    }
+    g.strokeStyle = '#333';
+    g.beginPath();
+    g.moveTo(0, h / 2);
+    g.lineTo(w, h / 2);
+    g.stroke();
+    p.lines.forEach(([name, k], li) => {
+      let lo = -1, hi = 1;
+      if (!p.range) {
+        lo = Infinity; hi = -Infinity;
+        for (const [, v] of rows) { lo = Math.min(lo, v[at + k]); hi = Math.max(hi, v[at + k]); }
+        if (!(hi > lo)) { lo -= 1; hi += 1; }
+      }
+      g.strokeStyle = kPalette[li % kPalette.length];
+      g.lineWidth = 1;
+      g.beginPath();
+      rows.forEach(([f, v], j) => {
+        const x = w - (frame - f) / span * w;
+        const y = h - 2 - (v[at + k] - lo) / (hi - lo) * (h - 4);
+        if (j === 0) g.moveTo(x, y); else g.lineTo(x, y);
+      });
+      g.stroke();
+      if (p.lines.length <= 6) {
+        g.fillStyle = kPalette[li % kPalette.length];
+        g.fillText(name, 4 + 70 * li, 11);
+      }
+    });
+  }
+
+  function drawHeat(k, values) {
+    const m = manifest.matrices[k];
+    const [g, w, h] = fitCanvas(document.getElementById('heat-' + k));
+    g.fillStyle = '#111';
+    g.fillRect(0, 0, w, h);
+    const at = manifest.layout.matrices[k];
+    let scale = 1e-12;
+    for (let i = 0; i < m.rows * m.cols; ++i) scale = Math.max(scale, Math.abs(values[at + i]));
+    const cw = w / m.cols, ch = (h - 14) / m.rows;
+    // blue (negative) through white (0) to red (positive), scaled by the largest entry
+    for (let i = 0; i < m.rows; ++i) {
+      for (let j = 0; j < m.cols; ++j) {
+        const x = values[at + i * m.cols + j] / scale;
+        const a = Math.round(255 * (1 - Math.abs(x)));
+        g.fillStyle = x >= 0 ? `rgb(255,${a},${a})` : `rgb(${a},${a},255)`;
+        g.fillRect(j * cw, 14 + i * ch, Math.ceil(cw), Math.ceil(ch));
+      }
+    }
+    g.fillStyle = '#ccc';
+    g.fillText(`${m.name} (${m.rows} x ${m.cols}), |max| ${scale.toPrecision(3)}`, 2, 10);
+  }
+
+  // the modes along the scrubber, a colour per label
+  const modeColours = new Map();
+  function modeColour(label) {
+    if (!modeColours.has(label)) modeColours.set(label, kPalette[modeColours.size % kPalette.length]);
+    return modeColours.get(label);
+  }
+
+  function drawModes() {
+    const [g, w, h] = fitCanvas(document.getElementById('modes'));
+    g.fillStyle = '#333';
+    g.fillRect(0, 0, w, h);
+    const modes = manifest.modes;
+    const t0 = manifest.start_time, t1 = t0 + Math.max(1, manifest.frames - 1) / manifest.fps;
+    modes.forEach((m, i) => {
+      const end = i + 1 < modes.length ? modes[i + 1].start : t1;
+      const x0 = (m.start - t0) / (t1 - t0) * w, x1 = (end - t0) / (t1 - t0) * w;
+      g.fillStyle = modeColour(m.label);
+      g.fillRect(x0, 0, Math.max(1, x1 - x0), h);
+    });
+  }
+
+  function modeAt(t) {
+    let label = '';
+    for (const m of manifest.modes) if (m.start <= t) label = m.label;
+    return label;
+  }
+
+  // ---- playing
+
+  const state = { time: 0, playing: false, speed: 1, last: null, frame: -1 };
+  let pending = false;
+
+  function lastFrame() { return Math.max(0, manifest.frames - 1); }
+
+  function draw() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(tick);
+  }
+
+  function tick(now) {
+    pending = false;
+    const duration = lastFrame() / manifest.fps;
+    if (state.playing && state.last !== null) {
+      state.time = Math.min(duration, state.time + (now - state.last) / 1000 * state.speed);
+      if (state.time >= duration) setPlaying(false);
+    }
+    state.last = state.playing ? now : null;
+    const frame = Math.min(lastFrame(), Math.round(state.time * manifest.fps));
+    const values = frameValues(frame);
+    if (values) {
+      if (renderer) drawScene(values);
+      for (const p of plots) drawPlot(p, frame);
+      manifest.matrices.forEach((m, k) => drawHeat(k, values));
+      state.frame = frame;
+      // the next chunk ahead of time
+      chunkNow(Math.floor(frame / manifest.chunk_frames) + 1);
+    }
+    const t = manifest.start_time + state.time;
+    document.getElementById('time').textContent =
+      `t = ${t.toFixed(2)} s of ${(manifest.start_time + duration).toFixed(2)} s, frame ${frame}`;
+    const mode = modeAt(t);
+    document.getElementById('mode').textContent = mode ? 'mode: ' + mode : '';
+    const scrub = document.getElementById('scrub');
+    if (document.activeElement !== scrub || state.playing) scrub.value = state.time;
+    if (state.playing || !values) draw();
+    else if (values) window.replayFrame = frame;
+  }
+
+  function setPlaying(on) {
+    state.playing = on;
+    document.getElementById('play').textContent = on ? 'pause' : 'play';
+    draw();
+  }
+
+  // shows simulated time `t` (s since the first frame); resolves once it is drawn (for tests)
+  function seek(t) {
+    setPlaying(false);
+    state.time = Math.max(0, Math.min(lastFrame() / manifest.fps, t));
+    const frame = Math.min(lastFrame(), Math.round(state.time * manifest.fps));
+    window.replayFrame = -1;
+    draw();
+    return new Promise((resolve) => {
+      const check = () => (window.replayFrame === frame ? resolve(frame) : setTimeout(check, 10));
+      check();
+    });
+  }
+
+  async function start(m) {
+    manifest = m;
+    document.getElementById('title').textContent =
+      `${m.program}: ${m.frames} frames at ${m.fps} per simulated second`;
+    const heats = document.getElementById('heats');
+    m.matrices.forEach((x, k) => {
+      const h2 = document.createElement('h2');
+      h2.textContent = `matrix ${x.name}`;
+      const c = document.createElement('canvas');
+      c.id = 'heat-' + k;
+      c.className = 'heat';
+      heats.append(h2, c);
+    });
+    choosePlots();
+    if (typeof THREE === 'undefined' || threeMissing) {
+      message('three.js is missing next to index.html: the 3-D scene cannot be drawn ' +
+              '(scripts/install-web.sh installs it; the run copies it into replay/)');
+    } else {
+      buildScene(document.getElementById('scene'));
+    }
+    const scrub = document.getElementById('scrub');
+    scrub.max = lastFrame() / m.fps;
+    scrub.step = 1 / m.fps;
+    scrub.addEventListener('input', () => { state.time = Number(scrub.value); draw(); });
+    document.getElementById('play').addEventListener('click', () => {
+      if (!state.playing && state.time >= lastFrame() / m.fps) state.time = 0;
+      setPlaying(!state.playing);
+    });
+    document.getElementById('speed').addEventListener('change', (e) => {
+      state.speed = Number(e.target.value);
+    });
+    document.getElementById('camera').addEventListener('change', (e) => {
+      view.mode = e.target.value;
+      view.distance = view.mode === 'follow' ? 2.5 : 3;
+      draw();
+    });
+    window.addEventListener('resize', draw);
+    drawModes();
+    window.replaySeek = seek;
+    window.replayManifest = m;
+    if (m.frames > 0) await seek(0);
+    window.replayReady = true;
+  }
+
+  window.playfulReplay = {
+    manifest(m) { start(m).catch((e) => message(String(e))); },
+    chunk(i, base64) {
+      const resolve = waiting.get(i);
+      waiting.delete(i);
+      if (resolve) resolve(base64);
+    },
+    missingThree() { threeMissing = true; },
+  };
+})();
