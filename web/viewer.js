@@ -11,6 +11,9 @@
   const kPalette = ['#e6194b', '#3cb44b', '#ffe119', '#4363d8', '#f58231', '#911eb4', '#46f0f0',
                     '#f032e6', '#bcf60c', '#fabebe', '#008080', '#e6beff', '#9a6324', '#fffac8'];
 
+  // milliseconds since the page began: when this script ran, the manifest came, the 3-D scene
+  // was built and the first frame drawn (window.replayTimings, for docs/viewer.md's measurements)
+  const timings = { script: performance.now() };
   let manifest = null;
   let threeMissing = false;
   const waiting = new Map();    // chunk index -> resolve of its script's data
@@ -351,6 +354,21 @@
       g.fillStyle = modeColour(m.label);
       g.fillRect(x0, 0, Math.max(1, x1 - x0), h);
     });
+    // the legend: each label's colour and share of the run
+    const legend = document.getElementById('legend');
+    legend.textContent = modes.length ? 'modes: ' : '';
+    const share = new Map();
+    modes.forEach((m, i) => {
+      const end = i + 1 < modes.length ? modes[i + 1].start : t1;
+      share.set(m.label, (share.get(m.label) || 0) + (end - m.start) / (t1 - t0));
+    });
+    for (const [label, f] of share) {
+      const span = document.createElement('span');
+      const swatch = document.createElement('i');
+      swatch.style.background = modeColour(label);
+      span.append(swatch, `${label} ${(100 * f).toFixed(0)} %`);
+      legend.append(span);
+    }
   }
 
   function modeAt(t) {
@@ -422,16 +440,21 @@
 
   async function start(m) {
     manifest = m;
+    timings.manifest = performance.now();
     document.getElementById('title').textContent =
       `${m.program}: ${m.frames} frames at ${m.fps} per simulated second`;
     const heats = document.getElementById('heats');
-    m.matrices.forEach((x, k) => {
+    // the heat maps side by side: titles in the first row, canvases in the second
+    for (const x of m.matrices) {
       const h2 = document.createElement('h2');
       h2.textContent = `matrix ${x.name}`;
+      heats.append(h2);
+    }
+    m.matrices.forEach((x, k) => {
       const c = document.createElement('canvas');
       c.id = 'heat-' + k;
       c.className = 'heat';
-      heats.append(h2, c);
+      heats.append(c);
     });
     choosePlots();
     if (typeof THREE === 'undefined' || threeMissing) {
@@ -440,6 +463,7 @@
     } else {
       buildScene(document.getElementById('scene'));
     }
+    timings.scene = performance.now();
     const scrub = document.getElementById('scrub');
     scrub.max = lastFrame() / m.fps;
     scrub.step = 1 / m.fps;
@@ -459,8 +483,11 @@
     window.addEventListener('resize', draw);
     drawModes();
     window.replaySeek = seek;
+    window.replayTime = () => state.time;
     window.replayManifest = m;
     if (m.frames > 0) await seek(0);
+    timings.drawn = performance.now();
+    window.replayTimings = timings;
     window.replayReady = true;
   }
 

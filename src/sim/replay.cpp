@@ -218,7 +218,7 @@ Mat3 quaternion_rotation(const std::array<double, 4>& q) {
 struct ReplayWriter::Deflater {
   z_stream z{};
   Deflater() {
-    if (deflateInit(&z, Z_BEST_COMPRESSION) != Z_OK)
+    if (deflateInit(&z, Z_DEFAULT_COMPRESSION) != Z_OK)
       throw std::runtime_error("replay: zlib: cannot start the compressor");
   }
   ~Deflater() { deflateEnd(&z); }
@@ -264,8 +264,10 @@ ReplayWriter::ReplayWriter(const Experiment& e, std::filesystem::path folder, do
   for (std::size_t i = 0; i < kPoseValues * moving_.size(); ++i)
     levels_[i] = i < 3 ? kReplayBaseLevels : kReplayPoseLevels;
   for (std::size_t i = 0; i < kept_.size(); ++i)
-    levels_[kPoseValues * moving_.size() + i] =
-        columns_[i] == "t" ? kReplayBaseLevels : kReplayColumnLevels;
+    levels_[kPoseValues * moving_.size() + i] = columns_[i] == "t" ? kReplayBaseLevels
+                                                : columns_[i].find('[') != std::string::npos
+                                                    ? kReplayEntryLevels
+                                                    : kReplayColumnLevels;
   matrix_every_ =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fps / kReplayMatrixRate)));
   // every buffer once
@@ -426,11 +428,9 @@ void ReplayWriter::finish(const std::filesystem::path& modes_csv) {
     at += static_cast<std::size_t>(x.rows * x.cols);
   }
   m["layout"] = {{"poses", 0}, {"columns", columns_at}, {"matrices", matrix_at}};
-  m["quantisation"] = {{"base_position", kReplayBaseLevels},
-                       {"poses", kReplayPoseLevels},
-                       {"columns", kReplayColumnLevels},
-                       {"matrices", kReplayMatrixLevels},
-                       {"matrix_every", matrix_every_}};
+  m["quantisation"] = {{"base_position", kReplayBaseLevels}, {"poses", kReplayPoseLevels},
+                       {"columns", kReplayColumnLevels},     {"entries", kReplayEntryLevels},
+                       {"matrices", kReplayMatrixLevels},    {"matrix_every", matrix_every_}};
   // the modes timeline: modes.csv's start_s and label
   nlohmann::json modes = nlohmann::json::array();
   std::error_code ec;

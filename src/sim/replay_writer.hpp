@@ -24,11 +24,14 @@ inline constexpr std::uint16_t kReplayBaseLevels = 65535;
 inline constexpr std::uint16_t kReplayPoseLevels = 1023;
 /// ... of the series columns (10 bits)
 inline constexpr std::uint16_t kReplayColumnLevels = 1023;
+/// ... of the series columns of the brain's other matrix and vector entries ("h[0]", "S[1][1]")
+/// (8 bits)
+inline constexpr std::uint16_t kReplayEntryLevels = 255;
 /// ... of the brain's matrices' entries (8 bits: a heat map's colours)
 inline constexpr std::uint16_t kReplayMatrixLevels = 255;
 /// The brain's matrices are taken about this often per simulated second (every
 /// round(fps / rate) frames, at least every frame) and held in between.
-inline constexpr double kReplayMatrixRate = 5;
+inline constexpr double kReplayMatrixRate = 2.5;
 
 /// Writes a run's replay into a folder (created if needed).
 class ReplayWriter : public StepObserver {

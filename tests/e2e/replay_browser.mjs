@@ -1,7 +1,8 @@
 // The replay viewer in a real browser (docs/viewer.md): Debian's chromium, headless with
 // software WebGL, driven by playwright-core, opens RUN/replay/index.html from the file system.
 //   node replay_browser.mjs MODULES_DIR REPLAY_DIR SHOTS_DIR           the checks
-//   node replay_browser.mjs MODULES_DIR REPLAY_DIR SHOTS_DIR --time    only the load time
+//   node replay_browser.mjs MODULES_DIR REPLAY_DIR SHOTS_DIR --time    the load time, then a
+//                                                                      seek to 70 % and its picture
 // Checks: no console errors; the scene canvas is not blank; two times give two pictures; the
 // plots, heat maps and modes timeline are drawn; the play button advances the time.
 // Screenshots go to SHOTS_DIR. Prints "replay_browser: N passed, M failed".
@@ -44,7 +45,7 @@ const killer = setTimeout(() => {
 }, 120000);
 
 // pixel statistics of a canvas, read back through a 2-D canvas: mean and standard deviation of
-// the grey level, the share of pixels unlike the corner one, and a 16 x 16 grey thumbnail
+// the grey level, the share of pixels unlike the corner one, and a 32 x 32 grey thumbnail
 async function stats(page, selector) {
   return page.evaluate((sel) => {
     const c = document.querySelector(sel);
@@ -61,9 +62,9 @@ async function stats(page, selector) {
       if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 30) ++unlike;
     }
     const thumb = [];
-    for (let y = 0; y < 16; ++y)
-      for (let x = 0; x < 16; ++x) {
-        const i = 4 * (Math.floor((y + 0.5) * t.height / 16) * t.width + Math.floor((x + 0.5) * t.width / 16));
+    for (let y = 0; y < 32; ++y)
+      for (let x = 0; x < 32; ++x) {
+        const i = 4 * (Math.floor((y + 0.5) * t.height / 32) * t.width + Math.floor((x + 0.5) * t.width / 32));
         thumb.push((d[i] + d[i + 1] + d[i + 2]) / 3);
       }
     const mean = sum / n;
@@ -81,12 +82,15 @@ try {
   await page.goto(url);
   await page.waitForFunction(() => window.replayReady === true, null, { timeout: 60000 });
   const loadSeconds = (Date.now() - started) / 1000;
-  console.log(`replay_browser: loaded in ${loadSeconds.toFixed(2)} s`);
+  const timings = await page.evaluate(() => window.replayTimings);
+  console.log(`replay_browser: loaded in ${loadSeconds.toFixed(2)} s (in the page, ms: ` +
+              Object.entries(timings).map(([k, v]) => `${k} ${v.toFixed(0)}`).join(', ') + ')');
   if (mode === '--time') {
     const seekStarted = Date.now();
     const m = await page.evaluate(() => window.replayManifest);
     await page.evaluate((t) => window.replaySeek(t), (m.frames - 1) / m.fps * 0.7);
     console.log(`replay_browser: a seek to 70 % drawn in ${((Date.now() - seekStarted) / 1000).toFixed(2)} s`);
+    await page.screenshot({ path: path.join(shots, 'at_70_percent.png') });
     check(errors.length === 0, `no console errors (${errors.join(' | ')})`);
   } else {
     const m = await page.evaluate(() => window.replayManifest);
@@ -95,10 +99,10 @@ try {
     const first = await stats(page, '#scene');
     check(first.std > 8 && first.unlike > 0.05,
           `the scene is not blank (grey std ${first.std.toFixed(1)}, ${(100 * first.unlike).toFixed(1)} % unlike the corner)`);
-    // two times, two pictures
-    await page.evaluate((t) => window.replaySeek(t), duration * 0.25);
+    // two times, two pictures: the start, where the dog is put down, and the end
+    await page.evaluate((t) => window.replaySeek(t), 0);
     const a = await stats(page, '#scene');
-    await page.screenshot({ path: path.join(shots, 'at_25_percent.png') });
+    await page.screenshot({ path: path.join(shots, 'at_start.png') });
     await page.evaluate((t) => window.replaySeek(t), duration);
     const b = await stats(page, '#scene');
     await page.screenshot({ path: path.join(shots, 'at_end.png') });
@@ -125,8 +129,8 @@ try {
     await page.click('#play');
     await page.waitForTimeout(800);
     await page.click('#play');
-    const playedTo = await page.evaluate(() => window.replayFrame);
-    check(playedTo > 0, `play advanced to frame ${playedTo}`);
+    const playedTo = await page.evaluate(() => window.replayTime());
+    check(playedTo > 0.1, `play advanced the time to ${playedTo.toFixed(2)} s`);
     // the orbit camera draws another picture
     await page.selectOption('#camera', 'orbit');
     await page.evaluate((t) => window.replaySeek(t), duration);

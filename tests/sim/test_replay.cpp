@@ -79,6 +79,12 @@ double bound(double lo, double hi, double levels) {
   return (hi - lo) / levels + 1e-6 * (1 + std::fabs(lo) + std::fabs(hi));
 }
 
+// the levels of a series column: the time 16 bits, the brain's entries 8, the others 10
+double levels(const std::string& column) {
+  if (column == "t") return sim::kReplayBaseLevels;
+  return column.find('[') != std::string::npos ? sim::kReplayEntryLevels : sim::kReplayColumnLevels;
+}
+
 }  // namespace
 
 TEST(Replay, QuaternionsRoundTripRotations) {
@@ -181,7 +187,7 @@ TEST(Replay, ReadsBackWhatTheRunHadOverSeveralChunks) {
         hi = std::max(hi, truth.rows[f][k]);
       }
       for (std::size_t f = f0; f < f1; ++f)
-        ASSERT_NEAR(r.series(f, c), truth.rows[f][k], bound(lo, hi, sim::kReplayColumnLevels))
+        ASSERT_NEAR(r.series(f, c), truth.rows[f][k], bound(lo, hi, levels(r.columns[c])))
             << r.columns[c] << " in frame " << f;
     }
     // the matrices, taken every matrix_every frames and held in between
@@ -202,7 +208,7 @@ TEST(Replay, ReadsBackWhatTheRunHadOverSeveralChunks) {
         }
     }
   }
-  EXPECT_EQ(r.matrix_every, 20u);  // 5 per simulated second at 100 fps
+  EXPECT_EQ(r.matrix_every, 40u);  // 2.5 per simulated second at 100 fps
   // the frames are 1/fps apart in simulated time
   const auto t = r.column("t");
   for (std::size_t f = 0; f < r.frames; f += 97)
@@ -251,7 +257,7 @@ TEST(Replay, TheProgramWritesItWithModes) {
       hi = std::max(hi, r.series(f, r.column(name)));
     }
     EXPECT_NEAR(r.series(r.frames - 1, r.column(name)), std::stod(last[k]),
-                1.01 * bound(lo, hi, sim::kReplayColumnLevels))
+                1.01 * bound(lo, hi, levels(name)))
         << name;
   }
 }
