@@ -457,9 +457,12 @@
       heats.append(c);
     });
     choosePlots();
-    if (typeof THREE === 'undefined' || threeMissing) {
-      message('three.js is missing next to index.html: the 3-D scene cannot be drawn ' +
-              '(scripts/install-web.sh installs it; the run copies it into replay/)');
+    if (typeof window.THREE === 'undefined' && window.exports && window.exports.WebGLRenderer)
+      window.THREE = window.exports;
+    if (typeof window.THREE === 'undefined' || threeMissing) {
+      message('three.js is missing next to index.html: the 3-D scene cannot be drawn. Copy ' +
+              "three's build/three.cjs here as three.js (scripts/install-web.sh installs it " +
+              'for the programs, which then copy it into every replay)');
     } else {
       buildScene(document.getElementById('scene'));
     }

@@ -281,7 +281,8 @@ ReplayWriter::ReplayWriter(const Experiment& e, std::filesystem::path folder, do
   if (three_.empty())
     std::cerr << "warning: --replay: three.js not found (scripts/install-web.sh installs it, or "
                  "set PLAYFUL_THREE_JS to three's build/three.cjs); the replay is written, but "
-                 "its page cannot draw the 3-D scene until three.js is copied next to it\n";
+                 "its page draws no 3-D scene until that file is copied into replay/ as "
+                 "three.js\n";
   start_time_ = e.time();
   next_ = e.time();
 }

@@ -71,6 +71,9 @@ expect_bad "''" --seed ""
 expect_bad "nan" --fps nan
 expect_bad "inf" --fps inf
 expect_bad "abc" --fps abc
+expect_bad "--replay-fps: 0 is out of range (0, 1000]" --replay --replay-fps 0
+expect_bad "--replay-fps: 2000 is out of range" --replay-fps 2000
+expect_bad "abc" --replay-fps abc
 expect_bad "-1" --record-interval -1
 expect_bad "nan" --record-interval nan
 expect_bad "640x" --size 640x
