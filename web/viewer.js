@@ -392,6 +392,7 @@
 
   function tick(now) {
     pending = false;
+    if (!manifest.frames) return;
     const duration = lastFrame() / manifest.fps;
     if (state.playing && state.last !== null) {
       state.time = Math.min(duration, state.time + (now - state.last) / 1000 * state.speed);

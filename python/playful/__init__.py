@@ -8,6 +8,7 @@
     e.time, e.sensors, e.motors, e.brain.C, e.inspectables()
     image = e.render(640, 480)                           # numpy uint8 (480, 640, 3)
     r = playful.load_run("out/py")                       # r.summary, r.series, r.modes
+    p = playful.load_replay("out/py")                    # with replay=True: p.poses, p.matrix("C")
 
 Every bundled program (``programs()``) is an Experiment name, built by the same library code as
 the program of that name: the same seed and settings give bit-identical runs. docs/python.md
@@ -16,12 +17,14 @@ has the whole guide.
 
 from __future__ import annotations
 
+import base64
 import csv
 import gzip
 import json
 import math
 import os
 import re
+import zlib
 from functools import cached_property
 from pathlib import Path
 from typing import Any, Callable, Mapping, Optional, Union
@@ -37,7 +40,9 @@ __all__ = [
     "Brain",
     "Diverged",
     "Experiment",
+    "Replay",
     "Run",
+    "load_replay",
     "load_run",
     "params",
     "programs",
@@ -206,11 +211,13 @@ def run(
     plots: bool = True,
     checkpoint_every: Union[str, float, None] = None,
     resume: Optional[PathLike] = None,
+    replay: bool = False,
+    replay_fps: Optional[float] = None,
     quiet: bool = True,
 ) -> dict:
     """Runs the bundled program as its command line does, in this process (the same code, the
     same outputs: summary.json, series.csv, modes.csv, plot.gp and the plots, frames, video,
-    checkpoint.json) and returns its summary.json as a dict.
+    checkpoint.json, replay/) and returns its summary.json as a dict.
 
     The arguments are the command line's options (simtime "10m" or seconds, out defaults to
     out/<program>). Bad input raises ValueError with the command line's message; a run whose
@@ -245,6 +252,10 @@ def run(
         args += ["--checkpoint-every", _duration(checkpoint_every)]
     if resume is not None:
         args += ["--resume", os.fspath(resume)]
+    if replay:
+        args.append("--replay")
+    if replay_fps is not None:
+        args += ["--replay-fps", repr(float(replay_fps))]
     if quiet:
         args.append("--quiet")
 
@@ -361,3 +372,92 @@ def load_run(path: PathLike, pandas: Optional[bool] = None) -> Run:
     """The run whose outputs are in folder ``path`` (see :class:`Run`); ``pandas=False`` gives
     numpy structured arrays even when pandas is installed."""
     return Run(path, pandas)
+
+
+class Replay:
+    """A run's replay (``--replay``, docs/viewer.md) read back: ``manifest`` (dict), ``frames``,
+    ``fps``, ``columns``, ``values`` (frames x channels, float32, dequantised), ``poses``
+    (frames x robot shapes x 7: position in m, then the quaternion w, x, y, z), ``series`` (the
+    columns, a DataFrame with pandas, else a numpy structured array), ``matrix(name)`` (frames x
+    rows x cols) and ``modes`` (the manifest's windows, ``{"start", "label"}``)."""
+
+    def __init__(self, path: PathLike, pandas: Optional[bool] = None):
+        folder = Path(path)
+        if not (folder / "manifest.json").is_file() and (folder / "replay").is_dir():
+            folder = folder / "replay"
+        manifest_file = folder / "manifest.json"
+        if not manifest_file.is_file():
+            raise FileNotFoundError(f"{folder}: no manifest.json (not a replay?)")
+        self.path = folder
+        self._pandas = pandas
+        self.manifest: dict = json.loads(manifest_file.read_text())
+        m = self.manifest
+        if m.get("format") != "playful-replay" or m.get("version") != 1:
+            raise ValueError(f"{manifest_file}: not a playful replay of format version 1")
+        self.frames: int = m["frames"]
+        self.fps: float = m["fps"]
+        self.columns: list[str] = m["columns"]
+        self.modes: list[dict] = m["modes"]
+        channels = m["channels"]
+        self.values = np.zeros((self.frames, channels), dtype=np.float32)
+        for k in range(m["chunks"]):
+            first = k * m["chunk_frames"]
+            n = min(m["chunk_frames"], self.frames - first)
+            self.values[first:first + n] = self._chunk(k, n, channels)
+        shapes = len(m["shapes"])
+        self.poses = self.values[:, : 7 * shapes].reshape(self.frames, shapes, 7)
+
+    def _chunk(self, index: int, frames: int, channels: int) -> np.ndarray:
+        """chunk ``index`` decoded: frames x channels"""
+        name = self.path / "chunks" / f"chunk_{index:06d}.js"
+        text = name.read_text()
+        head = f'playfulReplay.chunk({index},"'
+        if not text.startswith(head):
+            raise ValueError(f"{name}: not chunk {index} of a replay")
+        raw = zlib.decompress(base64.b64decode(text[len(head): text.rindex('"')]))
+        magic, n, c = np.frombuffer(raw, "<u4", 3)
+        if magic != 0x43524C50 or n != frames or c != channels:
+            raise ValueError(f"{name}: its header does not match the manifest")
+        lo = np.frombuffer(raw, "<f4", c, 12).astype(np.float64)
+        hi = np.frombuffer(raw, "<f4", c, 12 + 4 * c).astype(np.float64)
+        levels = np.frombuffer(raw, "<u2", c, 12 + 8 * c).astype(np.float64)
+        at = 12 + 10 * c
+        low = np.frombuffer(raw, np.uint8, c * n, at).reshape(c, n).astype(np.int64)
+        high = np.frombuffer(raw, np.uint8, c * n, at + c * n).reshape(c, n).astype(np.int64)
+        # the zigzag-coded differences summed back modulo 2^16, then scaled into each range
+        d = low | (high << 8)
+        q = np.cumsum((d >> 1) ^ -(d & 1), axis=1) % 65536
+        out = (lo[:, None] + (hi - lo)[:, None] * q / levels[:, None]).T
+        # the robot shapes after the first were stored relative to it
+        shapes = len(self.manifest["shapes"])
+        for s in range(1, shapes):
+            out[:, 7 * s: 7 * s + 3] += out[:, 0:3]
+        return out
+
+    def __repr__(self) -> str:
+        return (
+            f"playful.Replay({os.fspath(self.path)!r}, program={self.manifest['program']!r}, "
+            f"frames={self.frames}, fps={self.fps})"
+        )
+
+    @cached_property
+    def series(self):
+        """the series columns of every frame"""
+        at = self.manifest["layout"]["columns"]
+        return _table(self.values[:, at: at + len(self.columns)].astype(np.float64),
+                      self.columns, self._pandas)
+
+    def matrix(self, name: str) -> np.ndarray:
+        """the brain's matrix ``name`` ("C", "A" or "M") in every frame: frames x rows x cols"""
+        for k, x in enumerate(self.manifest["matrices"]):
+            if x["name"] == name:
+                at = self.manifest["layout"]["matrices"][k]
+                size = x["rows"] * x["cols"]
+                return self.values[:, at: at + size].reshape(self.frames, x["rows"], x["cols"])
+        raise KeyError(f"no matrix {name!r} in this replay")
+
+
+def load_replay(path: PathLike, pandas: Optional[bool] = None) -> Replay:
+    """The replay in folder ``path`` (a run's folder or its replay/ folder; see
+    :class:`Replay`)."""
+    return Replay(path, pandas)
