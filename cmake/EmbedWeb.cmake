@@ -20,4 +20,5 @@ file(WRITE ${OUT}.tmp
      "const char* const kReplayIndexHtml = kHtml;\n"
      "const char* const kReplayViewerJs = kJs;\n"
      "}  // namespace playful::sim\n")
-file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
+# rewritten only when different, so that an unchanged page recompiles nothing
+configure_file(${OUT}.tmp ${OUT} COPYONLY)

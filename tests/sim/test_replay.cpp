@@ -1,13 +1,15 @@
 // the replay (--replay, docs/viewer.md): what read_replay gives back is what the run had, to the
-// quantisation's bound, over more than one chunk; the program writes the folder; damaged
-// replays are input errors
+// quantisation's bound, over more than one chunk; the program writes the folder; a frame
+// allocates nothing; damaged replays are input errors
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,6 +24,23 @@
 
 using namespace playful;
 namespace fs = std::filesystem;
+
+// counts heap allocations while `counting` is set (for the no-allocation check)
+namespace {
+bool counting = false;
+long allocations = 0;
+}  // namespace
+
+// gcc takes the replaced pair for a mismatch: the warning is false here
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t n) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -260,6 +279,25 @@ TEST(Replay, TheProgramWritesItWithModes) {
                 1.01 * bound(lo, hi, levels(name)))
         << name;
   }
+}
+
+TEST(Replay, AFrameAllocatesNothingBetweenChunks) {
+  Built b("dog_barriers");
+  auto& e = *b.parts.experiment;
+  sim::ReplayWriter writer(e, scratch("alloc"), 100, "dog_barriers");
+  writer.record(e);
+  // a frame every control step (0.01 s), up to just before the first chunk is written
+  long during = 0;
+  while (writer.frames() < sim::kReplayChunkFrames - 1) {
+    e.step();
+    counting = true;
+    allocations = 0;
+    writer.observe(e);
+    counting = false;
+    during += allocations;
+  }
+  EXPECT_EQ(during, 0);
+  EXPECT_EQ(writer.frames(), sim::kReplayChunkFrames - 1);
 }
 
 TEST(Replay, BadReplaysAreInputErrors) {
