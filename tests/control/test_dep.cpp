@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "malloc_counter.hpp"
+#include "../malloc_counter.hpp"
 #include "playful/control/dep.hpp"
 #include "playful/errors.hpp"
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "malloc_counter.hpp"
+#include "../malloc_counter.hpp"
 #include "playful/control/homeokinesis.hpp"
 
 namespace pc = playful::control;

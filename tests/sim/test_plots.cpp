@@ -10,31 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "../malloc_counter.hpp"
 #include "playful/sim/recorder.hpp"
 #include "sim/envelope.hpp"  // internal
 #include "sim/plots.hpp"     // internal
 
 using namespace playful;
 using sim::Envelope;
-
-namespace {
-
-// counts heap allocations while `counting` is set (for the no-allocation check)
-bool counting = false;
-long allocations = 0;
-
-}  // namespace
-
-// gcc takes the replaced pair for a mismatch: the warning is false here
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 TEST(Envelope, KeepsEveryRowsMinimumMaximumAndMeanThroughTheMerges) {
   // 10000 rows into at most 64 bins: the bins end up 2^k rows wide
@@ -101,11 +83,22 @@ TEST(Envelope, RunningMedianIgnoresASingleSpike) {
 TEST(Envelope, AddsWithoutAllocating) {
   Envelope env(12, 1024);
   std::vector<double> row(12, 0.5);
-  counting = true;
-  allocations = 0;
+#ifdef PLAYFUL_COUNT_MALLOC
+  g_allocations = 0;
+  g_counting = true;
   for (int i = 0; i < 100000; ++i) env.add(0.01 * i, row);
-  counting = false;
-  EXPECT_EQ(allocations, 0);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  // the counter counts
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new std::vector<double>(100);
+  g_counting = false;
+  delete probe;
+  EXPECT_GT(g_allocations.load(), 0);
+#else
+  for (int i = 0; i < 100000; ++i) env.add(0.01 * i, row);
+#endif
   EXPECT_LE(env.bins(), 1024u);
 }
 

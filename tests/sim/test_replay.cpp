@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../malloc_counter.hpp"
 #include "playful/base/files.hpp"
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
@@ -24,23 +25,6 @@
 
 using namespace playful;
 namespace fs = std::filesystem;
-
-// counts heap allocations while `counting` is set (for the no-allocation check)
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-// gcc takes the replaced pair for a mismatch: the warning is false here
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -290,13 +274,26 @@ TEST(Replay, AFrameAllocatesNothingBetweenChunks) {
   long during = 0;
   while (writer.frames() < sim::kReplayChunkFrames - 1) {
     e.step();
-    counting = true;
-    allocations = 0;
+#ifdef PLAYFUL_COUNT_MALLOC
+    g_allocations = 0;
+    g_counting = true;
     writer.observe(e);
-    counting = false;
-    during += allocations;
+    g_counting = false;
+    during += g_allocations.load();
+#else
+    writer.observe(e);
+#endif
   }
   EXPECT_EQ(during, 0);
+#ifdef PLAYFUL_COUNT_MALLOC
+  // the counter counts
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new std::vector<double>(100);
+  g_counting = false;
+  delete probe;
+  EXPECT_GT(g_allocations.load(), 0);
+#endif
   EXPECT_EQ(writer.frames(), sim::kReplayChunkFrames - 1);
 }
 
