@@ -571,6 +571,30 @@ def reward_table(title, base, rows):
                  "its unrewarded twin (same seed); p: the exact two-sided Wilcoxon signed-rank test of the paired times, "
                  "a barrier not crossed counted at the run's end.\n")
 
+def speed_pair_table(title, base, rows):
+    # the mean speed of the unrewarded runs `base` and of each rewarded group of `rows` (name,
+    # runs on the same seeds): medians, the seeds faster than their unrewarded twin, the exact
+    # Wilcoxon signed-rank p of the paired speeds
+    v0 = {r.seed: load(r)["metrics"]["mean_speed_mps"] for r in base if load(r)}
+    if not v0:
+        return
+    lines.append(f"### {title}\n")
+    lines.append("| reward | seeds | mean speed (median, range) | ratio of medians | faster / slower than unrewarded | p |")
+    lines.append("|---|---|---|---|---|---|")
+    m0 = median(list(v0.values()))
+    lines.append(f"| none | {len(v0)} | {m0:.2f} m/s ({min(v0.values()):.2f}-{max(v0.values()):.2f}) | 1 | | |")
+    for name, runs_ in rows:
+        v1 = {r.seed: load(r)["metrics"]["mean_speed_mps"] for r in runs_ if load(r)}
+        seeds = [k for k in v1 if k in v0]
+        if not seeds:
+            continue
+        d = [v1[k] - v0[k] for k in seeds]
+        m1 = median([v1[k] for k in seeds])
+        lines.append(f"| {name} | {len(seeds)} | {m1:.2f} m/s ({min(v1.values()):.2f}-{max(v1.values()):.2f}) | {m1 / m0:.2f} "
+                     f"| {sum(1 for x in d if x > 0)} / {sum(1 for x in d if x < 0)} | {wilcoxon_p(d):.3f} |")
+    lines.append("")
+    lines.append("p: the exact two-sided Wilcoxon signed-rank test of the paired mean speeds (same seed).\n")
+
 def coupling_table(title, rows):
     # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
     # behind the next towards the tail, so the wave runs from the tail to the head), the speed
@@ -600,6 +624,8 @@ def coupling_table(title, rows):
                  "in the window's dominant frequency (docs/modes.md); it is defined in a window only when most neighbours "
                  "agree on its sign. Settings chosen on tuning seeds (scripts/results/tuning/guide_snake.toml).\n")
 
+speed_pair_table("Sphere rewarded for speed (reward.kind=speed, scale 1 m/s, average 0.01), held-out seeds 11-20 (5 minutes)",
+                 sphere, [("speed", runs("sphere_speed", range(11, 21)))])
 reward_table("Dog rewarded for moving outward (reward.kind=outward, scale 0.1 m/s), held-out seeds 11-30 (2 hours)",
              runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31)))])
 coupling_table("Planar snake taught by a cross-motor coupling, held-out seeds 11-20 (15 minutes; delay 25 steps, gain 5)", [

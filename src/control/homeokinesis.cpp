@@ -197,7 +197,9 @@ Homeokinesis::Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfi
   teach_R_.setZero(m_, m_);
   teach_M_.setZero(m_, m_);
   teach_AtA_.setZero(m_, m_);
-  teach_llt_ = Eigen::LLT<Eigen::MatrixXd>(m_);
+  // the teaching's solver factors once here, so that a copy of a brain never taught copies a
+  // status that is set (as the feedback's solver below)
+  teach_llt_.compute(Eigen::MatrixXd::Identity(m_, m_));
 
   // the loop as it stands at rest, its feedback solved once (a brain is copied on restore, and
   // an eigen solver that never ran has no status to copy)
