@@ -17,7 +17,10 @@ cmake --build "$scratch/build" -j 2 >/dev/null
 grep -q '"status": "ok"' "$scratch/run/summary.json"
 test "$(wc -l < "$scratch/run/series.csv")" -gt 10
 # the Python package, when the build has it, imports from the prefix and steps an experiment
-module=$(find "$build/python/playful" -maxdepth 1 -name '_playful*.so' 2>/dev/null | head -n 1)
+module=
+if [ -d "$build/python/playful" ]; then
+  module=$(find "$build/python/playful" -maxdepth 1 -name '_playful*.so' | head -n 1)
+fi
 if [ -n "$module" ]; then
   site=$(find "$scratch/prefix" -type d -name site-packages | head -n 1)
   test -f "$site/playful/__init__.py" && test -f "$site/playful/$(basename "$module")"
