@@ -189,6 +189,15 @@ class Experiment(_playful.Experiment):
         configured ``reward.kind``. Each call costs a few microseconds (docs/python.md)."""
         super().set_reward(fn)
 
+    def set_teacher(self, fn: Optional[Callable[["Experiment"], Any]], gain: float = 1.0) -> None:
+        """Teaches the brain a motor target written in Python (docs/guided.md, teaching
+        signals): ``fn(experiment)`` is called before every control step but the first and
+        returns m numbers, the target the homeokinetic brain's learning is pulled towards with
+        ``gain`` (clipped to [-0.95, 0.95]), or None for no teaching that step. It replaces
+        ``guide.coupling``; None gives the teaching back to it. ``teaching_target`` and
+        ``teaching_gain`` show what was given before the last step."""
+        super().set_teacher(fn, float(gain))
+
     def render(self, width: int = 640, height: int = 480) -> np.ndarray:
         """The frame the program's ``--frames`` would draw now, (height, width, 3) uint8,
         headless (OSMesa); the follow camera moves on in simulated time as in a video."""

@@ -106,8 +106,8 @@ class PythonController final : public control::Controller {
   py::object fn_;
 };
 
-// A reward written in Python: fn(experiment) -> a finite number, called after every control
-// step with the GIL taken; the function goes with the GIL held.
+// A reward or a teacher written in Python: fn(experiment), called each control step with the
+// GIL taken; the function goes with the GIL held.
 class PythonReward {
  public:
   explicit PythonReward(py::object fn) : fn_(std::move(fn)) {}
@@ -124,6 +124,8 @@ class PythonReward {
     if (!std::isfinite(r)) throw NumericalError("reward: the Python reward is not finite");
     return r;
   }
+  // the function's result for `owner`, as it is (with the GIL held by the caller)
+  py::object call(const py::handle& owner) const { return fn_(owner); }
 
  private:
   py::object fn_;
@@ -335,6 +337,39 @@ class PyExperiment {
     // the reward's columns come and go with it
     columns_ = sim::series_columns(e());
     row_.assign(columns_.size(), 0.0);
+  }
+
+  // fn(experiment) -> a motor target (m numbers) or None before each step, taught at `gain`;
+  // None for fn: the configured coupling (guide.*) again
+  void set_teacher(const py::object& fn, double gain) {
+    BusyGuard guard(busy_);
+    if (fn.is_none()) {
+      e().set_teacher({});
+      return;
+    }
+    if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_teacher: not callable");
+    if (!std::isfinite(gain) || gain < 0)
+      throw py::value_error("set_teacher: gain " + format_real(gain) + " is not a number >= 0");
+    auto teacher = std::make_shared<PythonReward>(fn);
+    e().set_teacher([this, teacher, gain](const sim::Experiment&, std::span<double> target) {
+      py::gil_scoped_acquire gil;
+      const py::object owner = py::cast(this, py::return_value_policy::reference);
+      const py::object result = teacher->call(owner);
+      if (result.is_none()) return 0.0;
+      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
+      if (!a) throw py::error_already_set();
+      if (a.size() != static_cast<py::ssize_t>(target.size()))
+        throw py::value_error("teacher: the function returned " + std::to_string(a.size()) +
+                              " values, the robot has " + std::to_string(target.size()) +
+                              " motors");
+      for (std::size_t i = 0; i < target.size(); ++i) {
+        if (!std::isfinite(a.data()[i]))
+          throw NumericalError("teacher: motor " + std::to_string(i) +
+                               " of the Python teacher's target is not finite");
+        target[i] = a.data()[i];
+      }
+      return gain;
+    });
   }
 
   bool python_controller() const { return python_ != nullptr; }
@@ -608,6 +643,16 @@ PYBIND11_MODULE(_playful, m) {
            "continues from a checkpoint.json of the same program, seed and parameters")
       .def("set_controller", &PyExperiment::set_controller, py::arg("fn"),
            "drives the robot with fn(x) -> y from the next step on; None: the brain again")
+      .def("set_teacher", &PyExperiment::set_teacher, py::arg("fn"), py::arg("gain") = 1.0,
+           "teaches the brain fn(experiment) -> motor target or None before each step at gain")
+      .def_property_readonly(
+          "teaching_gain", [](const PyExperiment& x) { return x.e().teaching_gain(); },
+          "the teaching gain given before the last step (0: none)")
+      .def_property_readonly(
+          "teaching_target",
+          [](const PyExperiment& x) { return to_array(x.e().teaching_target()); },
+          "the motor target given before the last step, (m,) float64 (valid when teaching_gain > "
+          "0)")
       .def("set_reward", &PyExperiment::set_reward, py::arg("fn"),
            "scales the learning by fn(experiment) -> reward after each step; None: reward.*")
       .def(

@@ -338,6 +338,49 @@ def test_python_reward_errors():
         e.step(1)
 
 
+def test_python_teacher_reproduces_the_shift_coupling():
+    coupled = playful.Experiment("snake", seed=4, set={
+        "guide.coupling": "shift", "guide.shift": 1, "guide.gain": 2.0, "controller.c0": 1.2})
+    py = playful.Experiment("snake", seed=4, set={"controller.c0": 1.2})
+    m = len(py.motor_names)
+
+    # control::MotorCoupling's shift by 1 at threshold 0.4, written in Python
+    def shift(e):
+        y = e.motors
+        return [y[(i + 1) % m] if abs(y[(i + 1) % m]) >= 0.4 else y[i] for i in range(m)]
+
+    py.set_teacher(shift, gain=2.0)
+    coupled.step(300)
+    py.step(300)
+    assert py.teaching_gain == coupled.teaching_gain == 2.0
+    assert np.array_equal(np.clip(py.teaching_target, -0.95, 0.95), coupled.teaching_target)
+    assert np.array_equal(py.brain.C, coupled.brain.C)
+    assert np.array_equal(py.motors, coupled.motors)
+    # the teaching made a difference: an untaught twin learned otherwise
+    untaught = playful.Experiment("snake", seed=4, set={"controller.c0": 1.2})
+    untaught.step(300)
+    assert not np.array_equal(untaught.brain.C, coupled.brain.C)
+    # None from the function: no teaching that step
+    py.set_teacher(lambda e: None)
+    py.step(1)
+    assert py.teaching_gain == 0.0
+
+
+def test_python_teacher_errors():
+    e = playful.Experiment("crawler", seed=1)
+    with pytest.raises(TypeError):
+        e.set_teacher(3)
+    with pytest.raises(ValueError, match="gain"):
+        e.set_teacher(lambda e: [0.0, 0.0], gain=-1)
+    e.set_teacher(lambda e: [0.0])
+    with pytest.raises(ValueError, match="returned 1 values, the robot has 2 motors"):
+        e.step(2)
+    e = playful.Experiment("crawler", seed=1)
+    e.set_teacher(lambda e: [math.nan, 0.0])
+    with pytest.raises(playful.Diverged, match="not finite"):
+        e.step(2)
+
+
 def test_dep_brain_has_its_matrices():
     kind = brain_kind_key("sphere")
     e = playful.Experiment("sphere", seed=1, set={kind: "dep"})
