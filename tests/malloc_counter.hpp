@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <vector>
 
 // count every heap allocation of the process while g_counting is set (glibc; not under ASan)
 #if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
@@ -39,5 +40,15 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : 12;
 }
+}
+// the allocations the counter saw of one made on purpose (> 0: it counts, so a count of 0
+// elsewhere means something)
+inline long malloc_counter_probe() {
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new std::vector<double>(100);
+  g_counting = false;
+  delete probe;
+  return g_allocations.load();
 }
 #endif

@@ -69,6 +69,26 @@ py::array_t<double> to_array(std::span<const double> v) {
   return a;
 }
 
+// a fresh float64 array (3,) holding `v`
+py::array_t<double> to_array(const Vec3& v) { return to_array(std::span<const double>(v)); }
+
+// the m motor values a Python function returned, checked, into `out`: ValueError on another
+// count, NumericalError on a value that is not finite (`who` names the function's role)
+void motor_values(const py::object& result, std::span<double> out, const std::string& who) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
+  if (!a) throw py::error_already_set();
+  if (a.size() != static_cast<py::ssize_t>(out.size()))
+    throw py::value_error(who + ": the function returned " + std::to_string(a.size()) +
+                          " values, the robot has " + std::to_string(out.size()) + " motors");
+  const double* v = a.data();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!std::isfinite(v[i]))
+      throw NumericalError(who + ": motor " + std::to_string(i) + " from the Python " + who +
+                           " is not finite");
+    out[i] = v[i];
+  }
+}
+
 // A controller written in Python: fn(x) -> y each control step, with x a fresh float64 array of
 // the n noisy sensor values and y anything numpy turns into m finite numbers, clipped to
 // [-1, 1]. It takes the GIL for each call; learning on or off makes no difference to it.
@@ -89,43 +109,25 @@ class PythonController final : public control::Controller {
  private:
   void call(std::span<const double> x, std::span<double> y) {
     py::gil_scoped_acquire gil;
-    const py::object result = fn_(to_array(x));
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
-    if (!a) throw py::error_already_set();
-    if (a.size() != static_cast<py::ssize_t>(y.size()))
-      throw py::value_error("controller: the function returned " + std::to_string(a.size()) +
-                            " values, the robot has " + std::to_string(y.size()) + " motors");
-    const double* v = a.data();
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      if (!std::isfinite(v[i]))
-        throw NumericalError("controller: motor " + std::to_string(i) +
-                             " from the Python controller is not finite");
-      y[i] = std::clamp(v[i], -1.0, 1.0);
-    }
+    motor_values(fn_(to_array(x)), y, "controller");
+    for (double& v : y) v = std::clamp(v, -1.0, 1.0);
   }
   py::object fn_;
 };
 
 // A reward or a teacher written in Python: fn(experiment), called each control step with the
 // GIL taken; the function goes with the GIL held.
-class PythonReward {
+class PythonFunction {
  public:
-  explicit PythonReward(py::object fn) : fn_(std::move(fn)) {}
-  ~PythonReward() {
+  explicit PythonFunction(py::object fn) : fn_(std::move(fn)) {}
+  ~PythonFunction() {
     py::gil_scoped_acquire gil;
     fn_ = py::object();
   }
-  PythonReward(const PythonReward&) = delete;
-  PythonReward& operator=(const PythonReward&) = delete;
-  // the reward of the step just taken, `owner` being the Python experiment it is given
-  double operator()(const py::handle& owner) const {
-    py::gil_scoped_acquire gil;
-    const double r = fn_(owner).cast<double>();
-    if (!std::isfinite(r)) throw NumericalError("reward: the Python reward is not finite");
-    return r;
-  }
-  // the function's result for `owner`, as it is (with the GIL held by the caller)
-  py::object call(const py::handle& owner) const { return fn_(owner); }
+  PythonFunction(const PythonFunction&) = delete;
+  PythonFunction& operator=(const PythonFunction&) = delete;
+  // the function's result for `owner`, the Python experiment it is given (GIL held by the caller)
+  py::object operator()(const py::handle& owner) const { return fn_(owner); }
 
  private:
   py::object fn_;
@@ -326,12 +328,12 @@ class PyExperiment {
       e().set_reward(sim::make_reward(e().config().reward));
     } else {
       if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_reward: not callable");
-      auto reward = std::make_shared<PythonReward>(fn);
+      auto reward = std::make_shared<PythonFunction>(fn);
       e().set_reward([this, reward](const sim::Experiment&) {
         py::gil_scoped_acquire gil;
-        // the existing Python object of this experiment, not a new one
-        const py::object owner = py::cast(this, py::return_value_policy::reference);
-        return (*reward)(owner);
+        const double r = (*reward)(self()).cast<double>();
+        if (!std::isfinite(r)) throw NumericalError("reward: the Python reward is not finite");
+        return r;
       });
     }
     // the reward's columns come and go with it
@@ -350,27 +352,18 @@ class PyExperiment {
     if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_teacher: not callable");
     if (!std::isfinite(gain) || gain < 0)
       throw py::value_error("set_teacher: gain " + format_real(gain) + " is not a number >= 0");
-    auto teacher = std::make_shared<PythonReward>(fn);
+    auto teacher = std::make_shared<PythonFunction>(fn);
     e().set_teacher([this, teacher, gain](const sim::Experiment&, std::span<double> target) {
       py::gil_scoped_acquire gil;
-      const py::object owner = py::cast(this, py::return_value_policy::reference);
-      const py::object result = teacher->call(owner);
+      const py::object result = (*teacher)(self());
       if (result.is_none()) return 0.0;
-      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
-      if (!a) throw py::error_already_set();
-      if (a.size() != static_cast<py::ssize_t>(target.size()))
-        throw py::value_error("teacher: the function returned " + std::to_string(a.size()) +
-                              " values, the robot has " + std::to_string(target.size()) +
-                              " motors");
-      for (std::size_t i = 0; i < target.size(); ++i) {
-        if (!std::isfinite(a.data()[i]))
-          throw NumericalError("teacher: motor " + std::to_string(i) +
-                               " of the Python teacher's target is not finite");
-        target[i] = a.data()[i];
-      }
+      motor_values(result, target, "teacher");
       return gain;
     });
   }
+
+  // the existing Python object of this experiment, not a new one (GIL held by the caller)
+  py::object self() { return py::cast(this, py::return_value_policy::reference); }
 
   bool python_controller() const { return python_ != nullptr; }
   const sim::ProgramInfo& info() const { return info_; }
@@ -598,23 +591,18 @@ PYBIND11_MODULE(_playful, m) {
       .def_property_readonly("seed", &PyExperiment::seed, "the seed")
       .def_property_readonly(
           "position",
-          [](const PyExperiment& x) {
-            const auto p = x.e().robot().main_body().position();
-            return to_array(std::span<const double>(p.data(), 3));
-          },
+          [](const PyExperiment& x) { return to_array(x.e().robot().main_body().position()); },
           "the main body's position, (3,) m")
       .def_property_readonly(
           "velocity",
           [](const PyExperiment& x) {
-            const auto v = x.e().robot().main_body().linear_velocity();
-            return to_array(std::span<const double>(v.data(), 3));
+            return to_array(x.e().robot().main_body().linear_velocity());
           },
           "the main body's linear velocity, (3,) m/s")
       .def_property_readonly(
           "angular_velocity",
           [](const PyExperiment& x) {
-            const auto w = x.e().robot().main_body().angular_velocity();
-            return to_array(std::span<const double>(w.data(), 3));
+            return to_array(x.e().robot().main_body().angular_velocity());
           },
           "the main body's angular velocity, (3,) rad/s, world frame")
       .def_property_readonly(

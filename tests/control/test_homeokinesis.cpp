@@ -523,13 +523,8 @@ TEST(Homeokinesis, StepAllocatesNothing) {
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0) << "size " << size;
   }
-  // the counter works
-  g_allocations = 0;
-  g_counting = true;
-  std::vector<double>* probe = new std::vector<double>(100);
-  g_counting = false;
-  delete probe;
-  EXPECT_GT(g_allocations.load(), 0);
+  // the counter counts
+  EXPECT_GT(malloc_counter_probe(), 0);
 #else
   GTEST_SKIP() << "allocation counting needs glibc without AddressSanitizer";
 #endif

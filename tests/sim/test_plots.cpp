@@ -90,12 +90,7 @@ TEST(Envelope, AddsWithoutAllocating) {
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   // the counter counts
-  g_allocations = 0;
-  g_counting = true;
-  auto* probe = new std::vector<double>(100);
-  g_counting = false;
-  delete probe;
-  EXPECT_GT(g_allocations.load(), 0);
+  EXPECT_GT(malloc_counter_probe(), 0);
 #else
   for (int i = 0; i < 100000; ++i) env.add(0.01 * i, row);
 #endif

@@ -287,12 +287,7 @@ TEST(Replay, AFrameAllocatesNothingBetweenChunks) {
   EXPECT_EQ(during, 0);
 #ifdef PLAYFUL_COUNT_MALLOC
   // the counter counts
-  g_allocations = 0;
-  g_counting = true;
-  auto* probe = new std::vector<double>(100);
-  g_counting = false;
-  delete probe;
-  EXPECT_GT(g_allocations.load(), 0);
+  EXPECT_GT(malloc_counter_probe(), 0);
 #endif
   EXPECT_EQ(writer.frames(), sim::kReplayChunkFrames - 1);
 }
