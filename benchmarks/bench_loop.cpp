@@ -10,7 +10,8 @@
 //   step per control step): its bare physics, its whole control step and its brain step alone,
 //   fed the noisy sensor values of the running snake; the brain's share of the control step is
 //   BM_LongSnakeBrain / BM_LongSnakeControlStep; BM_LongSnakeControlStep/1 is the same step taught
-//   by a cross-motor coupling (docs/guided.md).
+//   by a cross-motor coupling, /2 rewarded for speed and /3 rewarded with the behaviour memory
+//   (docs/guided.md).
 // Args: stepper (0 = step, 1 = quick), quick iterations, servo mode (0 = velocity, 1 = pid),
 // QuickStep's over-relaxation in tenths (13 = ODE's 1.3, the dog's; 10 = plain Gauss-Seidel).
 // Counter "x_realtime": simulated seconds per wall second.
@@ -191,13 +192,22 @@ struct LongSnake {
   std::unique_ptr<playful::control::Controller> brain;
   std::unique_ptr<sim::Experiment> experiment;
 
-  // guided: taught by the shift coupling of docs/guided.md (shift 1, delay 25, gain 5)
-  explicit LongSnake(bool guided = false) {
+  // guide 0: plain; 1: taught by the shift coupling of docs/guided.md (shift 1, delay 25, gain
+  // 5); 2: rewarded for speed; 3: rewarded for speed with the behaviour memory (gain 1)
+  explicit LongSnake(int guide = 0) {
     sim::long_snake_setup(world_config, snake_config, brain_config, experiment_config);
-    if (guided) {
+    if (guide == 1) {
       experiment_config.guide.coupling = sim::CouplingKind::shift;
       experiment_config.guide.delay = 25;
       experiment_config.guide.gain = 5;
+    }
+    if (guide >= 2) {
+      experiment_config.reward.kind = sim::RewardKind::speed;
+      experiment_config.reward.scale = 0.05;
+    }
+    if (guide == 3) {
+      experiment_config.memory.enabled = true;
+      experiment_config.memory.gain = 1;
     }
     world = std::make_unique<ph::World>(world_config, 1);
     floor = std::make_unique<ph::FlatFloor>(*world);
@@ -224,13 +234,15 @@ void BM_LongSnakeBare(benchmark::State& state) {
   state.counters["contacts"] = s.world->last_contacts();
 }
 
-// arg: 0 plain, 1 taught by a cross-motor coupling
+// arg: 0 plain, 1 taught by a cross-motor coupling, 2 rewarded, 3 rewarded with the memory
 void BM_LongSnakeControlStep(benchmark::State& state) {
   const auto file = std::filesystem::temp_directory_path() /
                     ("playful_bench_snake_" + std::to_string(getpid()) + ".csv");
   {
-    LongSnake s(state.range(0) == 1);
-    state.SetLabel(state.range(0) == 1 ? "guided" : "plain");
+    const auto guide = static_cast<int>(state.range(0));
+    LongSnake s(guide);
+    const char* labels[] = {"plain", "coupled", "rewarded", "rewarded+memory"};
+    state.SetLabel(labels[guide]);
     // the observers of a run: series.csv every 0.05 s, the standard metrics
     sim::SeriesRecorder series(*s.experiment, file, 0.05);
     sim::StandardMetrics standard(*s.experiment);
@@ -241,6 +253,9 @@ void BM_LongSnakeControlStep(benchmark::State& state) {
     state.counters["x_realtime"] =
         benchmark::Counter(s.control_period(), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["contacts"] = s.world->last_contacts();
+    if (const auto* m = s.experiment->memory())
+      state.counters["replayed"] =
+          m->windows() > 0 ? static_cast<double>(m->replay_windows()) / m->windows() : 0.0;
     series.finish();
   }
   std::filesystem::remove(file);
@@ -272,7 +287,7 @@ BENCHMARK(BM_BareDogArena)->Apply(loop_args);
 BENCHMARK(BM_FullControlStep)->Apply(loop_args);
 BENCHMARK(BM_DogTracking)->Apply(loop_args);
 BENCHMARK(BM_LongSnakeBare)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LongSnakeControlStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LongSnakeControlStep)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LongSnakeBrain)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -527,7 +527,7 @@ def wilcoxon_p(differences):
     tail = sum(c for s, c in counts.items() if s <= extreme)
     return min(1.0, 2 * tail / 2 ** n)
 
-def reward_table(title, base, rows):
+def reward_table(title, base, rows, base_name="none"):
     # per barrier: the seeds that cross it and their median time, for the unrewarded runs
     # `base` and each rewarded group of `rows` (name, runs on the same seeds); a rewarded group
     # also has, per barrier, the seeds earlier / later than their unrewarded twin and the exact
@@ -555,7 +555,7 @@ def reward_table(title, base, rows):
             got = [t[i] for t in ts if t and t[i] is not None]
             out.append(f"{len(got)} of {sum(1 for t in ts if t)}, " + (f"{median(got) / 60:.1f} min" if got else "never"))
         return out
-    lines.append(f"| none | {sum(1 for t in t0 if t)} | " + " | ".join(cells(t0)) + " | | | |")
+    lines.append(f"| {base_name} | {sum(1 for t in t0 if t)} | " + " | ".join(cells(t0)) + " | | | |")
     for name, runs_ in rows:
         t1 = times(runs_)
         pairs = [(a, b) for a, b in zip(t0, t1) if a and b]
@@ -564,12 +564,14 @@ def reward_table(title, base, rows):
         tests = []
         for i in range(3):
             d = [(b[i] if b[i] is not None else b[3]) - (a[i] if a[i] is not None else a[3]) for a, b in pairs]
-            tests.append(f"{sum(1 for x in d if x < 0)} / {sum(1 for x in d if x > 0)}, p = {wilcoxon_p(d):.3f}")
+            p = wilcoxon_p(d)
+            tests.append(f"{sum(1 for x in d if x < 0)} / {sum(1 for x in d if x > 0)}, "
+                         + (f"p = {p:.3f}" if p >= 0.001 else "p < 0.001"))
         lines.append(f"| {name} | {len(pairs)} | " + " | ".join(cells(t1)) + " | " + " | ".join(tests) + " |")
     lines.append("")
-    lines.append("Medians over the seeds that crossed; earlier / later: seeds whose rewarded run crossed before / after "
-                 "its unrewarded twin (same seed); p: the exact two-sided Wilcoxon signed-rank test of the paired times, "
-                 "a barrier not crossed counted at the run's end.\n")
+    lines.append("Medians over the seeds that crossed; earlier / later: seeds whose run crossed before / after "
+                 f"its twin of the first row ({base_name}, same seed); p: the exact two-sided Wilcoxon signed-rank test of "
+                 "the paired times, a barrier not crossed counted at the run's end.\n")
 
 def speed_pair_table(title, base, rows):
     # the mean speed of the unrewarded runs `base` and of each rewarded group of `rows` (name,
@@ -627,7 +629,12 @@ def coupling_table(title, rows):
 speed_pair_table("Sphere rewarded for speed (reward.kind=speed, scale 1 m/s, average 0.01), held-out seeds 11-20 (5 minutes)",
                  sphere, [("speed", runs("sphere_speed", range(11, 21)))])
 reward_table("Dog rewarded for moving outward (reward.kind=outward, scale 0.1 m/s), held-out seeds 11-30 (2 hours)",
-             runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31)))])
+             runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31))),
+                                          ("outward + memory", runs("dog_outward_memory", range(11, 31)))])
+reward_table("Dog rewarded for moving outward with the behaviour memory (memory.gain 0.1) against the reward alone, "
+             "held-out seeds 11-30 (2 hours)",
+             runs("dog_outward", range(11, 31)), [("outward + memory", runs("dog_outward_memory", range(11, 31)))],
+             base_name="outward alone")
 coupling_table("Planar snake taught by a cross-motor coupling, held-out seeds 11-20 (15 minutes; delay 25 steps, gain 5)", [
     ("none", runs("guide_snake", range(11, 21), coupling="none", shift=1)),
     ("shift +1", runs("guide_snake", range(11, 21), coupling="shift", shift=1)),

@@ -78,6 +78,10 @@ std::string checkpoint_json(const Checkpoint& c) {
   // a cross-motor coupling's remembered commands, when there is one
   if (!c.experiment.coupling_history.empty())
     j["experiment"]["coupling_history"] = c.experiment.coupling_history;
+  // the behaviour memory's windows and snapshots, when there is one
+  if (!c.experiment.memory.numbers.empty())
+    j["experiment"]["memory"] = {{"numbers", c.experiment.memory.numbers},
+                                 {"rng", c.experiment.memory.rng}};
   j["controller"] = json::parse(c.controller);
   j["recorder"] = {{"next_time", c.next_record}, {"row_at_checkpoint", c.row_at_checkpoint}};
   return j.dump(1) + "\n";
@@ -131,6 +135,11 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   if (ex.value().contains("reward_mean")) c.experiment.reward_mean = ex.real("reward_mean");
   if (ex.value().contains("coupling_history"))
     c.experiment.coupling_history = ex.reals("coupling_history");
+  if (ex.value().contains("memory")) {
+    const base::JsonReader memory = ex.object("memory");
+    c.experiment.memory.numbers = memory.reals("numbers");
+    c.experiment.memory.rng = memory.text("rng");
+  }
   c.controller = r.object("controller").value().dump();
   const base::JsonReader recorder = r.object("recorder");
   c.next_record = recorder.real("next_time");

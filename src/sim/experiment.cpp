@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 
 namespace playful::sim {
@@ -19,6 +20,7 @@ void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
   noise.bind(t, "noise");
   reward.bind(t, "reward");
   guide.bind(t, "guide");
+  memory.bind(t, "memory");
 }
 
 namespace {
@@ -29,6 +31,15 @@ void check_controller_sizes(const control::Controller& c, const physics::Robot& 
         "experiment: the controller has " + std::to_string(c.sensor_count()) + " sensors and " +
         std::to_string(c.motor_count()) + " motors, the robot " +
         std::to_string(robot.sensor_count()) + " and " + std::to_string(robot.motor_count()));
+}
+// the homeokinetic brain whose (C, h) the behaviour memory keeps; InputError for another brain
+control::Homeokinesis& remembered_brain(control::Controller& c) {
+  auto* h = dynamic_cast<control::Homeokinesis*>(&c);
+  if (!h)
+    throw InputError(
+        "memory.enabled: the behaviour memory needs the homeokinetic brain "
+        "(brain.kind=homeokinesis)");
+  return *h;
 }
 }  // namespace
 
@@ -55,6 +66,16 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
   }
   reward_fn_ = make_reward(cfg_.reward);
   coupling_ = cfg_.guide.coupling_for(robot.motor_count());
+  // the behaviour memory teaches alone: a coupling would fight it for the target
+  if (cfg_.memory.enabled) {
+    if (coupling_)
+      throw InputError("memory.enabled: the behaviour memory cannot be used with guide.coupling");
+    if (!reward_fn_)
+      throw InputError("memory.enabled: the behaviour memory needs a reward (reward.kind)");
+    brain_ = &remembered_brain(controller);
+    memory_.emplace(robot.sensor_count(), robot.motor_count(), cfg_.memory,
+                    seed ^ 0x6a09e667f3bcc909ull);
+  }
 }
 
 void Experiment::set_teacher(TeacherFunction teacher) {
@@ -63,6 +84,8 @@ void Experiment::set_teacher(TeacherFunction teacher) {
 }
 
 void Experiment::set_reward(RewardFunction reward) {
+  if (memory_ && !reward)
+    throw InputError("memory.enabled: the behaviour memory needs a reward; it cannot be removed");
   reward_fn_ = std::move(reward);
   reward_ = reward_mean_ = 0;
   factor_ = 1;
@@ -84,9 +107,11 @@ void Experiment::step() {
   if (taught() && steps_ > 0) {
     if (teacher_fn_) {
       teach_gain_ = teacher_fn_(*this, teach_);
-    } else {
+    } else if (coupling_) {
       coupling_->push(y_, teach_);
       teach_gain_ = cfg_.guide.gain;
+    } else {
+      teach_gain_ = memory_->teach(x_noisy_, teach_);
     }
     if (!std::isfinite(teach_gain_) || teach_gain_ < 0)
       throw NumericalError("teacher: gain " + format_real(teach_gain_) + " at t = " +
@@ -111,6 +136,8 @@ void Experiment::step() {
     reward_mean_ += cfg_.reward.average * (reward_ - reward_mean_);
     factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
     controller_->set_learning_factor(factor_);
+    // the memory judges the windows by their reward and keeps the brain that earned a high one
+    if (memory_) memory_->add(reward_, brain_->C(), brain_->h(), world_.time());
   }
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
@@ -118,6 +145,7 @@ void Experiment::step() {
 
 void Experiment::set_controller(control::Controller& controller) {
   check_controller_sizes(controller, robot_);
+  if (memory_) brain_ = &remembered_brain(controller);
   controller_ = &controller;
   inspect_.assign(controller.inspectable_names().size(), 0.0);
   inspect_fresh_ = false;
@@ -135,7 +163,8 @@ ExperimentState Experiment::state() const {
           y_,
           reward_,
           reward_mean_,
-          coupling_ ? coupling_->history() : std::vector<double>{}};
+          coupling_ ? coupling_->history() : std::vector<double>{},
+          memory_ ? memory_->state() : control::MemoryState{}};
 }
 
 void Experiment::restore(const ExperimentState& s) {
@@ -177,6 +206,8 @@ void Experiment::restore(const ExperimentState& s) {
       throw InputError(std::string("experiment state: ") + e.what());
     }
   }
+  // the memory's windows and snapshots (none in a checkpoint from before the memory)
+  if (memory_ && !s.memory.numbers.empty()) memory_->restore(s.memory);
   // the controller was restored before: read its inspectables again when asked
   inspect_fresh_ = false;
 }

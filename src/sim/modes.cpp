@@ -770,6 +770,14 @@ std::vector<std::string> ModesObserver::labels() const {
   return out;
 }
 
+std::string ModesObserver::label_at(double time_s) const {
+  const auto names = mode_labels(impl_->family, impl_->feet);
+  for (const auto& r : impl_->rows)
+    if (time_s >= r.start && time_s < r.start + impl_->window_s)
+      return names[static_cast<std::size_t>(r.label)];
+  return {};
+}
+
 void ModesObserver::report(MetricsSink& out) const {
   const Impl& m = *impl_;
   PrefixSink sink(out, "modes.");

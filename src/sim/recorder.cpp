@@ -135,7 +135,7 @@ void write_series_file(const std::filesystem::path& csv_path, SeriesFormat forma
 }
 
 std::vector<std::string> series_columns(const Experiment& e) {
-  // time, sensors, motors, inspectables, reward, body pose, ring
+  // time, sensors, motors, inspectables, reward, memory, body pose, ring
   std::vector<std::string> columns{"t"};
   for (const auto& n : e.robot().sensor_names()) columns.push_back("x_" + n);
   for (const auto& n : e.robot().motor_names()) columns.push_back("y_" + n);
@@ -143,13 +143,17 @@ std::vector<std::string> series_columns(const Experiment& e) {
   // a rewarded run's reward and learning factor (docs/guided.md)
   if (e.rewarded())
     for (const char* n : {"reward", "learning_factor"}) columns.push_back(n);
+  // the behaviour memory's replay: the snapshot replayed (-1: none) and its teaching gain
+  if (e.memory())
+    for (const char* n : {"memory_replay", "memory_gain"}) columns.push_back(n);
   for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns.push_back(n);
   return columns;
 }
 
 void series_row(const Experiment& e, std::span<double> row) {
   const std::size_t size = 1 + e.sensors().size() + e.motors().size() +
-                           e.controller().inspectable_names().size() + (e.rewarded() ? 2 : 0) + 5;
+                           e.controller().inspectable_names().size() + (e.rewarded() ? 2 : 0) +
+                           (e.memory() ? 2 : 0) + 5;
   if (row.size() != size)
     throw std::invalid_argument("series_row: " + std::to_string(row.size()) +
                                 " entries for a row of " + std::to_string(size));
@@ -161,6 +165,10 @@ void series_row(const Experiment& e, std::span<double> row) {
   if (e.rewarded()) {
     *v++ = e.reward();
     *v++ = e.learning_factor();
+  }
+  if (const auto* m = e.memory()) {
+    *v++ = m->active();
+    *v++ = m->gain();
   }
   const auto pose = e.robot().main_body().pose();
   *v++ = pose.position[0];

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "frames.hpp"
+#include "memory_report.hpp"
 #include "playful/base/files.hpp"
 #include "playful/sim/program.hpp"
 #include "playful/sim/recorder.hpp"
@@ -108,6 +109,8 @@ int Run::execute(Experiment& e) {
   };
   close([&] { series.finish(); });
   if (modes) close([&] { modes->write_csv(opts_.out); });
+  if (e.memory())
+    close([&] { write_memory_csv(*e.memory(), modes ? &*modes : nullptr, opts_.out); });
   if (frames) close([&] { frames->finish(); });
   if (replay)
     close([&] { replay->finish(modes ? opts_.out / "modes.csv" : std::filesystem::path()); });
@@ -125,6 +128,7 @@ int Run::execute(Experiment& e) {
   standard.report(summary.metrics());
   for (auto* m : metrics_) m->report(summary.metrics());
   if (modes) modes->report(summary.metrics());
+  if (e.memory()) report_memory(*e.memory(), summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
   summary.write(opts_.out);
   print_closing(program_, opts_, e.time(), wall_s, loop.wall_s(), outcome);

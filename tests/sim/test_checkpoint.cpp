@@ -18,9 +18,9 @@ namespace {
 // a crawler in a walled square (walls give contacts with static geoms), all parameters bound
 struct Rig {
   Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0,
-      const sim::GuideConfig& guide = {}) {
+      const sim::ExperimentConfig& loop = {}) {
     world_cfg.stepper = stepper;
-    exp_cfg.guide = guide;
+    exp_cfg = loop;
     brain.kind = kind;
     exp_cfg.hold_time = hold;
     exp_cfg.control_interval = 2;
@@ -55,14 +55,14 @@ struct Rig {
 // runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
 // runs `after` steps; both hashes and the controllers' states must agree exactly
 void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before,
-                          int after, const sim::GuideConfig& guide = {}) {
-  Rig a(stepper, kind, hold, guide);
+                          int after, const sim::ExperimentConfig& loop = {}) {
+  Rig a(stepper, kind, hold, loop);
   a.run(before);
   const std::string text = a.checkpoint();
   const double saved_time = a.world->time();
   a.run(after);
 
-  Rig b(stepper, kind, hold, guide);
+  Rig b(stepper, kind, hold, loop);
   sim::restore_checkpoint(sim::parse_checkpoint(text, "test"), *b.experiment, "test");
   EXPECT_EQ(b.world->time(), saved_time);
   b.run(after);
@@ -72,7 +72,7 @@ void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double 
   EXPECT_EQ(a.experiment->control_steps(), b.experiment->control_steps());
 
   // a rig that was not restored differs: the comparison can fail
-  Rig c(stepper, kind, hold, guide);
+  Rig c(stepper, kind, hold, loop);
   c.run(after);
   EXPECT_NE(a.world->state_hash(), c.world->state_hash());
 }
@@ -98,13 +98,40 @@ TEST(Checkpoint, HoldIsReleasedOrKeptAsSaved) {
 }
 
 // a cross-motor coupling with a delay: its remembered commands are saved and read back
-sim::GuideConfig delayed_coupling() {
-  sim::GuideConfig g;
-  g.coupling = sim::CouplingKind::shift;
-  g.delay = 5;
-  g.gain = 3;
-  g.threshold = 0;
-  return g;
+sim::ExperimentConfig delayed_coupling() {
+  sim::ExperimentConfig e;
+  e.guide.coupling = sim::CouplingKind::shift;
+  e.guide.delay = 5;
+  e.guide.gain = 3;
+  e.guide.threshold = 0;
+  return e;
+}
+
+// the behaviour memory with short windows, so that it keeps and replays within the run
+sim::ExperimentConfig short_memory() {
+  sim::ExperimentConfig e;
+  e.reward.kind = sim::RewardKind::speed;
+  e.reward.scale = 0.05;
+  e.memory.enabled = true;
+  e.memory.window = 10;
+  e.memory.warmup = 3;
+  e.memory.gain = 2;
+  e.memory.explore = 0.5;
+  return e;
+}
+
+TEST(Checkpoint, RunWithTheBehaviourMemoryContinuesBitForBit) {
+  // saved in the middle of a window, with snapshots kept and replayed before and after
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 305, 300,
+                       short_memory());
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, short_memory());
+  a.run(305);
+  ASSERT_NE(a.experiment->memory(), nullptr);
+  EXPECT_GT(a.experiment->memory()->kept(), 0);
+  EXPECT_GT(a.experiment->memory()->replay_windows(), 0);
+  const std::string text = a.checkpoint();
+  EXPECT_NE(text.find("\"memory\""), std::string::npos);
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
 }
 
 TEST(Checkpoint, CoupledRunContinuesBitForBit) {

@@ -1,7 +1,8 @@
-// test_guide.cpp: teaching by cross-motor coupling in the experiment loop. The target handed to
-// the brain before each step is the coupling's map of the last motors, the taught brain learns
-// otherwise than its untaught twin, a teacher function replaces the coupling, a taught run is
-// restored bit for bit, and bad settings are refused by name.
+// test_guide.cpp: teaching by cross-motor coupling and by the behaviour memory in the experiment
+// loop. The target handed to the brain before each step is the coupling's map of the last
+// motors, or the replayed snapshot's command; the taught brain learns otherwise than its
+// untaught twin, a memory of gain 0 is the reward alone, a teacher function replaces the
+// coupling, a taught run is restored bit for bit, and bad settings are refused by name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,8 @@
 #include "playful/control/coupling.hpp"
 #include "playful/errors.hpp"
 #include "playful/params.hpp"
+#include "playful/physics/arena.hpp"
+#include "playful/physics/bodies/crawler.hpp"
 #include "playful/physics/bodies/snake.hpp"
 #include "playful/sim/brains.hpp"
 #include "playful/sim/experiment.hpp"
@@ -22,13 +25,22 @@ namespace {
 
 using namespace playful;
 
+// the loop's settings with a teaching
+sim::ExperimentConfig with_guide(const sim::GuideConfig& guide) {
+  sim::ExperimentConfig c;
+  c.guide = guide;
+  return c;
+}
+
 // a homeokinetic snake on the floor
 struct Rig {
-  explicit Rig(sim::GuideConfig guide) : world(physics::WorldConfig{}, 1), robot(world, {}) {
+  explicit Rig(sim::GuideConfig guide) : Rig(with_guide(guide)) {}
+  explicit Rig(const sim::ExperimentConfig& loop)
+      : world(physics::WorldConfig{}, 1), robot(world, {}) {
     brain.kind = sim::BrainKind::homeokinesis;
     brain.homeokinesis.c0 = 1.2;
     controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
-    cfg.guide = guide;
+    cfg = loop;
     experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr, cfg, 3);
   }
   physics::World world;
@@ -166,4 +178,116 @@ TEST(Guide, BadSettingsAreRefusedByName) {
   EXPECT_THROW((void)g.coupling_for(3), InputError);
   t.set("guide.perm", "1,2,0");
   EXPECT_EQ(g.coupling_for(3)->permutation(), (std::vector<std::size_t>{1, 2, 0}));
+}
+
+namespace {
+
+// a homeokinetic crawler in a walled square, on its floor
+struct CrawlerRig {
+  explicit CrawlerRig(const sim::ExperimentConfig& loop)
+      : world(physics::WorldConfig{}, 5),
+        arena(world, physics::WalledSquareConfig{}),
+        robot(world, physics::CrawlerConfig{}) {
+    controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), sim::BrainConfig{});
+    cfg = loop;
+    cfg.control_interval = 2;
+    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, &arena, cfg, 5);
+  }
+  physics::World world;
+  physics::WalledSquare arena;
+  physics::Crawler robot;
+  sim::ExperimentConfig cfg;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+// the crawler rewarded for speed, with a behaviour memory of short windows
+sim::ExperimentConfig remembering(double gain) {
+  sim::ExperimentConfig c;
+  c.reward.kind = sim::RewardKind::speed;
+  c.reward.scale = 0.05;
+  c.memory.enabled = true;
+  c.memory.window = 10;
+  c.memory.warmup = 3;
+  c.memory.gain = gain;
+  return c;
+}
+
+}  // namespace
+
+TEST(Guide, TheMemoryTeachesTheReplayedSnapshotsCommand) {
+  CrawlerRig rig(remembering(3.0));
+  const auto* memory = rig.experiment->memory();
+  ASSERT_NE(memory, nullptr);
+  EXPECT_TRUE(rig.experiment->taught());
+  const auto n = static_cast<Eigen::Index>(rig.robot.sensor_count());
+  int replayed = 0;
+  for (int k = 0; k < 600; ++k) {
+    // the snapshot the next step replays, copied before the step may replace it
+    const int active = memory->active();
+    Eigen::MatrixXd C;
+    Eigen::VectorXd h;
+    if (active >= 0) {
+      C = memory->entries()[static_cast<std::size_t>(active)].C;
+      h = memory->entries()[static_cast<std::size_t>(active)].h;
+    }
+    rig.experiment->step();
+    if (active < 0 || k == 0) continue;
+    ++replayed;
+    ASSERT_GT(rig.experiment->teaching_gain(), 0.0);
+    const Eigen::VectorXd x =
+        Eigen::Map<const Eigen::VectorXd>(rig.experiment->noisy_sensors().data(), n);
+    const Eigen::VectorXd want = (C * x + h).array().tanh();
+    const auto t = rig.experiment->teaching_target();
+    for (Eigen::Index i = 0; i < want.size(); ++i)
+      ASSERT_NEAR(t[static_cast<std::size_t>(i)], want(i), 1e-14) << "step " << k;
+  }
+  EXPECT_GT(memory->kept(), 0);
+  EXPECT_GT(replayed, 20) << "the memory replayed some windows";
+}
+
+TEST(Guide, AMemoryOfGainZeroIsTheRewardAlone) {
+  // gain 0 keeps snapshots but never teaches: bit for bit the rewarded run without a memory
+  auto alone = remembering(0.0);
+  alone.memory.enabled = false;
+  CrawlerRig zero(remembering(0.0)), reward(alone), taught(remembering(3.0));
+  for (int k = 0; k < 600; ++k) {
+    zero.experiment->step();
+    reward.experiment->step();
+    taught.experiment->step();
+  }
+  EXPECT_GT(zero.experiment->memory()->kept(), 0);
+  EXPECT_EQ(zero.experiment->memory()->replay_windows(), 0);
+  EXPECT_EQ(zero.controller->state_json(), reward.controller->state_json());
+  EXPECT_EQ(zero.world.state_hash(), reward.world.state_hash());
+  // with a gain the replays change the run
+  EXPECT_GT(taught.experiment->memory()->replay_windows(), 0);
+  EXPECT_TRUE(taught.controller->state_json() != reward.controller->state_json());
+}
+
+TEST(Guide, TheMemoryNeedsARewardAndTheHomeokineticBrainAndNoCoupling) {
+  auto expect_refused = [](const sim::ExperimentConfig& loop, sim::BrainKind kind,
+                           const std::string& needle) {
+    physics::World world(physics::WorldConfig{}, 1);
+    physics::Snake robot(world, {});
+    sim::BrainConfig brain;
+    brain.kind = kind;
+    auto controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
+    try {
+      sim::Experiment e(world, robot, *controller, nullptr, loop, 3);
+      ADD_FAILURE() << "accepted, expected an error naming " << needle;
+    } catch (const InputError& x) {
+      EXPECT_NE(std::string(x.what()).find(needle), std::string::npos) << x.what();
+    }
+  };
+  auto no_reward = remembering(1.0);
+  no_reward.reward.kind = sim::RewardKind::none;
+  expect_refused(no_reward, sim::BrainKind::homeokinesis, "needs a reward");
+  expect_refused(remembering(1.0), sim::BrainKind::dep, "homeokinetic brain");
+  auto coupled = remembering(1.0);
+  coupled.guide = shift_by(1);
+  expect_refused(coupled, sim::BrainKind::homeokinesis, "guide.coupling");
+  // nor can its reward be taken away
+  CrawlerRig rig(remembering(1.0));
+  EXPECT_THROW(rig.experiment->set_reward({}), InputError);
 }

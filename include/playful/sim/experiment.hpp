@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "playful/control/controller.hpp"
+#include "playful/control/memory.hpp"
 #include "playful/control/noise.hpp"
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
@@ -18,20 +19,25 @@
 #include "playful/sim/guide.hpp"
 #include "playful/sim/reward.hpp"
 
+namespace playful::control {
+class Homeokinesis;
+}
+
 namespace playful::sim {
 
 /// Parameters of the loop.
 struct ExperimentConfig {
-  int control_interval = 1;    ///< physics steps per control step
-  double hold_time = 0.0;      ///< the main body is held fixed this long at the start, s
-  bool learning = true;        ///< false: the controller acts with its learned state frozen
-  control::NoiseConfig noise;  ///< sensor noise added before the controller sees the sensors
-  RewardConfig reward;         ///< the reward that scales the brain's learning (docs/guided.md)
-  GuideConfig guide;           ///< the teaching by cross-motor coupling (docs/guided.md)
+  int control_interval = 1;      ///< physics steps per control step
+  double hold_time = 0.0;        ///< the main body is held fixed this long at the start, s
+  bool learning = true;          ///< false: the controller acts with its learned state frozen
+  control::NoiseConfig noise;    ///< sensor noise added before the controller sees the sensors
+  RewardConfig reward;           ///< the reward that scales the brain's learning (docs/guided.md)
+  GuideConfig guide;             ///< the teaching by cross-motor coupling (docs/guided.md)
+  control::MemoryConfig memory;  ///< the behaviour memory: replays paying windows (docs/guided.md)
   /// throws InputError naming the bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "experiment") const;
   /// declares every member under "<prefix>.<member>", the noise under "noise.", the reward
-  /// under "reward." and the teaching under "guide."
+  /// under "reward.", the teaching under "guide." and the behaviour memory under "memory."
   void bind(ParamTable& table, const std::string& prefix = "experiment");
 };
 
@@ -50,6 +56,8 @@ struct ExperimentState {
   double reward_mean = 0;           ///< the reward's running mean (0 without a reward)
   /// the cross-motor coupling's remembered motor commands, oldest first (empty without one)
   std::vector<double> coupling_history;
+  /// the behaviour memory's state (empty numbers without one)
+  control::MemoryState memory;
 };
 
 /// Something that looks at the experiment after every control step (recorder, metric, renderer).
@@ -63,7 +71,8 @@ class StepObserver {
 /// The loop. Holds references: world, robot, controller and arena must outlive it.
 class Experiment {
  public:
-  /// wires the parts; checks that the controller's sizes match the robot's
+  /// wires the parts; checks that the controller's sizes match the robot's. The behaviour memory
+  /// (config().memory) needs a built-in reward and the homeokinetic brain (else InputError).
   Experiment(physics::World& world, physics::Robot& robot, control::Controller& controller,
              const physics::Arena* arena, const ExperimentConfig& config, std::uint64_t seed);
 
@@ -98,7 +107,8 @@ class Experiment {
   double inspectable(std::size_t index) const;
   /// replaces the reward (config().reward's built-in one, if any) by `reward`, called after
   /// every control step; an empty function turns the reward off (the learning factor goes
-  /// back to 1). The averaging and the gain stay config().reward's.
+  /// back to 1), except with the behaviour memory (InputError). The averaging and the gain stay
+  /// config().reward's.
   void set_reward(RewardFunction reward);
   /// true when a reward scales the learning
   bool rewarded() const { return static_cast<bool>(reward_fn_); }
@@ -109,16 +119,20 @@ class Experiment {
   /// teaches the brain with `teacher` instead of config().guide's coupling: called before every
   /// control step but the first to fill the motor target; the gain it returns (0: none) scales
   /// the brain's step towards it. An empty function gives the teaching back to the coupling
-  /// (none without one).
+  /// (none without one) or to the behaviour memory.
   void set_teacher(TeacherFunction teacher);
-  /// true when a coupling or a teacher teaches the brain
-  bool taught() const { return static_cast<bool>(teacher_fn_) || coupling_.has_value(); }
+  /// true when a coupling, the behaviour memory or a teacher teaches the brain
+  bool taught() const {
+    return static_cast<bool>(teacher_fn_) || coupling_.has_value() || memory_.has_value();
+  }
   /// the cross-motor coupling of config().guide, or null
   const control::MotorCoupling* coupling() const { return coupling_ ? &*coupling_ : nullptr; }
   /// the motor target given before the last step (valid when taught() and teaching_gain() > 0)
   std::span<const double> teaching_target() const { return teach_; }
   /// the teaching gain given before the last step (0: none)
   double teaching_gain() const { return teach_gain_; }
+  /// the behaviour memory of config().memory, or null
+  const control::BehaviourMemory* memory() const { return memory_ ? &*memory_ : nullptr; }
   /// the parts
   physics::World& world() const { return world_; }
   /// the robot
@@ -156,7 +170,9 @@ class Experiment {
   double reward_ = 0, reward_mean_ = 0, factor_ = 1;
   TeacherFunction teacher_fn_;
   std::optional<control::MotorCoupling> coupling_;
-  std::vector<double> teach_;  // the motor target, m values
+  std::optional<control::BehaviourMemory> memory_;
+  const control::Homeokinesis* brain_ = nullptr;  // the brain the memory keeps, with memory_
+  std::vector<double> teach_;                     // the motor target, m values
   double teach_gain_ = 0;
 };
 

@@ -158,6 +158,8 @@ class ModesObserver : public Metric {
   void write_csv(const std::filesystem::path& folder) const;
   /// the labels of the windows completed so far, in time order
   std::vector<std::string> labels() const;
+  /// the label of the completed window that holds simulated time `time_s`, or "" if none does
+  std::string label_at(double time_s) const;
   /// the family the body was labelled as
   physics::BodyFamily family() const;
 
