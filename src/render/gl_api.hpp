@@ -34,6 +34,8 @@ namespace playful::render::detail {
   X(decltype(&glGetError), GetError)                                         \
   X(decltype(&glGetIntegerv), GetIntegerv)                                   \
   X(decltype(&glDrawElements), DrawElements)                                 \
+  X(decltype(&glDrawArrays), DrawArrays)                                     \
+  X(decltype(&glLineWidth), LineWidth)                                       \
   X(decltype(&glBindTexture), BindTexture)                                   \
   X(decltype(&glGenTextures), GenTextures)                                   \
   X(decltype(&glDeleteTextures), DeleteTextures)                             \

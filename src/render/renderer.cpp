@@ -16,6 +16,7 @@
 #include "gl_api.hpp"
 #include "lighting.hpp"
 #include "meshes.hpp"
+#include "panel.hpp"
 #include "shaders.hpp"
 
 namespace playful::render {
@@ -53,9 +54,14 @@ struct Renderer::Impl {
   GLuint shape_program = 0;
   GLuint ground_program = 0;
   GLuint depth_program = 0;
+  GLuint panel_program = 0;
   Uniforms shape;
   Uniforms ground;
   Uniforms depth;
+  Uniforms panel_uniforms;
+  int panel = 0;  // the brain panel's width, output pixels (0: none)
+  GLuint panel_buffer = 0;
+  detail::PanelGeometry panel_geometry;
   GLuint vertex_buffer = 0;
   GLuint index_buffer = 0;
   double focal_pixels = 1.0;
@@ -69,9 +75,16 @@ struct Renderer::Impl {
   std::vector<std::uint32_t> row_sums;
   std::vector<const SceneShape*> translucent;
 
-  Impl(const RenderConfig& c, const CameraConfig& cam) : config(c), camera(cam) {
+  Impl(const RenderConfig& c, const CameraConfig& cam, int panel_width)
+      : config(c), camera(cam), panel(panel_width) {
     config.validate();
-    context = make_context(config.backend, config.width * config.antialias,
+    // the panel widens the frame on the right; the whole drawing must fit the framebuffer limit
+    if (panel < 0) throw InputError("render: panel width " + std::to_string(panel) + " < 0");
+    if ((config.width + panel) * config.antialias > 8192)
+      throw InputError("render: a " + std::to_string(config.width) + "-pixel view and a " +
+                       std::to_string(panel) + "-pixel panel at antialias " +
+                       std::to_string(config.antialias) + " exceed the 8192 pixel drawing limit");
+    context = make_context(config.backend, (config.width + panel) * config.antialias,
                            config.height * config.antialias);
     context->make_current();
     gl.load(*context);
@@ -82,7 +95,7 @@ struct Renderer::Impl {
       release();
       throw;
     }
-    image.resize(config.width, config.height);
+    image.resize(config.width + panel, config.height);
   }
 
   ~Impl() { release(); }
@@ -102,8 +115,10 @@ struct Renderer::Impl {
     if (shape_program) gl.DeleteProgram(shape_program);
     if (ground_program) gl.DeleteProgram(ground_program);
     if (depth_program) gl.DeleteProgram(depth_program);
-    shadow_framebuffer = shadow_texture = vertex_buffer = index_buffer = 0;
-    shape_program = ground_program = depth_program = 0;
+    if (panel_program) gl.DeleteProgram(panel_program);
+    if (panel_buffer) gl.DeleteBuffers(1, &panel_buffer);
+    shadow_framebuffer = shadow_texture = vertex_buffer = index_buffer = panel_buffer = 0;
+    shape_program = ground_program = depth_program = panel_program = 0;
   }
 
   // builds a program and looks up its uniforms (-1 for those it does not use)
@@ -121,6 +136,10 @@ struct Renderer::Impl {
     shape_program = link(detail::kShapeProgram, shape);
     ground_program = link(detail::kGroundProgram, ground);
     depth_program = link(detail::kDepthProgram, depth);
+    if (panel > 0) {
+      panel_program = link(detail::kPanelProgram, panel_uniforms);
+      gl.GenBuffers(1, &panel_buffer);
+    }
     // the meshes go to the GL once
     gl.GenBuffers(1, &vertex_buffer);
     gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
@@ -133,10 +152,7 @@ struct Renderer::Impl {
                   meshes.indices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(detail::kPosition);
     gl.EnableVertexAttribArray(detail::kNormal);
-    constexpr GLsizei stride = detail::Meshes::kFloats * sizeof(float);
-    gl.VertexAttribPointer(detail::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
-    gl.VertexAttribPointer(detail::kNormal, 3, GL_FLOAT, GL_FALSE, stride,
-                           reinterpret_cast<const void*>(4 * sizeof(float)));
+    mesh_attributes();
     // the shadow map: a depth texture compared in the shader, drawn through its own framebuffer
     if (config.shadows) {
       gl.GenTextures(1, &shadow_texture);
@@ -222,6 +238,46 @@ struct Renderer::Impl {
     GLenum e = gl.GetError();
     if (e != GL_NO_ERROR)
       throw std::runtime_error("render: GL error " + std::to_string(e) + " while setting up");
+  }
+
+  // the attributes read the unit meshes' vertex buffer
+  void mesh_attributes() {
+    constexpr GLsizei stride = detail::Meshes::kFloats * sizeof(float);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+    gl.VertexAttribPointer(detail::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.VertexAttribPointer(detail::kNormal, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(4 * sizeof(float)));
+  }
+
+  // the brain panel right of the view: its triangles, then its lines (as wide as a pixel of the
+  // output), flat, over whatever the view's clear left there; the mesh attributes restored after
+  void draw_panel(const OverlayData& data, int view_w, int h) {
+    const int k = config.antialias;
+    panel_geometry.build(panel, config.height, data);
+    gl.Viewport(view_w, 0, panel * k, h);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.UseProgram(panel_program);
+    gl.Uniform3f(panel_uniforms.scale, 2.0f / static_cast<float>(panel),
+                 2.0f / static_cast<float>(config.height), 1.0f);
+    gl.BindBuffer(GL_ARRAY_BUFFER, panel_buffer);
+    constexpr GLsizei stride = detail::kPanelFloats * sizeof(float);
+    auto draw = [&](std::span<const float> v, GLenum mode) {
+      if (v.empty()) return;
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size_bytes()), v.data(),
+                    GL_STREAM_DRAW);
+      gl.VertexAttribPointer(detail::kPosition, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+      gl.VertexAttribPointer(detail::kNormal, 3, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(2 * sizeof(float)));
+      gl.DrawArrays(mode, 0, static_cast<GLsizei>(v.size() / detail::kPanelFloats));
+    };
+    draw(panel_geometry.triangles(), GL_TRIANGLES);
+    gl.LineWidth(static_cast<float>(k));
+    draw(panel_geometry.lines(), GL_LINES);
+    gl.LineWidth(1.0f);
+    mesh_attributes();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.UseProgram(0);
   }
 
   // unit vector towards the sun
@@ -331,7 +387,7 @@ struct Renderer::Impl {
     gl.Disable(GL_POLYGON_OFFSET_FILL);
   }
 
-  const Image& render(const Scene& scene, double sim_time_s) {
+  const Image& render(const Scene& scene, double sim_time_s, const OverlayData* overlay) {
     context->make_current();
     const CameraPose& pose = camera.update(scene, sim_time_s);
     // pixels per metre at unit distance, for choosing mesh detail
@@ -352,8 +408,8 @@ struct Renderer::Impl {
         static_cast<float>(1.5 * 2 * extent / config.shadow_map_size / kShadowDepthRange);
     // pass 1: depth from the sun
     if (config.shadows) shadow_pass(scene, light_vp, pose.eye);
-    // pass 2: the view, sky first
-    int w = context->width();
+    // pass 2: the view, sky first (over the whole framebuffer; the view's part is w wide)
+    int w = config.width * config.antialias;
     int h = context->height();
     gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer);
     gl.Viewport(0, 0, w, h);
@@ -399,14 +455,19 @@ struct Renderer::Impl {
       gl.Disable(GL_BLEND);
     }
     gl.UseProgram(0);
+    if (panel > 0) {
+      static const OverlayData empty;
+      draw_panel(overlay ? *overlay : empty, w, h);
+    }
     // resolve the samples into the context's framebuffer, then read and filter it
+    const int full_w = context->width();
     if (msaa_framebuffer) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_framebuffer);
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl.BlitFramebuffer(0, 0, full_w, h, 0, 0, full_w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     }
-    downsample(context->read_pixels(), w);
+    downsample(context->read_pixels(), full_w);
     return image;
   }
 
@@ -472,14 +533,22 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const RenderConfig& config, const CameraConfig& camera)
-    : impl_(std::make_unique<Impl>(config, camera)) {}
+Renderer::Renderer(const RenderConfig& config, const CameraConfig& camera, int panel_width)
+    : impl_(std::make_unique<Impl>(config, camera, panel_width)) {}
 
 Renderer::~Renderer() = default;
 
 const Image& Renderer::render(const Scene& scene, double sim_time_s) {
-  return impl_->render(scene, sim_time_s);
+  return impl_->render(scene, sim_time_s, nullptr);
 }
+
+const Image& Renderer::render(const Scene& scene, double sim_time_s, const OverlayData& overlay) {
+  if (impl_->panel == 0)
+    throw std::logic_error("Renderer::render: an overlay needs a renderer made with a panel width");
+  return impl_->render(scene, sim_time_s, &overlay);
+}
+
+int Renderer::panel_width() const { return impl_->panel; }
 
 Camera& Renderer::camera() { return impl_->camera; }
 

@@ -111,6 +111,24 @@ const char* const kDepthFragment = R"(
 void main() { gl_FragColor = vec4(1.0); }
 )";
 
+// the brain panel: pixel coordinates (y down) scaled into the panel's viewport, a colour per
+// vertex carried in the normal's slot
+const char* const kPanelVertex = R"(
+attribute vec4 a_pos;
+attribute vec3 a_normal;
+uniform vec3 u_scale;
+varying vec3 v_colour;
+void main() {
+  v_colour = a_normal;
+  gl_Position = vec4(a_pos.x * u_scale.x - 1.0, 1.0 - a_pos.y * u_scale.y, 0.0, 1.0);
+}
+)";
+
+const char* const kPanelFragment = R"(
+varying vec3 v_colour;
+void main() { gl_FragColor = vec4(v_colour, 1.0); }
+)";
+
 // a GLSL float literal that reads back as exactly `v` (shortest round trip, always with a point
 // or an exponent, so that GLSL does not take it for an int)
 std::string glsl_float(float v) {
@@ -158,6 +176,7 @@ GLuint compile(const GlApi& gl, GLenum type, const std::string& prelude, const c
 const ProgramSource kShapeProgram = {kShapeVertex, kShapeFragment};
 const ProgramSource kGroundProgram = {kShapeVertex, kGroundFragment};
 const ProgramSource kDepthProgram = {kDepthVertex, kDepthFragment};
+const ProgramSource kPanelProgram = {kPanelVertex, kPanelFragment};
 
 std::string shader_prelude() {
   const Lighting& l = kLighting;

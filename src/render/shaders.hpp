@@ -1,5 +1,5 @@
-// shaders.hpp (private): the renderer's three GLSL 1.20 programs (lit shapes, the checkered ground,
-// depth only for the shadow map) and how they are built.
+// shaders.hpp (private): the renderer's GLSL 1.20 programs (lit shapes, the checkered ground, depth
+// only for the shadow map, the flat brain panel) and how they are built.
 #pragma once
 
 #include <string>
@@ -24,6 +24,8 @@ extern const ProgramSource kShapeProgram;
 extern const ProgramSource kGroundProgram;
 // depth only, for the shadow map
 extern const ProgramSource kDepthProgram;
+// the brain panel: flat-coloured 2-D triangles and lines in pixel coordinates
+extern const ProgramSource kPanelProgram;
 
 // the text before every shader: #version 120, then the lighting table (lighting.hpp) as #defines
 std::string shader_prelude();

@@ -12,11 +12,16 @@ render::RenderConfig sized(render::RenderConfig c, const RunOptions& o) {
 
 FrameObserver::FrameObserver(const Experiment& e, const RunOptions& options,
                              const render::RenderConfig& render, const render::CameraConfig& camera,
-                             const render::VideoConfig& video)
-    : renderer_(sized(render, options), camera), period_(1.0 / options.fps) {
+                             const render::VideoConfig& video, const render::OverlayConfig& overlay,
+                             const ModesObserver* modes)
+    : renderer_(sized(render, options), camera, options.overlay ? overlay.width : 0),
+      period_(1.0 / options.fps) {
+  if (options.overlay) panel_ = std::make_unique<BrainPanel>(e, overlay, modes);
   if (options.frames) png_ = std::make_unique<render::FrameWriter>(options.out);
+  // the panel widens the frame (and the video) on the right
   if (options.video)
-    video_ = std::make_unique<render::VideoWriter>(options.out / "video.part.mp4", options.width,
+    video_ = std::make_unique<render::VideoWriter>(options.out / "video.part.mp4",
+                                                   options.width + renderer_.panel_width(),
                                                    options.height, options.fps, video);
   out_ = options.out;
   // size the scene once
@@ -26,13 +31,15 @@ FrameObserver::FrameObserver(const Experiment& e, const RunOptions& options,
 }
 
 void FrameObserver::observe(const Experiment& e) {
+  if (panel_) panel_->sample(e);
   if (e.time() + 1e-9 < next_) return;
   next_ += period_;
   // export the world and draw it
   scene_.clear();
   e.world().export_scene(scene_);
   scene_.focus = e.robot().main_body().position();
-  const auto& image = renderer_.render(scene_, e.time());
+  const auto& image = panel_ ? renderer_.render(scene_, e.time(), panel_->data(e))
+                             : renderer_.render(scene_, e.time());
   if (png_) png_->write(image);
   if (video_) video_->write(image);
   ++frames_;

@@ -629,6 +629,7 @@ struct ModesObserver::Impl {
   std::vector<double> phase;    // n
   std::unique_ptr<FeatureWorkspace> features;
   std::vector<Row> rows;
+  const char* last_label = nullptr;  // the last window's, kept past the rows' capacity
   // the current window
   std::size_t steps = 0, samples = 0;
   double window_start = 0, last_step = 0, last_sample = 0, path = 0, turn_sum = 0;
@@ -732,6 +733,7 @@ struct ModesObserver::Impl {
     // the family labels every window (and clears its state)
     const char* label = rules->label(view, row.features);
     row.label = label_index(family, feet, label);
+    last_label = mode_labels(family, feet)[static_cast<std::size_t>(row.label)];
     if (rows.size() < rows.capacity()) rows.push_back(row);
     // the next window
     window_start = e.time();
@@ -762,6 +764,8 @@ void ModesObserver::observe(const Experiment& e) {
   if (m.steps % m.stride == 0) m.take_sample(e, t);
   if (m.steps == m.window_steps) m.close_window(e);
 }
+
+const char* ModesObserver::last_label() const { return impl_->last_label; }
 
 std::vector<std::string> ModesObserver::labels() const {
   const auto names = mode_labels(impl_->family, impl_->feet);

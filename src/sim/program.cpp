@@ -43,6 +43,9 @@ void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
                "list every parameter with its value, default, range, unit and description");
   app.add_flag("--frames", o.frames, "write frames/frame_%06d.png");
   app.add_flag("--video", o.video, "write video.mp4 (needs the ffmpeg program)");
+  app.add_flag("--overlay", o.overlay,
+               "draw the brain panel (C, sensors, motors, E, feedback, mode) beside the view in "
+               "the frames and the video (overlay.*; needs --frames or --video)");
   value("--fps", o.fps, "frames per simulated second")->capture_default_str();
   value("--size", f.size, "frame size WxH (sets render.width and render.height)")
       ->capture_default_str();
@@ -145,6 +148,7 @@ void Program::bind_shared() {
   render_.bind(params_, "render");
   camera_.bind(params_, "camera");
   video_.bind(params_, "video");
+  overlay_.bind(params_, "overlay");
   metrics_.bind(params_, "metrics");
   modes_.bind(params_, "modes");
   // the jump, rear and hop thresholds and the stamper's rocks moved under modes
@@ -233,6 +237,13 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
   if (opts.video)
     render::check_even_size(opts.width, opts.height,
                             app.count("--size") > 0 ? "--size" : "render.width x render.height");
+  // the panel is drawn into frames: alone it would make nothing
+  if (opts.overlay && !opts.frames && !opts.video)
+    throw InputError("--overlay: draws into the frames or the video; add --frames or --video");
+  if (opts.overlay && (opts.width + overlay_.width) * render_.antialias > 8192)
+    throw InputError("--overlay: overlay.width " + std::to_string(overlay_.width) + " beside a " +
+                     std::to_string(opts.width) + "-pixel view at render.antialias " +
+                     std::to_string(render_.antialias) + " exceeds the 8192 pixel drawing limit");
 
   // a checkpoint to resume must be readable and from this program with these parameters
   std::optional<Checkpoint> resume;
@@ -245,7 +256,7 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
 
   // the folder, last: bad input found by the body still leaves nothing behind
   const OutputFolder folder(opts.out);
-  Run run(name_, opts, params_, render_, camera_, video_, metrics_, modes_);
+  Run run(name_, opts, params_, render_, camera_, video_, overlay_, metrics_, modes_);
   run.resume_ = std::move(resume);
   run.started_ = started;
   try {

@@ -65,7 +65,8 @@ int Run::execute(Experiment& e) {
   }
   std::unique_ptr<FrameObserver> frames;
   if (opts_.frames || opts_.video) {
-    frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_);
+    frames = std::make_unique<FrameObserver>(e, opts_, render_, camera_, video_, overlay_,
+                                             modes ? &*modes : nullptr);
     e.add_observer(*frames);
   }
   // the replay, its first frame now (docs/viewer.md)

@@ -5,5 +5,6 @@
 #include "playful/render/config.hpp"
 #include "playful/render/context.hpp"
 #include "playful/render/image.hpp"
+#include "playful/render/overlay.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/render/video.hpp"

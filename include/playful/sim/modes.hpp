@@ -158,6 +158,9 @@ class ModesObserver : public Metric {
   void write_csv(const std::filesystem::path& folder) const;
   /// the labels of the windows completed so far, in time order
   std::vector<std::string> labels() const;
+  /// the label of the last window completed, or null before the first (allocates nothing: for
+  /// the brain panel's every frame)
+  const char* last_label() const;
   /// the family the body was labelled as
   physics::BodyFamily family() const;
 

@@ -18,6 +18,7 @@
 
 #include "playful/params.hpp"
 #include "playful/render/config.hpp"
+#include "playful/render/overlay.hpp"
 #include "playful/render/video.hpp"
 #include "playful/sim/checkpoint.hpp"
 #include "playful/sim/duration.hpp"
@@ -43,11 +44,13 @@ std::pair<int, int> parse_size(const std::string& text);
 
 /// The shared options of every program, as parsed.
 struct RunOptions {
-  Duration simtime;               ///< --simtime, resolved against the control period
-  std::uint64_t seed = 1;         ///< --seed
-  std::filesystem::path out;      ///< --out, default out/<program>
-  bool frames = false;            ///< --frames: write frames/frame_%06d.png
-  bool video = false;             ///< --video: write video.mp4 through ffmpeg
+  Duration simtime;           ///< --simtime, resolved against the control period
+  std::uint64_t seed = 1;     ///< --seed
+  std::filesystem::path out;  ///< --out, default out/<program>
+  bool frames = false;        ///< --frames: write frames/frame_%06d.png
+  bool video = false;         ///< --video: write video.mp4 through ffmpeg
+  /// --overlay: the brain panel (overlay.*) beside the view in the frames and the video
+  bool overlay = false;
   double fps = 25;                ///< --fps, frames per simulated second
   int width = 640;                ///< frame width, pixels (render.width, or --size)
   int height = 480;               ///< frame height, pixels (render.height, or --size)
@@ -103,13 +106,15 @@ class Run {
   friend class Program;
   Run(std::string program, RunOptions opts, const ParamTable& params,
       const render::RenderConfig& render, const render::CameraConfig& camera,
-      const render::VideoConfig& video, const MetricsConfig& metrics, const ModesConfig& modes)
+      const render::VideoConfig& video, const render::OverlayConfig& overlay,
+      const MetricsConfig& metrics, const ModesConfig& modes)
       : program_(std::move(program)),
         opts_(std::move(opts)),
         params_(params),
         render_(render),
         camera_(camera),
         video_(video),
+        overlay_(overlay),
         metrics_config_(metrics),
         modes_config_(modes) {}
   std::string program_;
@@ -118,6 +123,7 @@ class Run {
   const render::RenderConfig& render_;
   const render::CameraConfig& camera_;
   const render::VideoConfig& video_;
+  const render::OverlayConfig& overlay_;
   const MetricsConfig& metrics_config_;
   const ModesConfig& modes_config_;
   std::vector<Metric*> metrics_;
@@ -141,6 +147,8 @@ class Program {
   render::CameraConfig& camera() { return camera_; }
   /// the video encoder, bound as "video.*"
   render::VideoConfig& video() { return video_; }
+  /// the brain panel of --overlay, bound as "overlay.*"
+  render::OverlayConfig& overlay() { return overlay_; }
   /// the standard metrics' settings, bound as "metrics.*"
   MetricsConfig& metrics() { return metrics_; }
   /// the modes observer's settings, bound as "modes.*" (docs/modes.md)
@@ -155,9 +163,9 @@ class Program {
   /// before the run its exception, instead of printing them; --help and --params print as
   /// main() does. Returns the exit code: 0, or the run's 3, 4 or 130 (outputs written).
   int execute(int argc, char** argv, const std::function<int(Run&)>& body);
-  /// Binds the render, camera, video, metrics and modes configs to params() (once; later calls
-  /// do nothing). main() and execute() call it; they are bound after the program's own configs
-  /// so that a program can change their defaults first. A caller that builds an experiment
+  /// Binds the render, camera, video, overlay, metrics and modes configs to params() (once; later
+  /// calls do nothing). main() and execute() call it; they are bound after the program's own
+  /// configs so that a program can change their defaults first. A caller that builds an experiment
   /// from params() without main() calls it after binding its configs.
   void bind_shared();
 
@@ -167,6 +175,7 @@ class Program {
   render::RenderConfig render_;
   render::CameraConfig camera_;
   render::VideoConfig video_;
+  render::OverlayConfig overlay_;
   MetricsConfig metrics_;
   ModesConfig modes_;
   bool render_bound_ = false;
