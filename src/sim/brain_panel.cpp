@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string_view>
 
 #include "playful/control/dep.hpp"
@@ -60,9 +61,11 @@ BrainPanel::BrainPanel(const Experiment& e, const render::OverlayConfig& config,
   plots_[0].name = "sensors x";
   plots_[1].name = "motors y";
   plots_[0].weight = plots_[1].weight = 2;
+  // the captions are constants: a controller swapped in later does not leave them dangling
   for (std::size_t k = 0; k < scalar_index_.size(); ++k) {
     const std::string_view name = names[scalar_index_[k]];
-    plots_[2 + k].name = name == "feedback" ? "feedback strength" : name;
+    for (std::string_view known : kScalars)
+      if (name == known) plots_[2 + k].name = known == "feedback" ? "feedback strength" : known;
     plots_[2 + k].autoscale = true;
   }
   if (const auto* c = brain_c(e.controller()))
@@ -76,8 +79,11 @@ void BrainPanel::sample(const Experiment& e) {
   next_ = std::max(next_ + interval_, e.time() + 0.5 * interval_);
   rings_[0].push(e.sensors());
   rings_[1].push(e.motors());
+  // a scalar the controller no longer has (one swapped in) is a gap in its plot
+  const std::size_t known = e.controller().inspectable_names().size();
   for (std::size_t k = 0; k < scalar_index_.size(); ++k) {
-    scalar_values_[k] = e.inspectable(scalar_index_[k]);
+    scalar_values_[k] = scalar_index_[k] < known ? e.inspectable(scalar_index_[k])
+                                                 : std::numeric_limits<double>::quiet_NaN();
     rings_[2 + k].push(std::span<const double>(&scalar_values_[k], 1));
   }
 }
