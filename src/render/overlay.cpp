@@ -144,6 +144,12 @@ constexpr std::array<detail::Rgb, 12> kPalette = {{{0.12f, 0.47f, 0.71f},
                                                    {0.99f, 0.85f, 0.40f},
                                                    {0.65f, 0.85f, 0.33f}}};
 
+// the text snprintf wrote into `buf`, cut where it was truncated (k: what it returned)
+template <std::size_t N>
+std::string_view written(const char (&buf)[N], int k) {
+  return {buf, static_cast<std::size_t>(std::clamp(k, 0, static_cast<int>(N) - 1))};
+}
+
 // the matrix's side in cells (0: no matrix)
 int matrix_cells(const OverlayMatrix& m) {
   if (m.rows <= 0 || m.cols <= 0 ||
@@ -275,11 +281,11 @@ void PanelGeometry::build(int width, int height, const OverlayData& data) {
   // the label, as much of it as fits, and the plots' time span at the right
   char buf[48];
   const int span = std::snprintf(buf, sizeof buf, "last %g s", data.history_s);
-  const int span_w = span * font::kAdvance;
+  const int span_w = static_cast<int>(written(buf, span).size()) * font::kAdvance;
   const int fits = std::max(0, (layout.label.w - span_w - font::kAdvance) / (2 * font::kAdvance));
   text(layout.label.x, layout.label.y, 2, data.label.substr(0, static_cast<std::size_t>(fits)),
        kText);
-  text(width - kPad - span_w, layout.label.y + font::kHeight / 2, 1, std::string_view(buf, span),
+  text(width - kPad - span_w, layout.label.y + font::kHeight / 2, 1, written(buf, span),
        kCaptionText);
   heat_map(data.matrix, layout);
   for (std::size_t i = 0; i < layout.plot.size(); ++i) plot(data.plots[i], layout.plot[i]);
@@ -292,7 +298,7 @@ void PanelGeometry::heat_map(const OverlayMatrix& m, const OverlayLayout& layout
   if (matrix_cells(m) == 0) {
     const int k = std::snprintf(buf, sizeof buf, "%.*s: none", static_cast<int>(m.name.size()),
                                 m.name.data());
-    text(kPad, y_caption, 1, std::string_view(buf, static_cast<std::size_t>(k)), kCaptionText);
+    text(kPad, y_caption, 1, written(buf, k), kCaptionText);
     return;
   }
   // the scale: the given one, or the largest entry
@@ -306,7 +312,7 @@ void PanelGeometry::heat_map(const OverlayMatrix& m, const OverlayLayout& layout
   }
   int k = std::snprintf(buf, sizeof buf, "%.*s  %dx%d", static_cast<int>(m.name.size()),
                         m.name.data(), m.rows, m.cols);
-  text(kPad, y_caption, 1, std::string_view(buf, static_cast<std::size_t>(k)), kCaptionText);
+  text(kPad, y_caption, 1, written(buf, k), kCaptionText);
   // the cells, row by row from the top
   const float cell = static_cast<float>(layout.cell);
   for (int r = 0; r < m.rows; ++r)
@@ -320,11 +326,10 @@ void PanelGeometry::heat_map(const OverlayMatrix& m, const OverlayLayout& layout
          heat_colour(1 - 2 * (i + 0.5) / bar.h));
   const int lx = bar.x + bar.w + 4;
   k = std::snprintf(buf, sizeof buf, "+%.3g", s);
-  text(lx, bar.y, 1, std::string_view(buf, static_cast<std::size_t>(k)), kCaptionText);
+  text(lx, bar.y, 1, written(buf, k), kCaptionText);
   text(lx, bar.y + (bar.h - font::kHeight) / 2, 1, "0", kCaptionText);
   k = std::snprintf(buf, sizeof buf, "-%.3g", s);
-  text(lx, bar.y + bar.h - font::kHeight, 1, std::string_view(buf, static_cast<std::size_t>(k)),
-       kCaptionText);
+  text(lx, bar.y + bar.h - font::kHeight, 1, written(buf, k), kCaptionText);
 }
 
 void PanelGeometry::plot(const OverlayPlot& p, const PanelRect& box) {
@@ -358,10 +363,10 @@ void PanelGeometry::plot(const OverlayPlot& p, const PanelRect& box) {
   else
     k = std::snprintf(buf, sizeof buf, "%.*s", static_cast<int>(p.name.size()), p.name.data());
   const int y_caption = box.y - kCaption;
-  text(box.x, y_caption, 1, std::string_view(buf, static_cast<std::size_t>(k)), kText);
+  text(box.x, y_caption, 1, written(buf, k), kText);
   k = std::snprintf(buf, sizeof buf, "[%.3g, %.3g]", lo, hi);
-  text(box.x + box.w - k * font::kAdvance, y_caption, 1,
-       std::string_view(buf, static_cast<std::size_t>(k)), kCaptionText);
+  text(box.x + box.w - static_cast<int>(written(buf, k).size()) * font::kAdvance, y_caption, 1,
+       written(buf, k), kCaptionText);
   // values to pixel centres: the axis spans rows y .. y + h - 1, the time columns x .. x + w - 1
   auto ymap = [&](double v) {
     v = std::clamp(v, lo, hi);
