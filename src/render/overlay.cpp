@@ -245,6 +245,14 @@ void PanelGeometry::rect(float x, float y, float w, float h, Rgb c) {
   for (const auto& p : v) triangles_.insert(triangles_.end(), {p[0], p[1], c.r, c.g, c.b});
 }
 
+void PanelGeometry::gradient(float x, float y, float w, float h, Rgb top, Rgb bottom) {
+  const float v[6][2] = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y}, {x + w, y + h}, {x, y + h}};
+  for (const auto& p : v) {
+    const Rgb& c = p[1] == y ? top : bottom;
+    triangles_.insert(triangles_.end(), {p[0], p[1], c.r, c.g, c.b});
+  }
+}
+
 void PanelGeometry::line(float x0, float y0, float x1, float y1, Rgb c) {
   lines_.insert(lines_.end(), {x0, y0, c.r, c.g, c.b, x1, y1, c.r, c.g, c.b});
 }
@@ -319,11 +327,14 @@ void PanelGeometry::heat_map(const OverlayMatrix& m, const OverlayLayout& layout
     for (int c = 0; c < m.cols; ++c)
       rect(static_cast<float>(map.x) + c * cell, static_cast<float>(map.y) + r * cell, cell, cell,
            heat_colour(m.values[static_cast<std::size_t>(r * m.cols + c)] / s));
-  // the colour bar, +s at the top to -s at the bottom, and its three labels
+  // the colour bar, +s at the top to -s at the bottom (the map is linear on either side of 0: two
+  // gradients), and its three labels
   const PanelRect& bar = layout.colour_bar;
-  for (int i = 0; i < bar.h; ++i)
-    rect(static_cast<float>(bar.x), static_cast<float>(bar.y + i), static_cast<float>(bar.w), 1,
-         heat_colour(1 - 2 * (i + 0.5) / bar.h));
+  const float half = 0.5f * static_cast<float>(bar.h);
+  gradient(static_cast<float>(bar.x), static_cast<float>(bar.y), static_cast<float>(bar.w), half,
+           heat_colour(1), heat_colour(0));
+  gradient(static_cast<float>(bar.x), static_cast<float>(bar.y) + half, static_cast<float>(bar.w),
+           half, heat_colour(0), heat_colour(-1));
   const int lx = bar.x + bar.w + 4;
   k = std::snprintf(buf, sizeof buf, "+%.3g", s);
   text(lx, bar.y, 1, written(buf, k), kCaptionText);

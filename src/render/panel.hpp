@@ -36,6 +36,8 @@ class PanelGeometry {
 
  private:
   void rect(float x, float y, float w, float h, Rgb c);
+  // a rectangle whose colour runs linearly from `top` to `bottom`
+  void gradient(float x, float y, float w, float h, Rgb top, Rgb bottom);
   void line(float x0, float y0, float x1, float y1, Rgb c);
   // text at (x, y) (its top-left), each font pixel scale x scale; returns its width
   int text(int x, int y, int scale, std::string_view s, Rgb c);

@@ -80,6 +80,8 @@ expect_bad "640x" --size 640x
 expect_bad "640x480x3" --size 640x480x3
 expect_bad "100000x100" --size 100000x100
 expect_bad "641x480" --video --size 641x480
+expect_bad "add --frames or --video" --overlay
+expect_bad "overlay.width: 321 is not even" --frames --overlay --set overlay.width=321
 expect_bad "--checkpoint-every" --checkpoint-every 0
 expect_bad "-1s" --checkpoint-every -1s
 expect_bad "--resume" --resume ""
