@@ -160,6 +160,9 @@ class ModesObserver : public Metric {
   std::vector<std::string> labels() const;
   /// the label of the completed window that holds simulated time `time_s`, or "" if none does
   std::string label_at(double time_s) const;
+  /// the label of the last window completed, or null before the first (allocates nothing: for
+  /// the brain panel's every frame)
+  const char* last_label() const;
   /// the family the body was labelled as
   physics::BodyFamily family() const;
 
