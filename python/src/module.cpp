@@ -615,6 +615,28 @@ PYBIND11_MODULE(_playful, m) {
           "learning_factor", [](const PyExperiment& x) { return x.e().learning_factor(); },
           "the factor on the brain's next learning step: 1 - reward.gain tanh(mean reward)")
       .def_property_readonly(
+          "memory",
+          [](const PyExperiment& x) -> py::object {
+            const auto* m = x.e().memory();
+            if (!m) return py::none();
+            py::dict d;
+            d["windows"] = m->windows();
+            d["replay_windows"] = m->replay_windows();
+            d["kept"] = m->kept();
+            d["snapshots"] = m->entries().size();
+            d["baseline"] = m->baseline();
+            d["deviation"] = m->deviation();
+            d["active"] = m->active();
+            d["gain"] = m->gain();
+            py::list values;
+            for (const auto& e : m->entries()) values.append(e.value);
+            d["values"] = values;
+            return std::move(d);
+          },
+          "the behaviour memory now (memory.enabled), a dict: windows judged, replay_windows, "
+          "kept, snapshots, baseline, deviation, the snapshot replayed (active, -1: none), its "
+          "gain and the snapshots' values; None without the memory")
+      .def_property_readonly(
           "brain", [](PyExperiment& x) { return BrainView{&x}; }, py::keep_alive<0, 1>(),
           "the program's brain (its matrices as copies)")
       .def_property_readonly("python_controller", &PyExperiment::python_controller,

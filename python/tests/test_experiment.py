@@ -316,6 +316,24 @@ def test_python_reward_reproduces_the_speed_reward():
     assert py.reward == 0.0
 
 
+def test_behaviour_memory_is_read_back():
+    plain = playful.Experiment("sphere", seed=2, set={"reward.kind": "speed"})
+    assert plain.memory is None
+    settings = {"reward.kind": "speed", "reward.scale": 1.0, "memory.enabled": True,
+                "memory.window": 50, "memory.warmup": 3, "memory.gain": 1.0}
+    e = playful.Experiment("sphere", seed=2, set=settings)
+    e.step(6000)
+    m = e.memory
+    assert m["windows"] == 120
+    assert 0 < m["snapshots"] <= 8 and m["kept"] >= m["snapshots"]
+    assert len(m["values"]) == m["snapshots"]
+    assert m["replay_windows"] > 0 and m["deviation"] > 0
+    assert "memory_replay" in e.columns and "memory_gain" in e.columns
+    # the memory needs a reward
+    with pytest.raises(ValueError, match="needs a reward"):
+        playful.Experiment("sphere", seed=2, set={"memory.enabled": True})
+
+
 def test_python_reward_errors():
     e = playful.Experiment("sphere", seed=1)
     with pytest.raises(TypeError):
