@@ -287,8 +287,11 @@ void HeadMotionMetrics::report(MetricsSink& sink) const {
   sink.number("head_bursts_last", last);
 }
 
-FallMetrics::FallMetrics(double fall_up_z, double stand_up_z)
-    : fall_(fall_up_z), stand_(stand_up_z) {}
+FallMetrics::FallMetrics(double fall_up_z, double stand_up_z, bool recovery_median)
+    : fall_(fall_up_z), stand_(stand_up_z), recovery_median_(recovery_median) {
+  // room for far more falls than an hour has, so that a recovery does not allocate
+  if (recovery_median_) recovery_times_.reserve(4096);
+}
 
 void FallMetrics::observe(const Experiment& e) {
   // hysteresis between the fall and the stand thresholds on the up axis
@@ -307,6 +310,7 @@ void FallMetrics::observe(const Experiment& e) {
   } else if (fallen_ && up > stand_) {
     fallen_ = false;
     ++recoveries_;
+    if (recovery_median_) recovery_times_.push_back(e.time() - fall_start_);
   }
 }
 
@@ -316,6 +320,16 @@ void FallMetrics::report(MetricsSink& sink) const {
   sink.number("fallen_fraction",
               total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
   sink.number("longest_fall_s", longest_);
+  if (!recovery_median_) return;
+  // the median of the ended falls' durations
+  std::optional<double> median;
+  if (!recovery_times_.empty()) {
+    std::vector<double> sorted = recovery_times_;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    median = n % 2 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+  }
+  sink.number("median_recovery_s", median);
 }
 
 void RockingConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }

@@ -168,19 +168,25 @@ class HeadMotionMetrics : public Metric {
 /// For bodies that can fall over: falls (times the main body's up axis dropped below fall_up_z
 /// after being above stand_up_z), recoveries, the fraction of time spent fallen and the longest
 /// single fall in seconds (a brief rear onto the hind legs counts as a fall of a second or two).
+/// With `recovery_median`, also median_recovery_s: the median duration of the falls that ended
+/// (null if none did; a fall still going on at the end is not counted).
 class FallMetrics : public Metric {
  public:
-  /// thresholds on the z-component of the main body's up axis
-  explicit FallMetrics(double fall_up_z = 0.3, double stand_up_z = 0.7);
+  /// thresholds on the z-component of the main body's up axis; recovery_median adds
+  /// median_recovery_s to the report
+  explicit FallMetrics(double fall_up_z = 0.3, double stand_up_z = 0.7,
+                       bool recovery_median = false);
   void observe(const Experiment& experiment) override;
   void report(MetricsSink& sink) const override;
 
  private:
   double fall_, stand_;
+  bool recovery_median_;
   bool fallen_ = false;
   int falls_ = 0, recoveries_ = 0;
   double fallen_time_ = 0, total_time_ = 0, last_time_ = 0;
   double fall_start_ = 0, longest_ = 0;
+  std::vector<double> recovery_times_;  // durations of the ended falls, s
 };
 
 /// Parameters of RockingMetrics.

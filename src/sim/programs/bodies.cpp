@@ -24,13 +24,16 @@ void root_normalisation(BrainConfig& brain) {
 }
 
 // a dog in the barrier arena in the published setup (docs/bodies.md,
-// sim::dog_reference_setup); when it crossed each barrier, and its falls
-std::unique_ptr<ProgramSetup> dog_program(const physics::DogConfig& dog) {
+// sim::dog_reference_setup); when it crossed each barrier, and its falls (with
+// `recovery_median`, also how long the ended ones lasted)
+std::unique_ptr<ProgramSetup> dog_program(const physics::DogConfig& dog,
+                                          bool recovery_median = false) {
   auto s = std::make_unique<DogInBarriers>("dog");
   dog_reference_setup(s->world, s->brain, s->experiment);
   s->body = dog;
   s->barrier_metrics = true;
   s->fall_metrics = true;
+  s->recovery_median = recovery_median;
   return s;
 }
 
@@ -42,8 +45,8 @@ std::unique_ptr<ProgramSetup> dog_barriers() {
 }
 
 std::unique_ptr<ProgramSetup> hippodog() {
-  // the hippodog body: a spherical trunk and no support box
-  return dog_program(physics::hippodog_config());
+  // the hippodog body: a spherical trunk and no support box; how long its falls last
+  return dog_program(physics::hippodog_config(), true);
 }
 
 std::unique_ptr<ProgramSetup> snake() {

@@ -26,6 +26,7 @@ class BodyOnArena final : public ProgramSetup {
   std::string body_prefix;       ///< the body's parameter prefix, e.g. "dog"
   bool barrier_metrics = false;  ///< report the barrier crossings (BarrierMetrics)
   bool fall_metrics = false;     ///< report falls and recoveries (FallMetrics)
+  bool recovery_median = false;  ///< with fall_metrics: also the median recovery time
   /// report how the head keeps moving (HeadMotionMetrics) for the bodies this says yes to
   bool (*head_metrics)(const RobotConfig&) = nullptr;
   std::optional<double> camera_distance, camera_height;  ///< the program's own camera defaults
@@ -53,7 +54,7 @@ class BodyOnArena final : public ProgramSetup {
     a.experiment = std::make_unique<Experiment>(*a.world, *a.robot, *a.controller, a.arena.get(),
                                                 experiment, seed);
     if (barrier_metrics) a.metrics.push_back(std::make_unique<BarrierMetrics>(*a.arena));
-    if (fall_metrics) a.metrics.push_back(std::make_unique<FallMetrics>());
+    if (fall_metrics) a.metrics.push_back(std::make_unique<FallMetrics>(0.3, 0.7, recovery_median));
     if (head_metrics && head_metrics(body))
       a.metrics.push_back(std::make_unique<HeadMotionMetrics>());
     return a;
