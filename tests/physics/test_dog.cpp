@@ -22,6 +22,7 @@ WorldConfig reference_world(Stepper stepper = Stepper::quick) {
   return w;
 }
 
+using test::lay_over;
 using test::max_speed;
 using test::run;
 
@@ -77,13 +78,17 @@ TEST(Dog, ConfigValidatesAndBindsEveryMember) {
   EXPECT_NO_THROW(c.validate());
   ParamTable table;
   c.bind(table);
-  EXPECT_EQ(table.params().size(), 56u);
+  EXPECT_EQ(table.params().size(), 61u);
   EXPECT_TRUE(table.has("dog.support_box"));
+  EXPECT_TRUE(table.has("dog.hip_abduction"));
+  EXPECT_TRUE(table.has("dog.leg_splay"));
   EXPECT_TRUE(table.has("dog.spherical_trunk"));
   EXPECT_TRUE(table.has("dog.damping_factor"));
   table.set("dog.power_factor", "2");
   EXPECT_EQ(c.power_factor, 2);
   EXPECT_THROW(table.set("dog.hip_power", "-1"), InputError);
+  EXPECT_THROW(table.set("dog.abduction_range", "2"), InputError);
+  EXPECT_THROW(table.set("dog.leg_splay", "-0.1"), InputError);
   DogConfig bad;
   bad.knee_power = -3;
   try {
@@ -266,30 +271,11 @@ TEST(Hippodog, IsTheDogWithASphereTrunk) {
   EXPECT_LT(max_speed(dog), 0.05);
 }
 
-// turns the whole robot by 90 degrees about the x axis through its main body, onto its left
-// side, and lifts it so that nothing is below the ground; velocities zero
-void lay_on_side(ServoRobot& robot, double lift) {
-  const Vec3 pivot = robot.main_body().position();
-  const Mat3 turn = {1, 0, 0, 0, 0, -1, 0, 1, 0};
-  for (Body* b : robot.bodies()) {
-    Pose p = b->pose();
-    const Vec3 d = {p.position[0] - pivot[0], p.position[1] - pivot[1], p.position[2] - pivot[2]};
-    p.position = {pivot[0] + d[0], pivot[1] - d[2], lift + d[1]};
-    Mat3 r{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) r[3 * i + j] += turn[3 * i + k] * p.rotation[3 * k + j];
-    p.rotation = r;
-    b->set_pose(p);
-    b->set_velocity({0, 0, 0}, {0, 0, 0});
-  }
-}
-
 // the motor pattern number `pattern` at time t: legs agitated with sines of frequency f
 void agitate(int pattern, double f, double t, std::vector<double>& y) {
   const double w = 2 * std::numbers::pi * f * t;
-  y.assign(12, 0.0);
-  for (std::size_t k = 2; k < 12; ++k) {
+  std::fill(y.begin(), y.end(), 0.0);
+  for (std::size_t k = 2; k < y.size(); ++k) {
     const double phase = pattern == 0 ? 0.0 : (pattern == 1 ? 0.5 * std::numbers::pi * k : 0.9 * k);
     y[k] = std::sin(w + phase);
   }
@@ -297,21 +283,22 @@ void agitate(int pattern, double f, double t, std::vector<double>& y) {
 
 // the hippodog on its side, legs agitated by one pattern: seconds until it stands (upright > 0.9
 // and still upright 3 s after the legs stop), or a negative value when it does not within 30 s
-double time_to_get_up(int pattern, double f) {
+double time_to_get_up(const DogConfig& config, int pattern, double f) {
   World world(reference_world());
   world.add_ground();
-  Dog dog(world, hippodog_config());
-  lay_on_side(dog, dog.config().trunk_radius + 0.01);
-  run(world, dog, std::vector<double>(12, 0.0), 2.0);
+  Dog dog(world, config);
+  lay_over(dog, std::numbers::pi / 2, dog.config().trunk_radius + 0.01);
+  const std::vector<double> rest(dog.motor_count(), 0.0);
+  run(world, dog, rest, 2.0);
   if (uprightness(dog) > 0.3) return -2;
-  std::vector<double> y(12);
+  std::vector<double> y(dog.motor_count());
   for (int i = 0; i < 3000; ++i) {
     agitate(pattern, f, i * world.config().timestep, y);
     dog.act(y);
     world.step();
     if (uprightness(dog) > 0.9) {
       const double t = i * world.config().timestep;
-      run(world, dog, std::vector<double>(12, 0.0), 3.0);
+      run(world, dog, rest, 3.0);
       if (uprightness(dog) > 0.9) return t;
     }
   }
@@ -327,7 +314,7 @@ TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
   int stood_up = 0;
   for (int pattern = 0; pattern < 3; ++pattern)
     for (double f : {0.5, 1.0, 1.5, 2.0, 3.0}) {
-      const double t = time_to_get_up(pattern, f);
+      const double t = time_to_get_up(hippodog_config(), pattern, f);
       ASSERT_NE(t, -2) << "the hippodog did not stay on its side";
       if (t >= 0) ++stood_up;
     }

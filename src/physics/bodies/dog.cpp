@@ -35,9 +35,18 @@ LegLayout layout_leg(const DogConfig& c, bool front) {
   l.knee = scale(leg_direction(l.upper_angle), length);
   l.ankle = add(l.knee, scale(leg_direction(l.lower_angle), length));
   l.toe = add(l.ankle, scale(leg_direction(l.foot_angle), c.foot_length));
-  l.reach = -std::min({l.knee[2], l.ankle[2]}) + c.leg_radius;
-  if (!front) l.reach = std::max(l.reach, -std::min(l.ankle[2], l.toe[2]) + c.foot_radius);
+  // the splay outward turns the leg's plane about x, which shortens every depth by its cosine
+  const double depth = std::cos(c.leg_splay);
+  l.reach = -std::min({l.knee[2], l.ankle[2]}) * depth + c.leg_radius;
+  if (!front) l.reach = std::max(l.reach, -std::min(l.ankle[2], l.toe[2]) * depth + c.foot_radius);
   return l;
+}
+
+// a vector of a leg's plane turned outward by `splay` about x (to +y for a left leg)
+Vec3 splayed(const Vec3& v, double splay, bool left) {
+  const double s = std::sin(left ? splay : -splay);
+  const double c = std::cos(splay);
+  return {v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]};
 }
 
 // part colours: left legs blue, right legs orange, hind ones darker
@@ -91,6 +100,8 @@ void DogConfig::bind(ParamTable& t, const std::string& prefix) {
          "initial hind hip angle");
   t.real(p + "knee_angle", knee_angle, {0, kPi / 2}, "rad", "initial knee bend");
   t.real(p + "ankle_angle", ankle_angle, {-kPi / 2, kPi / 2}, "rad", "initial ankle angle");
+  t.real(p + "leg_splay", leg_splay, {0, kPi / 4}, "rad",
+         "initial outward splay of every leg from the vertical");
   t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
   t.real(p + "neck_range", neck_range, {0.01, kPi}, "rad", "neck servo range +-");
   t.real(p + "neck_power", neck_power, Range::positive(1000), "N m", "neck servo torque");
@@ -113,6 +124,14 @@ void DogConfig::bind(ParamTable& t, const std::string& prefix) {
   t.real(p + "ankle_power", ankle_power, Range::positive(1000), "N m", "ankle servo torque");
   t.real(p + "ankle_damping", ankle_damping, {0, 1000}, "s/rad",
          "ankle servo damping, relative to its torque");
+  t.flag(p + "hip_abduction", hip_abduction,
+         "a second hip axis (abduction, sideways) with its own servo");
+  t.real(p + "abduction_range", abduction_range, {0.01, kPi / 2}, "rad",
+         "abduction servo range +-, positive outward");
+  t.real(p + "abduction_power", abduction_power, Range::positive(1000), "N m",
+         "abduction servo torque");
+  t.real(p + "abduction_damping", abduction_damping, {0, 1000}, "s/rad",
+         "abduction servo damping, relative to its torque");
   t.real(p + "power_factor", power_factor, Range::positive(100), "-",
          "multiplies every servo's torque and so its viscous damping");
   t.real(p + "damping_factor", damping_factor, {0, 100}, "-", "multiplies every servo's damping");
@@ -244,23 +263,32 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
     const std::string leg = kLegNames[static_cast<std::size_t>(i)];
     const Vec3 hip{position[0] + (is_front ? 1 : -1) * c.leg_distance / 2,
                    position[1] + (left ? 1 : -1) * hip_y, hip_z};
-    const Vec3 knee = add(hip, l.knee);
-    const Vec3 ankle = add(hip, l.ankle);
+    const Vec3 knee = add(hip, splayed(l.knee, c.leg_splay, left));
+    const Vec3 ankle = add(hip, splayed(l.ankle, c.leg_splay, left));
+    // the leg's hinge axes, turned with its plane
+    const Vec3 lateral = splayed({0, 1, 0}, c.leg_splay, left);
+    const Vec3 medial = scale(lateral, -1);
     Body& upper = capsule("upper_leg_" + leg, c.leg_radius, hip, knee, c.upper_leg_mass,
                           leg_colour(is_front, left, 1.0));
     Body& lower = capsule("lower_leg_" + leg, c.leg_radius, knee, ankle, c.lower_leg_mass,
                           leg_colour(is_front, left, 0.85));
-    hips[static_cast<std::size_t>(i)] = &add_hinge(upper, trunk_, hip, {0, -1, 0});
+    // the hip: a hinge about the lateral axis, or with abduction a universal joint, its first
+    // axis on the trunk along x (positive: the leg outward), its second on the leg (the hinge's)
+    hips[static_cast<std::size_t>(i)] =
+        c.hip_abduction
+            ? &add_universal(*trunk_, &upper, hip, left ? Vec3{-1, 0, 0} : Vec3{1, 0, 0}, lateral)
+            : &add_hinge(upper, trunk_, hip, medial);
     knees[static_cast<std::size_t>(i)] =
-        &add_hinge(lower, &upper, knee, is_front ? Vec3{0, -1, 0} : Vec3{0, 1, 0});
+        &add_hinge(lower, &upper, knee, is_front ? medial : lateral);
     this->world().ignore_collision(lower, *trunk_);
     // the front legs stand on their lower legs, the hind legs on their feet
     if (is_front) {
       add_foot(lower);
     } else {
-      Body& foot = capsule("foot_" + leg, c.foot_radius, ankle, add(hip, l.toe), c.foot_mass,
-                           leg_colour(is_front, left, 0.6));
-      ankles[static_cast<std::size_t>(i - 2)] = &add_hinge(foot, &lower, ankle, {0, -1, 0});
+      Body& foot =
+          capsule("foot_" + leg, c.foot_radius, ankle, add(hip, splayed(l.toe, c.leg_splay, left)),
+                  c.foot_mass, leg_colour(is_front, left, 0.6));
+      ankles[static_cast<std::size_t>(i - 2)] = &add_hinge(foot, &lower, ankle, medial);
       this->world().ignore_collision(foot, *trunk_);
       add_foot(foot);
     }
@@ -272,7 +300,7 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
   add_servo("tail", tail_joint, 0,
             servo_config(-c.tail_range, c.tail_range, c.tail_power, c.tail_damping));
   for (std::size_t i = 0; i < 4; ++i)
-    add_servo(std::string("hip_") + kLegNames[i], *hips[i], 0,
+    add_servo(std::string("hip_") + kLegNames[i], *hips[i], c.hip_abduction ? 1 : 0,
               servo_config(-c.hip_range, c.hip_range, c.hip_power, c.hip_damping));
   for (std::size_t i = 0; i < 4; ++i)
     add_servo(std::string("knee_") + kLegNames[i], *knees[i], 0,
@@ -280,6 +308,11 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
   for (std::size_t i = 0; i < 2; ++i)
     add_servo(std::string("ankle_") + kLegNames[i + 2], *ankles[i], 0,
               servo_config(c.ankle_min, c.ankle_max, c.ankle_power, c.ankle_damping));
+  if (c.hip_abduction)
+    for (std::size_t i = 0; i < 4; ++i)
+      add_servo(std::string("abduct_") + kLegNames[i], *hips[i], 0,
+                servo_config(-c.abduction_range, c.abduction_range, c.abduction_power,
+                             c.abduction_damping));
   scale_servos(c.power_factor, c.power_factor * c.damping_factor);
 }
 

@@ -81,6 +81,8 @@ struct DogConfig {
   double knee_angle = std::numbers::pi / 5;
   /// initial ankle angle (-pi/3), rad
   double ankle_angle = -std::numbers::pi / 3;
+  /// initial outward splay of every leg from the vertical (its plane turned about x), rad
+  double leg_splay = 0.0;
   /// friction coefficient of every part, -
   double friction = 0.8;
 
@@ -118,6 +120,15 @@ struct DogConfig {
   double ankle_power = 0.1;
   /// ankle damping (x power), s/rad
   double ankle_damping = 0.02;
+  /// a second hip axis along the trunk's x (abduction, the leg swinging sideways), with a servo
+  /// of its own after the ankles, true|false
+  bool hip_abduction = false;
+  /// abduction range +-, positive swinging the leg outward, rad
+  double abduction_range = std::numbers::pi / 4;
+  /// abduction torque, N m
+  double abduction_power = 2.0;
+  /// abduction damping (x power), s/rad
+  double abduction_damping = 0.1;
   /// multiplies every servo's torque (and so its viscous damping), -
   double power_factor = 1.0;
   /// multiplies every servo's damping, -. With the torque servos (implicit damping) 3.5
@@ -152,7 +163,8 @@ DogConfig hippodog_config();
 /// The dog: trunk, neck with head, tail, two-segment legs, hind feet. Motors and sensors, in
 /// order: neck, tail, hip_front_left, hip_front_right, hip_hind_left, hip_hind_right,
 /// knee_front_left, knee_front_right, knee_hind_left, knee_hind_right, ankle_hind_left,
-/// ankle_hind_right. Motor 0 holds the initial pose. Main body: the trunk.
+/// ankle_hind_right, and with hip_abduction abduct_front_left, abduct_front_right,
+/// abduct_hind_left, abduct_hind_right. Motor 0 holds the initial pose. Main body: the trunk.
 class Dog : public ServoRobot {
  public:
   /// legged
