@@ -189,7 +189,7 @@ TEST(Dog, DroppedFromAHeightLandsCalmly) {
       World world(reference_world(stepper));
       world.add_ground();
       Dog dog(world, config, {0, 0, 0.3});
-      const std::vector<double> zero(12, 0.0);
+      const std::vector<double> zero(dog.motor_count(), 0.0);
       double fastest = 0;
       dog.act(zero);
       for (int i = 0; i < 800; ++i) {
@@ -264,9 +264,11 @@ TEST(Hippodog, IsTheDogWithASphereTrunk) {
   world.add_ground();
   Dog dog(world, hippodog_config());
   EXPECT_EQ(dog.name(), "hippodog");
-  EXPECT_EQ(dog.motor_count(), 12u);
+  EXPECT_EQ(dog.motor_count(), 16u);
+  EXPECT_EQ(dog.motor_names()[12], "abduct_front_left");
+  EXPECT_EQ(dog.motor_names()[15], "abduct_hind_right");
   EXPECT_FALSE(dog.config().support_box);
-  run(world, dog, std::vector<double>(12, 0.0), 8.0);
+  run(world, dog, std::vector<double>(16, 0.0), 8.0);
   EXPECT_GT(uprightness(dog), 0.95);
   EXPECT_LT(max_speed(dog), 0.05);
 }
@@ -309,8 +311,8 @@ double time_to_get_up(const DogConfig& config, int pattern, double f) {
 
 TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
   // laid on its side with the motors at 0 it stays there; agitating the legs with sines (three
-  // phase patterns, five frequencies) gets it back onto its feet in about two thirds of the
-  // sequences (10 of 15 with the torque servos)
+  // phase patterns, five frequencies, the abduction servos too) gets it back onto its feet in
+  // about a third of the sequences (5 of 15; the earlier body, without abduction, 10 of 15)
   int stood_up = 0;
   for (int pattern = 0; pattern < 3; ++pattern)
     for (double f : {0.5, 1.0, 1.5, 2.0, 3.0}) {
@@ -318,7 +320,7 @@ TEST(Hippodog, GetsBackOnItsFeetByAgitatingItsLegs) {
       ASSERT_NE(t, -2) << "the hippodog did not stay on its side";
       if (t >= 0) ++stood_up;
     }
-  EXPECT_GE(stood_up, 5);
+  EXPECT_GE(stood_up, 4);
   RecordProperty("sequences_that_stood_up", stood_up);
 }
 

@@ -148,9 +148,15 @@ void DogConfig::bind(ParamTable& t, const std::string& prefix) {
 }
 
 DogConfig hippodog_config() {
+  // a sphere instead of the box and no support box; the hips with a second axis, so that a
+  // hippodog on its side can swing its legs against the floor, spread wider (0.8 instead of
+  // 0.667) and level with the sphere's centre (docs/bodies.md, "Hippodog")
   DogConfig c;
   c.spherical_trunk = true;
   c.support_box = false;
+  c.hip_abduction = true;
+  c.trunk_width = 0.8;
+  c.sphere_lift = 0.0;
   return c;
 }
 

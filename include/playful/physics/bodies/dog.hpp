@@ -19,7 +19,7 @@ struct DogConfig {
   bool spherical_trunk = false;
   /// box trunk length along x, m
   double trunk_length = 1.0;
-  /// box trunk width along y (also sets the hip spread), m
+  /// box trunk width along y (also sets the hip spread; with the sphere trunk only that), m
   double trunk_width = 0.667;
   /// box trunk height, m
   double trunk_height = 0.25;
@@ -156,8 +156,9 @@ struct DogConfig {
   void bind(ParamTable& table, const std::string& prefix = "dog");
 };
 
-/// The hippodog preset: the dog with a sphere trunk (radius 0.5, its centre 0.1 leg lengths
-/// above the hips) and no support box, so it can fall over and roll back onto its feet.
+/// The hippodog preset: the dog with a sphere trunk (radius 0.5, its centre level with the hips)
+/// and no support box, so it can fall over; hips with abduction, 0.8 m apart across, so that it
+/// gets back onto its feet by swinging its legs against the floor.
 DogConfig hippodog_config();
 
 /// The dog: trunk, neck with head, tail, two-segment legs, hind feet. Motors and sensors, in
