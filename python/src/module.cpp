@@ -617,21 +617,21 @@ PYBIND11_MODULE(_playful, m) {
       .def_property_readonly(
           "memory",
           [](const PyExperiment& x) -> py::object {
-            const auto* m = x.e().memory();
-            if (!m) return py::none();
+            const auto* memory = x.e().memory();
+            if (!memory) return py::none();
             py::dict d;
-            d["windows"] = m->windows();
-            d["replay_windows"] = m->replay_windows();
-            d["kept"] = m->kept();
-            d["snapshots"] = m->entries().size();
-            d["baseline"] = m->baseline();
-            d["deviation"] = m->deviation();
-            d["active"] = m->active();
-            d["gain"] = m->gain();
+            d["windows"] = memory->windows();
+            d["replay_windows"] = memory->replay_windows();
+            d["kept"] = memory->kept();
+            d["snapshots"] = memory->entries().size();
+            d["baseline"] = memory->baseline();
+            d["deviation"] = memory->deviation();
+            d["active"] = memory->active();
+            d["gain"] = memory->gain();
             py::list values;
-            for (const auto& e : m->entries()) values.append(e.value);
+            for (const auto& e : memory->entries()) values.append(e.value);
             d["values"] = values;
-            return std::move(d);
+            return d;
           },
           "the behaviour memory now (memory.enabled), a dict: windows judged, replay_windows, "
           "kept, snapshots, baseline, deviation, the snapshot replayed (active, -1: none), its "
