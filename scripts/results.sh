@@ -7,8 +7,9 @@
 # with `playful-sweep run`, N at a time, and `playful-sweep collect` writes its full statistics
 # (OUT/NAME/sweep.md, sweep.csv, survival.png). BIN (default build/bin) holds the programs and
 # playful-sweep, OUT (default out/results) gets the groups' folders. --quick runs each experiment
-# for 1/30 of its time, to try the script; --only runs the named groups alone, and the tables
-# are made from every group's folder that is there.
+# for 1/30 of its time, to try the script; --only runs the named groups alone and makes anew
+# only the tables that read no other group: every other table, and every picture, stays as the
+# document has it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$root/build/bin}
@@ -97,15 +98,21 @@ done
 
 # the tables and the pictures
 mkdir -p "$root/docs/images/results"
-python3 - "$out" "$root/docs/results.md" "$bin" <<'PY'
+python3 - "$out" "$root/docs/results.md" "$bin" "$only" <<'PY'
 import csv, json, os, shlex, shutil, subprocess, sys
 out, doc, bin_dir = sys.argv[1], sys.argv[2], sys.argv[3]
+# with --only (the groups it names) the tables of the other groups stay as they were (the end)
+only = set(g for g in (sys.argv[4] if len(sys.argv) > 4 else "").split(",") if g)
+partial = bool(only)
+# the groups each table reads: those whose runs were looked up since the last table's title
+touched, groups_of = set(), {}
 
 # the runs of a group (a sweep folder OUT/<group>/): found through its runs.tsv
 plans = {}
 
 def plan(group):
     # the rows of OUT/<group>/runs.tsv; none when the group has not run
+    touched.add(group)
     if group not in plans:
         try:
             with open(os.path.join(out, group, "runs.tsv"), newline="") as f:
@@ -161,7 +168,15 @@ def fmt(v, unit=""):
         return f"{v:.3g}"
     return f"{v:.0f}" if isinstance(v, float) else str(v)
 
-lines = []
+class Lines(list):
+    # the document's lines; a table's title takes the groups looked up since the last title
+    def append(self, x):
+        if isinstance(x, str) and x.startswith("### "):
+            groups_of[x.splitlines()[0].strip()] = set(touched)
+            touched.clear()
+        super().append(x)
+
+lines = Lines()
 # the original's windows (docs/bodies.md): first barrier after 3-14 min, second after 10-80 min
 windows = [(180, 840), (600, 4800)]
 
@@ -742,7 +757,8 @@ def picture_args(run):
 
 modes_dir = os.path.join(os.path.dirname(doc), "images", "modes")
 os.makedirs(modes_dir, exist_ok=True)
-for old in os.listdir(modes_dir):
+# the last generation's pictures go, unless only some groups were run: then they are replaced
+for old in ([] if partial else os.listdir(modes_dir)):
     if old.endswith(".png"):
         os.remove(os.path.join(modes_dir, old))
 # the camera of each family: as the programs have it, but close enough to fill the frame
@@ -830,8 +846,9 @@ pictures = [(Run("dog", 11), "track.png", "dog, seed 11: track over the barrier 
             (Run("stamper", 12), "sensors.png", "rocking stamper, seed 12: the arm busy from about 3 minutes on; the rocks are the bursts of roll and roll rate")]
 images = os.path.join(os.path.dirname(doc), "images", "results")
 lines.append("### Plots\n")
-# the pictures of the last generation go: these are the ones the text shows
-for old in os.listdir(images):
+# the pictures of the last generation go (these are the ones the text shows), unless only
+# some groups were run: then they are replaced
+for old in ([] if partial else os.listdir(images)):
     if old.endswith(".png"):
         os.remove(os.path.join(images, old))
 survival = os.path.join(out, "dog", "survival.png")
@@ -853,7 +870,47 @@ text = open(doc).read() if os.path.exists(doc) else f"# Results\n\n{begin}\n{end
 if begin not in text or end not in text:
     text += f"\n{begin}\n{end}\n"
 head, rest = text.split(begin, 1)
-tail = rest.split(end, 1)[1]
-open(doc, "w").write(head + begin + "\n\n" + "\n".join(lines) + "\n" + end + tail)
+was, tail = rest.split(end, 1)
+body = "\n".join(lines) + "\n"
+
+def sections(block):
+    # a block's "### " sections in order: (title, text), the text before the first under ""
+    out, title, part = [], "", []
+    for line in block.splitlines(keepends=True):
+        if line.startswith("### "):
+            out.append((title, "".join(part)))
+            title, part = line.strip(), []
+        part.append(line)
+    out.append((title, "".join(part)))
+    return [(t, x) for t, x in out if t or x.strip()]
+
+if partial:
+    # only some groups ran: each table of theirs replaces its namesake, the others stay; a new
+    # table goes after the one it follows now; the plots keep the old pictures and add the new
+    # a table counts as made now when every group it reads was run now
+    made = sections(body)
+    fresh = {t: x for t, x in made if groups_of.get(t) and groups_of[t] <= only or t == "### Plots"}
+    merged = [(t, fresh.get(t, x)) for t, x in sections(was)]
+    known = {t for t, _ in merged}
+    for i, (t, x) in enumerate(made):
+        if t not in fresh or t in known:
+            continue
+        # after the nearest table before it (in the order made now) that the document has
+        after = len(merged) - 1
+        for k in range(i - 1, -1, -1):
+            at = [j for j, (u, _) in enumerate(merged) if u == made[k][0]]
+            if at:
+                after = at[0]
+                break
+        merged.insert(after + 1, (t, x))
+        known.add(t)
+    plots = "### Plots"
+    if plots in dict(sections(was)) and plots in fresh:
+        kept = [l for l in dict(sections(was))[plots].splitlines(keepends=True)]
+        kept += [l for l in fresh[plots].splitlines(keepends=True) if l.startswith("![") and l not in kept]
+        merged = [(t, "".join(kept) if t == plots else x) for t, x in merged]
+    ending = body[len(body.rstrip("\n")):]
+    body = "".join(x.rstrip("\n") + "\n\n" for _, x in merged).strip("\n") + ending
+open(doc, "w").write(head + begin + "\n\n" + body + "\n" + end + tail)
 print("wrote", doc)
 PY
