@@ -7,8 +7,7 @@
 #include <limits>
 #include <string_view>
 
-#include "playful/control/dep.hpp"
-#include "playful/control/homeokinesis.hpp"
+#include "brain_matrices.hpp"
 
 namespace playful::sim {
 
@@ -16,13 +15,6 @@ namespace {
 
 // the controller's scalars the panel plots, in this order, when it has them
 constexpr std::array<std::string_view, 3> kScalars = {"E", "feedback", "norming"};
-
-// the brain's C (motors x sensors), or null for a brain without one
-const Eigen::MatrixXd* brain_c(const control::Controller& c) {
-  if (const auto* h = dynamic_cast<const control::Homeokinesis*>(&c)) return &h->C();
-  if (const auto* d = dynamic_cast<const control::Dep*>(&c)) return &d->C();
-  return nullptr;
-}
 
 }  // namespace
 
@@ -68,7 +60,7 @@ BrainPanel::BrainPanel(const Experiment& e, const render::OverlayConfig& config,
       if (name == known) plots_[2 + k].name = known == "feedback" ? "feedback strength" : known;
     plots_[2 + k].autoscale = true;
   }
-  if (const auto* c = brain_c(e.controller()))
+  if (const auto* c = brain_matrices(e.controller()).m[0])
     matrix_.assign(static_cast<std::size_t>(c->size()), 0);
   next_ = e.time();
 }
@@ -101,7 +93,7 @@ const render::OverlayData& BrainPanel::data(const Experiment& e) {
   // C as it is now, row-major (a brain swapped for one without C shows none)
   data_.matrix = {};
   data_.matrix.name = "C";
-  const auto* c = brain_c(e.controller());
+  const auto* c = brain_matrices(e.controller()).m[0];
   if (c && static_cast<std::size_t>(c->size()) == matrix_.size()) {
     for (Eigen::Index r = 0; r < c->rows(); ++r)
       for (Eigen::Index k = 0; k < c->cols(); ++k)

@@ -27,9 +27,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "brain_matrices.hpp"
 #include "playful/base/files.hpp"
-#include "playful/control/dep.hpp"
-#include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 #include "playful/sim/recorder.hpp"
 #include "replay_writer.hpp"
@@ -152,24 +151,6 @@ nlohmann::json shape_json(const SceneShape& s, bool with_pose) {
     j["quaternion"] = {q[0], q[1], q[2], q[3]};
   }
   return j;
-}
-
-// the brain's two matrices that a replay stores: C and A of homeokinesis, C and M of DEP; none
-// of another brain
-struct BrainMatrices {
-  std::array<const Eigen::MatrixXd*, 2> m{nullptr, nullptr};
-  std::array<const char*, 2> names{"C", "A"};
-};
-
-BrainMatrices brain_matrices(const control::Controller& c) {
-  BrainMatrices b;
-  if (const auto* h = dynamic_cast<const control::Homeokinesis*>(&c)) {
-    b.m = {&h->C(), &h->A()};
-  } else if (const auto* d = dynamic_cast<const control::Dep*>(&c)) {
-    b.m = {&d->C(), &d->M()};
-    b.names[1] = "M";
-  }
-  return b;
 }
 
 // three.js' CommonJS build: $PLAYFUL_THREE_JS, else where the build installed it
