@@ -621,37 +621,48 @@ def speed_pair_table(title, base, rows):
     lines.append("")
     lines.append("p: the exact two-sided Wilcoxon signed-rank test of the paired mean speeds (same seed).\n")
 
-def coupling_table(title, rows):
+def coupling_table(title, rows, note):
     # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
-    # behind the next towards the tail, so the wave runs from the tail to the head), the speed
-    summaries = [(name, [r for r in group_runs if load(r)]) for name, group_runs in rows]
-    if not any(rs for _, rs in summaries):
+    # behind the next towards the tail, so the wave runs from the tail to the head), the share of
+    # `wave` windows whose lag has the sign the coupling asks for (the row's third entry, None
+    # for no coupling), the speed
+    summaries = [(name, [r for r in group_runs if load(r)], sign) for name, group_runs, sign in rows]
+    if not any(rs for _, rs, _ in summaries):
         return
     lines.append(f"### {title}\n")
     lines.append("| coupling | seeds | `wave` windows (median, range) | windows with a lag: > 0 / < 0 | "
-                 "`wave` windows: lag > 0 / < 0 | mean speed (median, range) |")
-    lines.append("|---|---|---|---|---|---|")
-    for name, rs in summaries:
+                 "`wave` windows: lag > 0 / < 0 | `wave` in the asked direction (median, range; seeds at 70 % or more) "
+                 "| mean speed (median, range) |")
+    lines.append("|---|---|---|---|---|---|---|")
+    for name, rs, sign in summaries:
         if not rs:
             continue
-        waves, pos, neg, wpos, wneg = [], 0, 0, 0, 0
+        waves, asked, pos, neg, wpos, wneg = [], [], 0, 0, 0, 0
         for r in rs:
             w = lags_of(r)
             waves.append(sum(1 for l, _ in w if l == "wave") / len(w) if w else 0)
+            if sign is not None:
+                asked.append(sum(1 for l, g in w if l == "wave" and g is not None and g * sign > 0) / len(w) if w else 0)
             pos += sum(1 for _, g in w if g is not None and g > 0)
             neg += sum(1 for _, g in w if g is not None and g < 0)
             wpos += sum(1 for l, g in w if l == "wave" and g is not None and g > 0)
             wneg += sum(1 for l, g in w if l == "wave" and g is not None and g < 0)
         sp = [load(r)["metrics"]["mean_speed_mps"] for r in rs]
+        direction = (f"{'lag > 0' if sign > 0 else 'lag < 0'}: {100 * median(asked):.1f} % "
+                     f"({100 * min(asked):.1f}-{100 * max(asked):.1f} %; {sum(1 for a in asked if a >= 0.7)} of {len(asked)})"
+                     if sign is not None else "")
         lines.append(f"| {name} | {len(rs)} | {100 * median(waves):.1f} % ({100 * min(waves):.1f}-{100 * max(waves):.1f} %) "
-                     f"| {pos} / {neg} | {wpos} / {wneg} | {median(sp):.3f} m/s ({min(sp):.3f}-{max(sp):.3f}) |")
+                     f"| {pos} / {neg} | {wpos} / {wneg} | {direction} | {median(sp):.3f} m/s ({min(sp):.3f}-{max(sp):.3f}) |")
     lines.append("")
     lines.append("Windows of 5 s over every seed's run. The lag is the mean phase difference between neighbouring joints "
                  "in the window's dominant frequency (docs/modes.md); it is defined in a window only when most neighbours "
-                 "agree on its sign. Settings chosen on tuning seeds (scripts/results/tuning/guide_snake.toml).\n")
+                 f"agree on its sign. {note}\n")
 
 speed_pair_table("Sphere rewarded for speed (reward.kind=speed, scale 1 m/s, average 0.01), held-out seeds 11-20 (5 minutes)",
                  sphere, [("speed", runs("sphere_speed", range(11, 21)))])
+speed_pair_table("Sphere rewarded for speed on the open floor (arena.walls=false, as the original's experiment; "
+                 "reward.kind=speed, scale 1 m/s, average 1), held-out seeds 11-20 (30 minutes)",
+                 runs("sphere_open", range(11, 21)), [("speed", runs("sphere_open_speed", range(11, 21)))])
 reward_table("Dog rewarded for moving outward (reward.kind=outward, scale 0.1 m/s), held-out seeds 11-30 (2 hours)",
              runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31))),
                                           ("outward + memory", runs("dog_outward_memory", range(11, 31)))])
@@ -660,9 +671,17 @@ reward_table("Dog rewarded for moving outward with the behaviour memory (memory.
              runs("dog_outward", range(11, 31)), [("outward + memory", runs("dog_outward_memory", range(11, 31)))],
              base_name="outward alone")
 coupling_table("Planar snake taught by a cross-motor coupling, held-out seeds 11-20 (15 minutes; delay 25 steps, gain 5)", [
-    ("none", runs("guide_snake", range(11, 21), coupling="none", shift=1)),
-    ("shift +1", runs("guide_snake", range(11, 21), coupling="shift", shift=1)),
-    ("shift -1", runs("guide_snake", range(11, 21), coupling="shift", shift=-1))])
+    ("none", runs("guide_snake", range(11, 21), coupling="none", shift=1), None),
+    ("shift +1", runs("guide_snake", range(11, 21), coupling="shift", shift=1), 1),
+    ("shift -1", runs("guide_snake", range(11, 21), coupling="shift", shift=-1), -1)],
+    "Settings chosen on tuning seeds (scripts/results/tuning/guide_snake.toml).")
+coupling_table("Planar snake taught by the opposite coupling (guide.sign=-1; delay 3 steps, gain 0.25, threshold 0.1), "
+               "held-out seeds 11-20 (15 minutes)", [
+    ("opposite, shift +1", runs("guide_snake_opposite", range(11, 21), shift=1), -1),
+    ("opposite, shift -1", runs("guide_snake_opposite", range(11, 21), shift=-1), 1)],
+    "The asked direction: lag < 0 under shift +1, lag > 0 under shift -1 (the sign turns the lag round). "
+    "Settings chosen on tuning seeds (scripts/results/tuning/guide_snake_opposite.toml, "
+    "tuning/guide_snake_opposite_fine.toml).")
 barrier_table("Dog with the DEP brain (brain.kind=dep, dep.kappa=1.1), held-out seeds 11-20", runs("dog_dep", range(11, 21)))
 window_line(runs("dog_dep", range(11, 21)))
 modes_table("Modes of the dog with the DEP brain, held-out seeds 11-20 (2 hours)", runs("dog_dep", range(11, 21)))

@@ -7,8 +7,9 @@
 
 namespace playful::control {
 
-MotorCoupling::MotorCoupling(std::vector<std::size_t> perm, double threshold, int delay)
-    : perm_(std::move(perm)), threshold_(threshold), delay_(delay) {
+MotorCoupling::MotorCoupling(std::vector<std::size_t> perm, double threshold, int delay,
+                             double sign)
+    : perm_(std::move(perm)), threshold_(threshold), delay_(delay), sign_(sign) {
   if (perm_.empty()) throw std::invalid_argument("motor coupling: no motors");
   for (std::size_t i = 0; i < perm_.size(); ++i)
     if (perm_[i] >= perm_.size())
@@ -20,17 +21,21 @@ MotorCoupling::MotorCoupling(std::vector<std::size_t> perm, double threshold, in
   if (delay_ < 1)
     throw std::invalid_argument("motor coupling: delay " + std::to_string(delay_) +
                                 " is under 1 step");
+  if (sign_ != 1 && sign_ != -1)
+    throw std::invalid_argument("motor coupling: sign " + std::to_string(sign_) +
+                                " is neither 1 nor -1");
   ring_.assign(static_cast<std::size_t>(delay_) * perm_.size(), 0.0);
 }
 
-MotorCoupling MotorCoupling::shift(std::size_t m, long shift, double threshold, int delay) {
+MotorCoupling MotorCoupling::shift(std::size_t m, long shift, double threshold, int delay,
+                                   double sign) {
   // (i + shift) mod m, for a shift of either sign
   std::vector<std::size_t> perm(m);
   const long size = static_cast<long>(m);
   for (long i = 0; i < size; ++i)
     perm[static_cast<std::size_t>(i)] =
         static_cast<std::size_t>(((i + shift) % size + size) % size);
-  return MotorCoupling(std::move(perm), threshold, delay);
+  return MotorCoupling(std::move(perm), threshold, delay, sign);
 }
 
 namespace {
@@ -49,10 +54,10 @@ void MotorCoupling::targets(std::span<const double> y, std::span<double> target)
 
 void MotorCoupling::fill(std::span<const double> sources, std::span<const double> y,
                          std::span<double> target) const {
-  // pulled towards the source's command only when it is decided enough
+  // pulled towards the source's command (or its opposite) only when it is decided enough
   for (std::size_t i = 0; i < perm_.size(); ++i) {
     const double source = sources[perm_[i]];
-    const double t = std::abs(source) >= threshold_ ? source : y[i];
+    const double t = std::abs(source) >= threshold_ ? sign_ * source : y[i];
     target[i] = std::clamp(t, -0.95, 0.95);
   }
 }

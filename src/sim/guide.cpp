@@ -6,7 +6,10 @@
 
 namespace playful::sim {
 
-void GuideConfig::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
+void GuideConfig::validate(const std::string& prefix) const {
+  validate_bound(*this, prefix);
+  if (sign == 0) throw InputError(prefix + ".sign: 0 is neither 1 nor -1");
+}
 
 void GuideConfig::bind(ParamTable& t, const std::string& p) {
   t.choice(
@@ -19,6 +22,9 @@ void GuideConfig::bind(ParamTable& t, const std::string& p) {
           "perm: the source motor of each motor, m whole numbers (e.g. 1,0,3,2)");
   t.integer(p + ".delay", delay, {1, 1000}, "control steps",
             "the source motor's command of this many control steps before (1: the last one)");
+  t.integer(
+      p + ".sign", sign, {-1, 1}, "-",
+      "1: a motor copies its source's command; -1: it is pulled to the opposite (0 is refused)");
   t.real(p + ".threshold", threshold, {0, 1}, "-",
          "a source motor's command weaker than this pulls nothing");
   t.real(p + ".gain", gain, {0, 1000}, "-",
@@ -32,7 +38,7 @@ std::optional<control::MotorCoupling> GuideConfig::coupling_for(std::size_t m,
     case CouplingKind::none:
       return std::nullopt;
     case CouplingKind::shift:
-      return control::MotorCoupling::shift(m, shift, threshold, delay);
+      return control::MotorCoupling::shift(m, shift, threshold, delay, sign);
     case CouplingKind::perm: {
       // m whole numbers below m
       if (perm.size() != m)
@@ -45,7 +51,7 @@ std::optional<control::MotorCoupling> GuideConfig::coupling_for(std::size_t m,
                            std::to_string(m - 1));
         sources[i] = static_cast<std::size_t>(perm[i]);
       }
-      return control::MotorCoupling(std::move(sources), threshold, delay);
+      return control::MotorCoupling(std::move(sources), threshold, delay, sign);
     }
   }
   return std::nullopt;

@@ -32,6 +32,24 @@ TEST(MotorCoupling, StrongSourcesPullWeakOnesLeaveTheMotorAlone) {
   EXPECT_EQ(t, (std::vector<double>{-0.5, 0.39, 0.95, 0.1}));
 }
 
+TEST(MotorCoupling, SignMinusOnePullsToTheOppositeOfTheSource) {
+  const auto c = pc::MotorCoupling::shift(4, 1, 0.4, 1, -1);
+  EXPECT_EQ(c.sign(), -1);
+  const std::vector<double> y{0.1, -0.5, 0.39, 0.99};
+  std::vector<double> t(4);
+  c.targets(y, t);
+  // as the plain coupling, the strong sources negated: motor 0 gets 0.5, motor 2 -0.95
+  EXPECT_EQ(t, (std::vector<double>{0.5, -0.5, -0.95, 0.95}));
+  // a uniform pose meets the plain coupling and is pulled away from itself by the opposite one
+  const std::vector<double> coil(4, 0.6);
+  pc::MotorCoupling::shift(4, 1, 0.4).targets(coil, t);
+  EXPECT_EQ(t, coil);
+  c.targets(coil, t);
+  EXPECT_EQ(t, (std::vector<double>(4, -0.6)));
+  EXPECT_THROW(pc::MotorCoupling::shift(4, 1, 0.4, 1, 0), std::invalid_argument);
+  EXPECT_THROW(pc::MotorCoupling::shift(4, 1, 0.4, 1, 0.5), std::invalid_argument);
+}
+
 TEST(MotorCoupling, PermutationPairsAndBadInput) {
   const pc::MotorCoupling pairs({1, 0, 3, 2}, 0.2);
   const std::vector<double> y{0.3, -0.6, 0.7, 0.1};

@@ -225,6 +225,21 @@ TEST(WalledSquare, RingAndWalls) {
   EXPECT_LT(max_x, 1.9);
 }
 
+TEST(WalledSquare, WithoutWallsIsAnOpenFloor) {
+  // the same ball, rolled at where the wall would be, passes it
+  World w;
+  WalledSquareConfig c;
+  c.half_size = 2.0;
+  c.walls = false;
+  const WalledSquare a(w, c);
+  EXPECT_EQ(a.name(), "floor");
+  EXPECT_EQ(a.barrier_count(), 0);
+  EXPECT_TRUE(a.rings().empty());
+  EXPECT_EQ(a.ring({2.1, 0, 0}), 0);
+  Body& ball = add_ball(w, 0, 0, {3, 0, 0});
+  EXPECT_GT(run_max_x(w, ball, 3.0), 4.0);
+}
+
 TEST(FlatFloor, HoldsABallAndHasNoRings) {
   World w;
   const FlatFloor a(w);

@@ -178,6 +178,18 @@ TEST(Guide, BadSettingsAreRefusedByName) {
   EXPECT_THROW((void)g.coupling_for(3), InputError);
   t.set("guide.perm", "1,2,0");
   EXPECT_EQ(g.coupling_for(3)->permutation(), (std::vector<std::size_t>{1, 2, 0}));
+  // the sign: 1 or -1, carried to the coupling; 0 and 2 refused by name
+  EXPECT_EQ(g.coupling_for(3)->sign(), 1);
+  t.set("guide.sign", "-1");
+  EXPECT_EQ(g.coupling_for(3)->sign(), -1);
+  EXPECT_THROW(t.set("guide.sign", "2"), InputError);
+  t.set("guide.sign", "0");
+  try {
+    g.validate();
+    FAIL() << "sign 0";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("guide.sign: 0"), std::string::npos);
+  }
 }
 
 namespace {

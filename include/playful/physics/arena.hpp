@@ -76,9 +76,11 @@ class FlatFloor : public Arena {
 
 /// Parameters of the walled square arena.
 struct WalledSquareConfig {
-  double half_size = 4.0;            ///< distance from the centre to the wall's centre line, m
-  double wall_height = 0.5;          ///< m
-  double wall_thickness = 0.2;       ///< m
+  double half_size = 4.0;       ///< distance from the centre to the wall's centre line, m
+  double wall_height = 0.5;     ///< m
+  double wall_thickness = 0.2;  ///< m
+  /// build the four walls; false leaves the open floor of the original's reinforcement runs
+  bool walls = true;
   Material ground{.friction = 1.0};  ///< floor surface
   Material wall{.friction = 0.9};    ///< wall surface
   /// throws InputError naming the bad member (its full key under `prefix`)
@@ -88,12 +90,16 @@ struct WalledSquareConfig {
 };
 
 /// A floor inside a square of four walls, its one barrier: ring() is 0 inside, 1 outside them,
-/// and crossed(0) is true once the point is beyond their outer face.
+/// and crossed(0) is true once the point is beyond their outer face. Without its walls
+/// (`walls` false) it is an endless floor with no barrier, named "floor".
 class WalledSquare : public Arena {
  public:
-  /// adds the ground and the walls to `world`
+  /// adds the ground and, unless config.walls is false, the walls to `world`
   WalledSquare(World& world, const WalledSquareConfig& config = {});
-  std::string name() const override { return "walled_square"; }
+  std::string name() const override { return walls_ ? "walled_square" : "floor"; }
+
+ private:
+  bool walls_ = true;
 };
 
 /// Parameters of the concentric barrier arena: N square rings of barriers around the start (the

@@ -37,6 +37,7 @@ struct GuideConfig {
   int shift = 1;                               ///< shift: the source of motor i is i + shift
   std::vector<double> perm;  ///< perm: the source motor of each motor (m whole numbers)
   int delay = 1;             ///< the source's command of this many control steps before
+  int sign = 1;              ///< 1: copy the source's command; -1: its opposite (0 is refused)
   double threshold = 0.4;    ///< a source command weaker than this pulls nothing
   double gain = 1.0;         ///< the teaching's strength against the brain's own step
   /// throws InputError naming the bad member (its full key under `prefix`)

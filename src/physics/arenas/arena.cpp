@@ -78,15 +78,17 @@ void WalledSquareConfig::bind(ParamTable& t, const std::string& p) {
          "distance from the centre to the walls' centre line");
   t.real(p + ".wall_height", wall_height, {0.01, 100}, "m", "wall height");
   t.real(p + ".wall_thickness", wall_thickness, {0.01, 10}, "m", "wall thickness");
+  t.flag(p + ".walls", walls, "build the walls (false: an endless open floor)");
   ground.bind(t, p + ".ground");
   wall.bind(t, p + ".wall");
 }
 
-WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) {
+WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) : walls_(config.walls) {
   config.validate();
   world.add_ground(config.ground);
-  add_ring(world, {config.half_size, config.wall_thickness, config.wall_height, true}, config.wall,
-           Colour{0.55f, 0.45f, 0.35f, 1});
+  if (walls_)
+    add_ring(world, {config.half_size, config.wall_thickness, config.wall_height, true},
+             config.wall, Colour{0.55f, 0.45f, 0.35f, 1});
 }
 
 void BarrierArenaConfig::validate(const std::string& prefix) const {
