@@ -696,6 +696,10 @@ for k in kinds:
     modes_table(f"Modes of the {k} snake, seeds 11-20 ({30 if k == 'hurling' else 5} minutes)", snakes[k])
 modes_table("Modes of the 25-servo long snake, seeds 11-20 (5 minutes)", runs("long_snake", range(11, 21)))
 modes_table("Modes of the sphere, seeds 11-20 (5 minutes)", sphere)
+modes_table("Modes of the sphere on the open floor (arena.walls=false), held-out seeds 11-20 (30 minutes)",
+            runs("sphere_open", range(11, 21)))
+modes_table("Modes of the sphere on the open floor rewarded for spinning (reward.kind=spin, scale 3 rad/s, "
+            "average 0.01), held-out seeds 11-20 (30 minutes)", runs("sphere_open_spin", range(11, 21)))
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
