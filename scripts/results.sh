@@ -201,26 +201,26 @@ def barrier_table(title, group_runs):
     # a column per barrier, as many as the runs' arena has (arena.barrier_positions; 3 by default)
     summaries = [load(r) for r in group_runs]
     count = max([len(s["metrics"].get("barrier_crossed_s", [])) for s in summaries if s] or [3])
-    # the runs that report how long their falls last (the hippodog) get two more columns: the
-    # median recovery and the mean activity
+    # the runs that report how long their falls last (the hippodog) get three more columns: the
+    # median recovery, the mean activity and the activity while not fallen
     recovery = any(s and "median_recovery_s" in s["metrics"] for s in summaries)
     lines.append(f"### {title}\n")
     lines.append("| seed | status | left rest | "
                  + "".join(f"barrier {i + 1} crossed | " for i in range(count))
                  + "final ring | max ring | falls / recoveries | longest fall | "
-                 + ("median recovery | activity | " if recovery else "")
+                 + ("median recovery | activity | activity standing | " if recovery else "")
                  + "fallen | TLE (last min) | model error (last min) |")
-    lines.append("|---" * (count + 10 + 2 * recovery) + "|")
+    lines.append("|---" * (count + 10 + 3 * recovery) + "|")
     for r, s in zip(group_runs, summaries):
         if s is None:
-            lines.append(f"| {r.name} | missing |" + " |" * (count + 8 + 2 * recovery))
+            lines.append(f"| {r.name} | missing |" + " |" * (count + 8 + 3 * recovery))
             continue
         m = s["metrics"]
         c = m.get("barrier_crossed_s", [])
         c = c + [None] * (count - len(c))
         median = m.get("median_recovery_s")
         extra = (f"| {'none' if median is None else fmt(median) + ' s'} | {fmt(m.get('mean_activity'))} "
-                 if recovery else "")
+                 f"| {fmt(m.get('mean_activity_standing'))} " if recovery else "")
         lines.append(
             f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} s "
             + "".join(f"| {fmt(v, 'min')} " for v in c)

@@ -312,6 +312,11 @@ void FallMetrics::observe(const Experiment& e) {
     ++recoveries_;
     if (recovery_median_) recovery_times_.push_back(e.time() - fall_start_);
   }
+  // the activity while it stands (or has not yet fallen far enough to count)
+  if (!fallen_ && standard_ && standard_->activity_measured()) {
+    standing_sum_ += standard_->activity();
+    ++standing_steps_;
+  }
 }
 
 void FallMetrics::report(MetricsSink& sink) const {
@@ -320,6 +325,11 @@ void FallMetrics::report(MetricsSink& sink) const {
   sink.number("fallen_fraction",
               total_time_ > 0 ? std::optional<double>(fallen_time_ / total_time_) : std::nullopt);
   sink.number("longest_fall_s", longest_);
+  if (standard_)
+    sink.number("mean_activity_standing",
+                standing_steps_
+                    ? std::optional<double>(standing_sum_ / static_cast<double>(standing_steps_))
+                    : std::nullopt);
   if (!recovery_median_) return;
   // the median of the ended falls' durations
   std::optional<double> median;

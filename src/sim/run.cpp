@@ -57,7 +57,10 @@ int Run::execute(Experiment& e) {
   StandardMetrics standard(e, metrics_config_);
   e.add_observer(series);
   e.add_observer(standard);
-  for (auto* m : metrics_) e.add_observer(*m);
+  for (auto* m : metrics_) {
+    m->attach(standard);
+    e.add_observer(*m);
+  }
   // the behaviour, window by window (docs/modes.md)
   std::optional<ModesObserver> modes;
   if (modes_config_.enabled) {

@@ -1,11 +1,14 @@
 // the experiment loop: stages, recording, determinism by seed
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
+#include "../physics/rig.hpp"
 #include "playful/base/files.hpp"
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
@@ -206,6 +209,71 @@ TEST(Metrics, LeftRestOnlyWhenMoving) {
       EXPECT_LT(m.activity(), 0.01);
     }
   }
+}
+
+// a sink that keeps the numbers it is given
+struct NumberSink : sim::MetricsSink {
+  void number(const std::string& name, std::optional<double> value) override {
+    numbers_[name] = value;
+  }
+  void numbers(const std::string&, std::span<const std::optional<double>>) override {}
+  std::map<std::string, std::optional<double>> numbers_;
+};
+
+TEST(Metrics, FallsAndTheActivityWhileStanding) {
+  // a sine-driven dog (active at once, no support box) laid on its back at 6 s: one fall,
+  // lasting to the end
+  physics::World world(physics::WorldConfig{}, 2);
+  physics::FlatFloor floor(world);
+  physics::DogConfig dc;
+  dc.support_box = false;
+  physics::Dog dog(world, dc);
+  sim::BrainConfig bc;
+  bc.kind = sim::BrainKind::sine;
+  auto brain = sim::make_brain(dog.sensor_count(), dog.motor_count(), bc);
+  sim::Experiment e(world, dog, *brain, &floor, {}, 2);
+  sim::StandardMetrics standard(e);
+  sim::FallMetrics falls(0.3, 0.7, true);
+  e.add_observer(standard);
+  e.add_observer(falls);
+  falls.attach(standard);
+  double standing = 0, all = 0;
+  int standing_n = 0, all_n = 0;
+  bool fallen = false;
+  while (e.time() < 12 - 1e-9) {
+    if (std::abs(e.time() - 6) < 1e-9) physics::test::lay_over(dog, std::numbers::pi, 0.2);
+    e.step();
+    // the same hysteresis, and the standard activity summed while not fallen
+    const double up = up_axis(dog.main_body().pose().rotation)[2];
+    fallen = fallen ? up <= 0.7 : up < 0.3;
+    if (!standard.activity_measured()) continue;
+    all += standard.activity();
+    ++all_n;
+    if (!fallen) {
+      standing += standard.activity();
+      ++standing_n;
+    }
+  }
+  ASSERT_TRUE(fallen);
+  NumberSink sink;
+  falls.report(sink);
+  standard.report(sink);
+  const auto& n = sink.numbers_;
+  EXPECT_EQ(n.at("falls"), 1.0);
+  EXPECT_EQ(n.at("recoveries"), 0.0);
+  EXPECT_NEAR(*n.at("fallen_fraction"), 0.5, 0.01);
+  EXPECT_NEAR(*n.at("longest_fall_s"), 6, 0.05);
+  EXPECT_FALSE(n.at("median_recovery_s").has_value());
+  ASSERT_GT(standing_n, 100);
+  EXPECT_NEAR(*n.at("mean_activity_standing"), standing / standing_n, 1e-12);
+  EXPECT_NEAR(*n.at("mean_activity"), all / all_n, 1e-12);
+  // the activity of the upturned half is left out: the two means differ
+  EXPECT_GT(std::abs(*n.at("mean_activity_standing") - *n.at("mean_activity")), 1e-3);
+  // not attached, it reports no standing activity
+  sim::FallMetrics alone;
+  NumberSink quiet;
+  alone.report(quiet);
+  EXPECT_EQ(quiet.numbers_.count("mean_activity_standing"), 0u);
 }
 
 // a sink that keeps the arrays it is given

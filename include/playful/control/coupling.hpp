@@ -1,7 +1,8 @@
 // coupling.hpp: cross-motor coupling, a soft symmetry constraint (docs/guided.md). Each motor i
-// is given as a teaching target the last command of its source motor perm(i), when that command
-// is strong enough; a shift perm(i) = (i + k) mod m asks for a travelling wave along a chain of
-// motors, another permutation for a gait's pairing of legs. Knows nothing of physics.
+// is given as a teaching target the last command of its source motor perm(i) (or its opposite),
+// when that command is strong enough; a shift perm(i) = (i + k) mod m asks for a travelling wave
+// along a chain of motors, another permutation for a gait's pairing of legs. Knows nothing of
+// physics.
 #pragma once
 
 #include <cstddef>

@@ -24,11 +24,16 @@ class MetricsSink {
   virtual void numbers(const std::string& name, std::span<const std::optional<double>> values) = 0;
 };
 
+class StandardMetrics;
+
 /// A metric: observes every control step and reports at the end.
 class Metric : public StepObserver {
  public:
   /// writes its values
   virtual void report(MetricsSink& sink) const = 0;
+  /// shown the run's standard metrics before the first step, for a metric that reads their
+  /// current values as it observes (they observe before it); the default ignores them
+  virtual void attach(const StandardMetrics& standard) { (void)standard; }
 };
 
 /// Parameters of the standard metrics.
@@ -59,6 +64,8 @@ class StandardMetrics : public Metric {
   void report(MetricsSink& sink) const override;
   /// the current activity (see the class comment)
   double activity() const { return activity_; }
+  /// true once the activity is measured (from rest_settle after the hold on, every step)
+  bool activity_measured() const { return activity_steps_ > 0; }
   /// the time the robot left rest, if it has
   std::optional<double> left_rest() const { return left_rest_; }
 
@@ -169,7 +176,10 @@ class HeadMotionMetrics : public Metric {
 /// after being above stand_up_z), recoveries, the fraction of time spent fallen and the longest
 /// single fall in seconds (a brief rear onto the hind legs counts as a fall of a second or two).
 /// With `recovery_median`, also median_recovery_s: the median duration of the falls that ended
-/// (null if none did; a fall still going on at the end is not counted).
+/// (null if none did; a fall still going on at the end is not counted). Attached to the standard
+/// metrics, also mean_activity_standing: the standard activity averaged over the measured steps
+/// it was not fallen (null if none), which leaves out the legs that wave in the air while it
+/// lies fallen.
 class FallMetrics : public Metric {
  public:
   /// thresholds on the z-component of the main body's up axis; recovery_median adds
@@ -178,6 +188,8 @@ class FallMetrics : public Metric {
                        bool recovery_median = false);
   void observe(const Experiment& experiment) override;
   void report(MetricsSink& sink) const override;
+  /// reads the activity of `standard` while the body is not fallen
+  void attach(const StandardMetrics& standard) override { standard_ = &standard; }
 
  private:
   double fall_, stand_;
@@ -187,6 +199,9 @@ class FallMetrics : public Metric {
   double fallen_time_ = 0, total_time_ = 0, last_time_ = 0;
   double fall_start_ = 0, longest_ = 0;
   std::vector<double> recovery_times_;  // durations of the ended falls, s
+  const StandardMetrics* standard_ = nullptr;
+  double standing_sum_ = 0;
+  std::size_t standing_steps_ = 0;
 };
 
 /// Parameters of RockingMetrics.
