@@ -104,7 +104,8 @@ out, doc, bin_dir = sys.argv[1], sys.argv[2], sys.argv[3]
 # with --only (the groups it names) the tables of the other groups stay as they were (the end)
 only = set(g for g in (sys.argv[4] if len(sys.argv) > 4 else "").split(",") if g)
 partial = bool(only)
-# the groups each table reads: those whose runs were looked up since the last table's title
+# the groups each table reads: those whose runs were read (load, windows_of, lags_of) since the
+# last table's title
 touched, groups_of = set(), {}
 
 # the runs of a group (a sweep folder OUT/<group>/): found through its runs.tsv
@@ -112,7 +113,6 @@ plans = {}
 
 def plan(group):
     # the rows of OUT/<group>/runs.tsv; none when the group has not run
-    touched.add(group)
     if group not in plans:
         try:
             with open(os.path.join(out, group, "runs.tsv"), newline="") as f:
@@ -152,6 +152,7 @@ def runs(group, seeds, **grid):
 
 def load(run):
     # a run's summary.json, or None when it has none
+    touched.add(run.group)
     if run._summary is None and run.dir is not None:
         try:
             run._summary = json.load(open(os.path.join(run.dir, "summary.json")))
@@ -336,6 +337,7 @@ def rocking_table(title, group_runs):
 
 def windows_of(run):
     # the labelled windows of a run's modes.csv: (start s, label)
+    touched.add(run.group)
     if run._windows is None:
         run._windows = []
         if run.dir is not None:
@@ -514,6 +516,7 @@ brains_table("The two brains side by side, held-out seeds 11-20", [
     ("planar snake (5 min)", "DEP, kappa 2, urate 0.05", runs("snake_planar_dep", range(11, 21)))])
 def lags_of(run):
     # (label, lag rad or None) of each window of a run's modes.csv
+    touched.add(run.group)
     try:
         with open(os.path.join(run.dir, "modes.csv"), newline="") as f:
             return [(w["label"], float(w["lag_rad"]) if w.get("lag_rad") not in (None, "", "nan") else None)
