@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the paper's experiments over several seeds and writes the tables and a few plots into
 # docs/results.md (between its "results:begin" and "results:end" markers; the text around them is
-# kept) and docs/images/results/.
+# kept) and docs/images/results/, then the plots of docs/guided.md (scripts/guided-pictures.sh).
 #   scripts/results.sh [--quick] [--jobs N] [--only NAME,...]
 # Each group of runs is a sweep (docs/sweeps.md): scripts/results/NAME.toml runs into OUT/NAME/
 # with `playful-sweep run`, N at a time, and `playful-sweep collect` writes its full statistics
@@ -940,3 +940,5 @@ if partial:
 open(doc, "w").write(head + begin + "\n\n" + body + "\n" + end + tail)
 print("wrote", doc)
 PY
+# the plots of docs/guided.md, from the same runs
+"$root/scripts/guided-pictures.sh" "$out"
