@@ -104,9 +104,42 @@ out, doc, bin_dir = sys.argv[1], sys.argv[2], sys.argv[3]
 # with --only (the groups it names) the tables of the other groups stay as they were (the end)
 only = set(g for g in (sys.argv[4] if len(sys.argv) > 4 else "").split(",") if g)
 partial = bool(only)
-# the groups each table reads: those whose runs were read (load, windows_of, lags_of) since the
-# last table's title
+# the groups each table reads. A table function (@table) reads the groups of the runs it is
+# given; a table written inline reads those whose runs were read (load, windows_of, lags_of)
+# from the end of the table before it to the start of the one after it
 touched, groups_of = set(), {}
+call_groups, pending = None, None
+
+def groups_in(x):
+    # the groups of the runs in x (nested lists, tuples and dicts)
+    if isinstance(x, Run):
+        return {x.group}
+    if isinstance(x, dict):
+        x = list(x.values())
+    if isinstance(x, (list, tuple)):
+        return set().union(*(groups_in(y) for y in x)) if x else set()
+    return set()
+
+def settle_inline():
+    # what was read since the inline table began is its own
+    global pending
+    if pending is not None:
+        groups_of[pending] |= touched
+    pending = None
+    touched.clear()
+
+def table(fn):
+    # a table function: its title reads the groups of the runs it was given
+    def call(*args, **kwargs):
+        global call_groups
+        settle_inline()
+        call_groups = groups_in(list(args) + list(kwargs.values()))
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            call_groups = None
+            touched.clear()
+    return call
 
 # the runs of a group (a sweep folder OUT/<group>/): found through its runs.tsv
 plans = {}
@@ -170,11 +203,20 @@ def fmt(v, unit=""):
     return f"{v:.0f}" if isinstance(v, float) else str(v)
 
 class Lines(list):
-    # the document's lines; a table's title takes the groups looked up since the last title
+    # the document's lines; a table's title takes the groups it reads (above)
     def append(self, x):
+        global pending
         if isinstance(x, str) and x.startswith("### "):
-            groups_of[x.splitlines()[0].strip()] = set(touched)
-            touched.clear()
+            title = x.splitlines()[0].strip()
+            if call_groups is not None:
+                groups_of[title] = set(call_groups)
+            else:
+                # an inline table: what was read before its title and what is read after it
+                if pending is not None:
+                    groups_of[pending] |= touched
+                groups_of[title] = set(touched)
+                touched.clear()
+                pending = title
         super().append(x)
 
 lines = Lines()
@@ -198,6 +240,7 @@ def window_line(group_runs):
                  f"{len(crossed)} seeds. Third barrier crossed: {third} of {len(crossed)} ({third_hour} within "
                  f"the first hour).{spread}\n")
 
+@table
 def barrier_table(title, group_runs):
     # a column per barrier, as many as the runs' arena has (arena.barrier_positions; 3 by default)
     summaries = [load(r) for r in group_runs]
@@ -231,6 +274,7 @@ def barrier_table(title, group_runs):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
+@table
 def motion_table(title, group_runs):
     lines.append(f"### {title}\n")
     lines.append("| run | seed | status | left rest | distance | mean speed | net displacement | mean activity "
@@ -249,6 +293,7 @@ def motion_table(title, group_runs):
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     lines.append("")
 
+@table
 def head_table(title, group_runs):
     # the hurling snake's head (the HeadMotionMetrics of summary.json): its path per minute, the
     # least minute against the median, still and jammed minutes, head speed bursts; the goal of
@@ -288,6 +333,7 @@ def spread(values, scale=1.0, digits=1):
         return "none"
     return f"median {median(v):.{digits}f}, {min(v):.{digits}f}-{max(v):.{digits}f} ({len(v)} seeds)"
 
+@table
 def timeline_table(title, group_runs):
     # the dog's timeline: leaving rest, the crossings, the lingering in ring 1, a foot on a barrier
     summaries = [s for s in map(load, group_runs) if s]
@@ -317,6 +363,7 @@ def timeline_table(title, group_runs):
                  f"a foot on a barrier for {spread([None if t is None else 100 * t for t in cols[5]], 1, 0)} % "
                  f"of the time in ring 1.\n")
 
+@table
 def rocking_table(title, group_runs):
     # the stamper: leaving rest, the first stamp and the first rock, how far and how often
     lines.append(f"### {title}\n")
@@ -357,6 +404,7 @@ def longest_run(windows, labels):
         best = max(best, run)
     return best
 
+@table
 def modes_table(title, group_runs, after=None):
     # per label: the seeds that show it, its median fraction of the run, its first window; with
     # `after` (s), also its median fraction of the windows from then on
@@ -458,6 +506,7 @@ rocking_table("Rocking stamper on a flat floor, seeds 11-20 (10 simulated minute
 
 # the brains side by side: the homeokinetic brain against the DEP brain (docs/controller.md,
 # "The second brain: DEP") on the same bodies and held-out seeds, one row per body and brain
+@table
 def brains_table(title, rows):
     lines.append(f"### {title}\n")
     lines.append("| body | brain | seeds | left rest (s) | mean speed (m/s) | activity | fallen | barriers 1 / 2 / 3 "
@@ -554,6 +603,7 @@ def wilcoxon_p(differences):
     tail = sum(c for s, c in counts.items() if s <= extreme)
     return min(1.0, 2 * tail / 2 ** n)
 
+@table
 def reward_table(title, base, rows, base_name="none"):
     # per barrier: the seeds that cross it and their median time, for the unrewarded runs
     # `base` and each rewarded group of `rows` (name, runs on the same seeds); a rewarded group
@@ -600,6 +650,7 @@ def reward_table(title, base, rows, base_name="none"):
                  f"its twin of the first row ({base_name}, same seed); p: the exact two-sided Wilcoxon signed-rank test of "
                  "the paired times, a barrier not crossed counted at the run's end.\n")
 
+@table
 def speed_pair_table(title, base, rows):
     # the mean speed of the unrewarded runs `base` and of each rewarded group of `rows` (name,
     # runs on the same seeds): medians, the seeds faster than their unrewarded twin, the exact
@@ -624,6 +675,7 @@ def speed_pair_table(title, base, rows):
     lines.append("")
     lines.append("p: the exact two-sided Wilcoxon signed-rank test of the paired mean speeds (same seed).\n")
 
+@table
 def coupling_table(title, rows, note):
     # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
     # behind the next towards the tail, so the wave runs from the tail to the head), the share of
@@ -666,6 +718,10 @@ speed_pair_table("Sphere rewarded for speed (reward.kind=speed, scale 1 m/s, ave
 speed_pair_table("Sphere rewarded for speed on the open floor (arena.walls=false, as the original's experiment; "
                  "reward.kind=speed, scale 1 m/s, average 1), held-out seeds 11-20 (30 minutes)",
                  runs("sphere_open", range(11, 21)), [("speed", runs("sphere_open_speed", range(11, 21)))])
+speed_pair_table("Sphere rewarded for speed on the open floor with a rolling resistance (arena.ground.rolling=0.005 m; "
+                 "reward.kind=speed, scale 1 m/s, average 1), held-out seeds 11-20 (30 minutes)",
+                 runs("sphere_open_rolling", range(11, 21), kind="none"),
+                 [("speed", runs("sphere_open_rolling", range(11, 21), kind="speed"))])
 reward_table("Dog rewarded for moving outward (reward.kind=outward, scale 0.1 m/s), held-out seeds 11-30 (2 hours)",
              runs("dog", range(11, 31)), [("outward", runs("dog_outward", range(11, 31))),
                                           ("outward + memory", runs("dog_outward_memory", range(11, 31)))])
@@ -891,6 +947,7 @@ for run, png, caption in pictures:
     shutil.copyfile(src, dst)
     lines.append(f"![{caption}](images/results/{dst_name})\n")
 
+settle_inline()
 begin, end = "<!-- results:begin -->", "<!-- results:end -->"
 text = open(doc).read() if os.path.exists(doc) else f"# Results\n\n{begin}\n{end}\n"
 if begin not in text or end not in text:

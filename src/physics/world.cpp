@@ -115,6 +115,8 @@ void Material::bind(ParamTable& table, const std::string& prefix) {
   table.real(prefix + ".damping", damping, {0, 1e9}, "N s/m", "contact damping");
   table.real(prefix + ".bounce", bounce, {0, 1}, "-", "restitution of contacts");
   table.real(prefix + ".slip", slip, {0, 1}, "m/(N s)", "force-dependent slip of contacts");
+  table.real(prefix + ".rolling", rolling, {0, 1}, "m",
+             "rolling friction: the resisting torque is at most this x the normal force");
 }
 
 Material combine(const Material& a, const Material& b) {
@@ -126,6 +128,7 @@ Material combine(const Material& a, const Material& b) {
   m.damping = series(a.damping, b.damping);
   m.bounce = std::max(a.bounce, b.bounce);
   m.slip = a.slip + b.slip;
+  m.rolling = a.rolling + b.rolling;
   return m;
 }
 
@@ -365,6 +368,7 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
   int mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
   if (m.bounce > 0) mode |= dContactBounce;
   if (m.slip > 0) mode |= dContactSlip1 | dContactSlip2;
+  if (m.rolling > 0) mode |= dContactRolling;
   for (int i = 0; i < n; ++i) {
     dSurfaceParameters& s = contact[i].surface;
     s.mode = mode;
@@ -375,6 +379,10 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
     s.bounce_vel = cfg.bounce_velocity;
     s.slip1 = m.slip;
     s.slip2 = m.slip;
+    // rolling resistance about both axes in the contact plane; none about the normal
+    s.rho = m.rolling;
+    s.rho2 = m.rolling;
+    s.rhoN = 0;
     dJointID c = dJointCreateContact(world, contacts, &contact[i]);
     dJointAttach(c, ba, bb);
   }

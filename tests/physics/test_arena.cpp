@@ -253,6 +253,28 @@ TEST(FlatFloor, HoldsABallAndHasNoRings) {
   EXPECT_NEAR(ball.position()[2], 0.1, 0.01);
 }
 
+TEST(FlatFloor, RollingFrictionSlowsARollingBallAsTheTorqueSays) {
+  // a solid ball rolling on a floor whose contacts resist rolling with a torque rho N slows at
+  // a = (5/7) rho g / r (I = 2/5 m r^2); without it, it keeps its speed
+  for (double rho : {0.0, 0.005}) {
+    World w;
+    FloorConfig c;
+    c.ground.rolling = rho;
+    const FlatFloor a(w, c);
+    Body& ball = add_ball(w, 0, 0, {3, 0, 0});
+    // sliding at first: the floor's friction turns it into rolling within half a second
+    auto speed_after = [&](double seconds) {
+      const int steps = static_cast<int>(seconds / w.config().timestep + 0.5);
+      for (int i = 0; i < steps; ++i) w.step();
+      return ball.linear_velocity()[0];
+    };
+    const double v1 = speed_after(1.0);
+    const double v3 = speed_after(2.0);
+    const double expected = 5.0 / 7.0 * rho * w.config().gravity / 0.1;
+    EXPECT_NEAR((v1 - v3) / 2.0, expected, 0.1 * expected + 0.005) << "rho " << rho;
+  }
+}
+
 TEST(ArenaValidation, BarrierConfigNamesTheBadValue) {
   BarrierArenaConfig ok;
   EXPECT_NO_THROW(ok.validate());

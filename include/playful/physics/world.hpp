@@ -47,6 +47,9 @@ struct Material {
   double damping = 200;    ///< contact damping, N s/m
   double bounce = 0.0;     ///< restitution, -
   double slip = 0.0;       ///< force-dependent slip (ODE slip1/slip2), m/(N s)
+  /// rolling friction (ODE rho, rho2): a rolling body meets a resisting torque of at most this
+  /// times the normal force, m (0: none)
+  double rolling = 0.0;
   /// throws InputError naming the first bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "material") const;
   /// declares every member in `table` under "<prefix>.<member>"
@@ -54,7 +57,7 @@ struct Material {
 };
 
 /// A pair's combined contact: friction sqrt(mu1 mu2), springs and dampers in series,
-/// the larger bounce, the summed slip.
+/// the larger bounce, the summed slip and the summed rolling friction.
 Material combine(const Material& a, const Material& b);
 
 /// A shape's geometry. Capsules and cylinders lie along their local z axis.
