@@ -211,11 +211,11 @@ class Lines(list):
             if call_groups is not None:
                 groups_of[title] = set(call_groups)
             else:
-                # an inline table: what was read before its title and what is read after it
-                if pending is not None:
-                    groups_of[pending] |= touched
-                groups_of[title] = set(touched)
-                touched.clear()
+                # an inline table: what was read before its title (the inline table before it
+                # shares that) and what is read after it
+                before = set(touched)
+                settle_inline()
+                groups_of[title] = before
                 pending = title
         super().append(x)
 

@@ -96,10 +96,7 @@ class WalledSquare : public Arena {
  public:
   /// adds the ground and, unless config.walls is false, the walls to `world`
   WalledSquare(World& world, const WalledSquareConfig& config = {});
-  std::string name() const override { return walls_ ? "walled_square" : "floor"; }
-
- private:
-  bool walls_ = true;
+  std::string name() const override { return rings().empty() ? "floor" : "walled_square"; }
 };
 
 /// Parameters of the concentric barrier arena: N square rings of barriers around the start (the

@@ -83,10 +83,10 @@ void WalledSquareConfig::bind(ParamTable& t, const std::string& p) {
   wall.bind(t, p + ".wall");
 }
 
-WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) : walls_(config.walls) {
+WalledSquare::WalledSquare(World& world, const WalledSquareConfig& config) {
   config.validate();
   world.add_ground(config.ground);
-  if (walls_)
+  if (config.walls)
     add_ring(world, {config.half_size, config.wall_thickness, config.wall_height, true},
              config.wall, Colour{0.55f, 0.45f, 0.35f, 1});
 }
