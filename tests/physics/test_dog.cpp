@@ -47,6 +47,37 @@ TEST(Dog, FeetAreTheLegsLastSegmentsInLegOrder) {
   EXPECT_EQ(hippo.feet().size(), 4u);
 }
 
+// the dog standing on its feet, every part launched sideways at `speed`: how far its trunk slides
+// before it is still (m). Only the feet touch the ground, so the slide is v^2 / (2 mu g), mu the
+// feet's friction combined with the ground's (geometric mean)
+double slide(double friction, double foot_factor, double speed) {
+  World world(reference_world());
+  world.add_ground();
+  DogConfig c;
+  c.friction = friction;
+  c.foot_friction_factor = foot_factor;
+  Dog dog(world, c);
+  const std::vector<double> zero(12, 0.0);
+  run(world, dog, zero, 8.0);
+  for (Body* b : dog.bodies()) b->set_velocity({0, speed, 0}, {0, 0, 0});
+  const double start = dog.trunk().position()[1];
+  run(world, dog, zero, 5.0);
+  EXPECT_LT(max_speed(dog), 0.02);
+  EXPECT_GT(uprightness(dog), 0.95);
+  return dog.trunk().position()[1] - start;
+}
+
+TEST(Dog, TheFeetsFrictionSetsHowFarItSlides) {
+  // the feet at 0.1 and at 3 x 0.1 against a ground of 1, both below the friction that tips it
+  // (measured: 0.59 and 0.285 m against 0.53 and 0.30; the legs give a little as it stops)
+  const double g = reference_world().gravity, v = 1.0;
+  const double plain = slide(0.1, 1.0, v), gripping = slide(0.1, 3.0, v);
+  EXPECT_NEAR(plain, v * v / (2 * std::sqrt(0.1) * g), 0.2 * plain);
+  EXPECT_NEAR(gripping, v * v / (2 * std::sqrt(0.3) * g), 0.2 * gripping);
+  // the feet's friction is the product: 0.3 x 1/3 slides as 0.1
+  EXPECT_NEAR(slide(0.3, 1.0 / 3.0, v), plain, 0.05 * plain);
+}
+
 TEST(Dog, HasTwelveNamedServosInOrder) {
   World world(reference_world());
   world.add_ground();
@@ -78,10 +109,11 @@ TEST(Dog, ConfigValidatesAndBindsEveryMember) {
   EXPECT_NO_THROW(c.validate());
   ParamTable table;
   c.bind(table);
-  EXPECT_EQ(table.params().size(), 61u);
+  EXPECT_EQ(table.params().size(), 62u);
   EXPECT_TRUE(table.has("dog.support_box"));
   EXPECT_TRUE(table.has("dog.hip_abduction"));
   EXPECT_TRUE(table.has("dog.leg_splay"));
+  EXPECT_TRUE(table.has("dog.foot_friction_factor"));
   EXPECT_TRUE(table.has("dog.spherical_trunk"));
   EXPECT_TRUE(table.has("dog.damping_factor"));
   table.set("dog.power_factor", "2");

@@ -103,6 +103,8 @@ void DogConfig::bind(ParamTable& t, const std::string& prefix) {
   t.real(p + "leg_splay", leg_splay, {0, kPi / 4}, "rad",
          "initial outward splay of every leg from the vertical");
   t.real(p + "friction", friction, {0, 100}, "-", "friction coefficient of every part");
+  t.real(p + "foot_friction_factor", foot_friction_factor, {0, 100}, "-",
+         "the feet's friction (front lower legs, hind feet) as a multiple of friction");
   t.real(p + "neck_range", neck_range, {0.01, kPi}, "rad", "neck servo range +-");
   t.real(p + "neck_power", neck_power, Range::positive(1000), "N m", "neck servo torque");
   t.real(p + "neck_damping", neck_damping, {0, 1000}, "s/rad",
@@ -167,6 +169,8 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
   const std::string n = name() + ".";
   Material surface;
   surface.friction = c.friction;
+  Material sole = surface;
+  sole.friction = c.friction * c.foot_friction_factor;
 
   // legs laid out relative to the hips; the lowest surface point touches the ground
   const LegLayout front = layout_leg(c, true);
@@ -179,14 +183,14 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
 
   // helper: a capsule body from world point a to world point b
   auto capsule = [&](const std::string& part, double radius, const Vec3& a, const Vec3& b,
-                     double mass, Colour colour) -> Body& {
+                     double mass, Colour colour, const Material& material) -> Body& {
     BodySpec s;
     s.name = n + part;
     s.geom.shape = Shape::capsule(radius, norm(sub(b, a)));
     s.mass = mass;
     s.pose.position = scale(add(a, b), 0.5);
     s.pose.rotation = z_onto(sub(b, a));
-    s.geom.material = surface;
+    s.geom.material = material;
     s.geom.colour = colour;
     return add_body(s);
   };
@@ -235,7 +239,7 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
                                            : at({-c.trunk_length / 2, 0, c.trunk_height / 4});
   const Vec3 neck_tip = add(neck_base, scale(forward_up, c.neck_length));
   Body& neck = capsule("neck", c.neck_radius, neck_base, neck_tip, c.neck_mass + c.head_mass,
-                       {0.85f, 0.68f, 0.42f, 1});
+                       {0.85f, 0.68f, 0.42f, 1}, surface);
   {
     GeomSpec head;
     head.shape = Shape::capsule(c.head_radius, c.head_length);
@@ -251,7 +255,7 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
   }
   Body& tail =
       capsule("tail", c.tail_radius, tail_base, add(tail_base, scale(backward_up, c.tail_length)),
-              c.tail_mass, {0.60f, 0.42f, 0.22f, 1});
+              c.tail_mass, {0.60f, 0.42f, 0.22f, 1}, surface);
   Joint& neck_joint = add_hinge(neck, trunk_, neck_base, {0, 0, 1});
   Joint& tail_joint = add_hinge(tail, trunk_, tail_base, {0, 1, 0});
 
@@ -275,9 +279,9 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
     const Vec3 lateral = splayed({0, 1, 0}, c.leg_splay, left);
     const Vec3 medial = scale(lateral, -1);
     Body& upper = capsule("upper_leg_" + leg, c.leg_radius, hip, knee, c.upper_leg_mass,
-                          leg_colour(is_front, left, 1.0));
+                          leg_colour(is_front, left, 1.0), surface);
     Body& lower = capsule("lower_leg_" + leg, c.leg_radius, knee, ankle, c.lower_leg_mass,
-                          leg_colour(is_front, left, 0.85));
+                          leg_colour(is_front, left, 0.85), is_front ? sole : surface);
     // the hip: a hinge about the lateral axis, or with abduction a universal joint, its first
     // axis on the trunk along x (positive: the leg outward), its second on the leg (the hinge's)
     hips[static_cast<std::size_t>(i)] =
@@ -293,7 +297,7 @@ Dog::Dog(World& world, const DogConfig& config, Vec3 position, int group)
     } else {
       Body& foot =
           capsule("foot_" + leg, c.foot_radius, ankle, add(hip, splayed(l.toe, c.leg_splay, left)),
-                  c.foot_mass, leg_colour(is_front, left, 0.6));
+                  c.foot_mass, leg_colour(is_front, left, 0.6), sole);
       ankles[static_cast<std::size_t>(i - 2)] = &add_hinge(foot, &lower, ankle, medial);
       this->world().ignore_collision(foot, *trunk_);
       add_foot(foot);

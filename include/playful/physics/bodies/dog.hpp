@@ -85,6 +85,8 @@ struct DogConfig {
   double leg_splay = 0.0;
   /// friction coefficient of every part, -
   double friction = 0.8;
+  /// the feet's friction (the front lower legs and the hind feet) as a multiple of friction, -
+  double foot_friction_factor = 1.0;
 
   // servos: ranges about the initial pose, maximal torque, damping relative to the torque (the
   // viscous coefficient is power x damping, N m s/rad, so damping is a time constant in s)
