@@ -36,8 +36,8 @@ for spec in "$root"/scripts/results/tuning/hippodog_*.toml; do
   specs+=("$(basename "$spec" .toml)")
 done
 for name in "${specs[@]}"; do
-  "$sweep" run "$root/scripts/results/tuning/$name.toml" --out "$root/out/tuning/$name" --jobs "$jobs" |
-    tail -n 1
+  "$sweep" run "$root/scripts/results/tuning/$name.toml" --out "$root/out/tuning/$name" \
+    --jobs "$jobs" | tail -n 1
 done
 
 mkdir -p "$root/docs/images"
@@ -55,7 +55,8 @@ def settings(name):
     fixed = {"id", "setting", "seed", "command", "out"}
     found = {}
     for r in rows:
-        grid = ", ".join(f"{k.split('.')[-1]}={float(v):.3g}" for k, v in r.items() if k not in fixed)
+        grid = ", ".join(f"{k.split('.')[-1]}={float(v):.3g}"
+                         for k, v in r.items() if k not in fixed)
         with open(os.path.join(path, "runs", r["id"], "summary.json")) as f:
             metrics = json.load(f)["metrics"]
         # the legs' lengths, from the run's own command (a grid's or a spec's fixed --set)
@@ -85,7 +86,8 @@ for name in names:
 # the fall goal on the tuning seeds, whatever the activity
 for cls, standing, fallen, label, goal in sorted(points, key=lambda p: p[2]):
     if goal:
-        print(f"meets the fall goal: {label}: fallen {fallen:.0f} %, activity standing {standing:.2f}")
+        print(f"meets the fall goal: {label}: fallen {fallen:.0f} %, "
+              f"activity standing {standing:.2f}")
 
 tmp = tempfile.mkdtemp()
 classes = sorted({p[0] for p in points})
@@ -108,8 +110,10 @@ set arrow from graph 0, first 30 to graph 1, first 30 nohead dt 2 lc rgb '#aa000
 set label 'goal: fallen under 30 %' at graph 0.72, first 33 tc rgb '#aa0000'
 """
 if dog is not None:
-    script += (f"set arrow from first {dog}, graph 0 to first {dog}, graph 1 nohead dt 3 lc rgb '#0000aa'\n"
-               f"set label 'the dog ({dog:.2f})' at first {dog}, graph 0.95 offset 0.5,0 tc rgb '#0000aa'\n")
+    script += (f"set arrow from first {dog}, graph 0 to first {dog}, graph 1 nohead dt 3 "
+               "lc rgb '#0000aa'\n"
+               f"set label 'the dog ({dog:.2f})' at first {dog}, graph 0.95 offset 0.5,0 "
+               "tc rgb '#0000aa'\n")
 script += "plot " + ", ".join(plots) + "\n"
 subprocess.run(["gnuplot"], input=script, text=True, check=True)
 print("wrote docs/images/hippodog_frontier.png")

@@ -497,6 +497,9 @@ barrier_table("Hippodog under full gravity (world.gravity=9.81), seeds 11-13, fo
 barrier_table("Hippodog with shorter legs, its hips further apart (dog.front_leg_length=0.24, "
               "dog.hind_leg_length=0.22, dog.leg_distance=1.2), held-out seeds 11-20, for comparison",
               runs("hippodog_short_legs", range(11, 21)))
+barrier_table("Hippodog with shorter legs and stronger servos (dog.front_leg_length=0.26, "
+              "dog.hind_leg_length=0.21, dog.power_factor=1.1), held-out seeds 11-20, for comparison",
+              runs("hippodog_short_legs_fine", range(11, 21)))
 motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes; the hurling snake 30)",
              [r for k in kinds for r in snakes[k]])
 head_table("The hurling snake's head, held-out seeds 11-20 (30 simulated minutes)", snakes["hurling"])
