@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The hippodog's falls against its activity over the bodies tried on the tuning seeds (issue 17):
 # runs the tuning specs scripts/results/tuning/hippodog_*.toml and hippodog_dog.toml into
-# out/tuning/<spec>/ (a run already done is not run again; all of them take about 30 minutes on
-# 2 cores), then plots each setting's median fallen fraction against its median activity while
+# out/tuning/<spec>/ (a run already done is not run again; all of them take about an hour on 2
+# cores), then plots each setting's median fallen fraction against its median activity while
 # standing into docs/images/hippodog_frontier.png and prints the settings that meet the fall goal.
 #   scripts/hippodog-frontier.sh [--jobs N]
 set -euo pipefail

@@ -1,5 +1,5 @@
 // test_dog.cpp: the dog and the hippodog: sensors and motors, rest, servo tracking, a drop, the
-// support box against a push, and the hippodog getting back onto its feet.
+// support box against a push, the feet's friction, and the hippodog getting back onto its feet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
