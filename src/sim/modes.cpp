@@ -446,12 +446,15 @@ class SphereFamily : public Family {
                                              "roll_y-", "roll_z+", "roll_z-"};
     const char* label = "irregular";
     const bool moving = w.speed >= cfg_.move_speed;
+    // on the spot: the window's net progress, not its path, so a shell that spins about the
+    // vertical while its centre wobbles round a small circle (the masses' swing) pirouettes
+    const bool on_the_spot = w.displacement / std::max(w.seconds, 1e-12) < cfg_.move_speed;
     if (w.rest)
       label = "rest";
+    else if (on_the_spot && spin > cfg_.spin_index && omega >= cfg_.spin_rate)
+      label = "pirouette";
     else if (moving && share >= cfg_.roll_fraction)
       label = kRolls[best];
-    else if (!moving && spin > cfg_.spin_index && omega >= cfg_.spin_rate)
-      label = "pirouette";
     else if (moving && count_ > 0 && kappa >= cfg_.curve_kappa)
       label = "curve";
     if (!w.rest) {

@@ -536,6 +536,23 @@ TEST(ModesSphere, SpunOnTheSpotPirouettesAndDrivenRoundACircleCurves) {
     spin.sphere.shell().set_velocity({0, 0, 0}, {0, 0, 4});
   });
   EXPECT_EQ(p, Labels({"pirouette", "pirouette"}));
+  // spun at 3 rad/s while its centre wobbles round a circle of 8 cm at 12 rad/s (about 1 m/s,
+  // as the masses' swing makes it): on the spot, so a pirouette; its path alone would be a curve
+  SphereRig wobble;
+  const double r0 = physics::SphereConfig{}.shell_radius;
+  const Labels q =
+      run_modes(wobble.world, wobble.sphere, wobble.still, &wobble.floor, 10.0, [&](double t) {
+        const Vec3 v{-0.96 * std::sin(12 * t), 0.96 * std::cos(12 * t), 0};
+        wobble.sphere.shell().set_velocity(v, {-v[1] / r0, v[0] / r0, 3});
+      });
+  EXPECT_EQ(q, Labels({"pirouette", "pirouette"}));
+  // the same spin while it travels at 0.3 m/s is no pirouette
+  SphereRig travel;
+  const Labels m =
+      run_modes(travel.world, travel.sphere, travel.still, &travel.floor, 10.0, [&](double) {
+        travel.sphere.shell().set_velocity({0.3, 0, 0}, {0, 0.3 / r0, 3});
+      });
+  for (const auto& label : m) EXPECT_NE(label, "pirouette");
   // round a circle of 1 m radius at 0.5 m/s, rolling on the floor: curvature 1 / m
   SphereRig round;
   const double radius = physics::SphereConfig{}.shell_radius;
