@@ -765,6 +765,11 @@ modes_table("Modes of the sphere on the open floor (arena.walls=false), held-out
             runs("sphere_open", range(11, 21)))
 modes_table("Modes of the sphere on the open floor rewarded for spinning (reward.kind=spin, scale 3 rad/s, "
             "average 0.01), held-out seeds 11-20 (30 minutes)", runs("sphere_open_spin", range(11, 21)))
+modes_table("Modes of the sphere on the open floor without its spin friction (sphere.spin_friction=0), "
+            "held-out seeds 11-20 (30 minutes)", runs("sphere_open_spin_free", range(11, 21), kind="none"))
+modes_table("Modes of the sphere on the open floor without its spin friction, rewarded for spinning "
+            "(reward.kind=spin, scale 3 rad/s, average 0.01), held-out seeds 11-20 (30 minutes)",
+            runs("sphere_open_spin_free", range(11, 21), kind="spin"))
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
