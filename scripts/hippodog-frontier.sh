@@ -106,14 +106,13 @@ set ylabel 'fallen (% of the hour)'
 set grid
 set key top left
 set yrange [0:100]
-set arrow from graph 0, first 30 to graph 1, first 30 nohead dt 2 lc rgb '#aa0000'
-set label 'goal: fallen under 30 %' at graph 0.72, first 33 tc rgb '#aa0000'
 """
 if dog is not None:
     script += (f"set arrow from first {dog}, graph 0 to first {dog}, graph 1 nohead dt 3 "
                "lc rgb '#0000aa'\n"
                f"set label 'the dog ({dog:.2f})' at first {dog}, graph 0.95 offset 0.5,0 "
                "tc rgb '#0000aa'\n")
+plots.append("30 with lines dt 2 lc rgb '#aa0000' title 'goal: fallen under 30 %'")
 script += "plot " + ", ".join(plots) + "\n"
 subprocess.run(["gnuplot"], input=script, text=True, check=True)
 print("wrote docs/images/hippodog_frontier.png")
