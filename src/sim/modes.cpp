@@ -121,6 +121,8 @@ struct WindowView {
   double displacement;            // start to end, in the ground plane, m
   double seconds;                 // the window's length, s
   bool rest;                      // the sensors and the main body hardly moved
+  // the net progress over the window, m/s: sway or wobble on the way does not count
+  double travel() const { return displacement / std::max(seconds, 1e-12); }
 };
 
 // one body family's rules: events every step, state every sample, a label every window
@@ -207,7 +209,7 @@ class LeggedFamily : public Family {
     out[4 + count_] = gait.stride_s ? gait.lock : std::numeric_limits<double>::quiet_NaN();
 
     // the trunk's net progress over the window: its sway on the legs does not count
-    const double travel = w.displacement / std::max(w.seconds, 1e-12);
+    const double travel = w.travel();
     const char* label = "irregular";
     if (fallen_ >= cfg_.state_fraction * span)
       label = "fallen";
@@ -448,7 +450,7 @@ class SphereFamily : public Family {
     const bool moving = w.speed >= cfg_.move_speed;
     // on the spot: the window's net progress, not its path, so a shell that spins about the
     // vertical while its centre wobbles round a small circle (the masses' swing) pirouettes
-    const bool on_the_spot = w.displacement / std::max(w.seconds, 1e-12) < cfg_.move_speed;
+    const bool on_the_spot = w.travel() < cfg_.move_speed;
     if (w.rest)
       label = "rest";
     else if (on_the_spot && spin > cfg_.spin_index && omega >= cfg_.spin_rate)
