@@ -114,6 +114,48 @@ plot '{path}' using 1:2 with lines lw 1.5 lc rgb '#6699cc' title 'unrewarded', \
      '{path}' using 1:4 axes x1y2 with lines lc rgb '#cc6633' title 'f of the rewarded run (right)'
 """, "sphere_speed_time.png")
 
+# the sphere without its spin friction rewarded with `pirouette` on the open floor: each held-out
+# seed's share of `pirouette` windows over the hour, unrewarded and rewarded; then the rewarded
+# seed with the most of them over time (its ground speed, its spin about the vertical less its
+# roll, which is r + 1 at scale 1, and the learning factor f)
+def label_share(d, label):
+    with open(os.path.join(d, "modes.csv"), newline="") as f:
+        w = [row["label"] for row in csv.DictReader(f)]
+    return w.count(label) / len(w) if w else math.nan
+held = range(11, 31)
+found = [(seed, run_dir("sphere_open_pirouette", seed, kind="none"), run_dir("sphere_open_pirouette", seed, kind="pirouette"))
+         for seed in held]
+if all(summary(a) and summary(b) for _, a, b in found):
+    path = os.path.join(tmp, "pirouette.dat")
+    shares = [(seed, label_share(a, "pirouette"), label_share(b, "pirouette")) for seed, a, b in found]
+    with open(path, "w") as f:
+        for seed, a, b in shares:
+            f.write(f"{seed} {100 * a} {100 * b}\n")
+    gnuplot(f"""set title 'sphere without spin friction on the open floor, held-out seeds 11-30, 60 min: pirouette windows'
+set xlabel 'seed'; set ylabel 'pirouette windows (%)'; set xrange [10.5:30.5]; set yrange [0:*]; set xtics 11,1,30
+set key top left; set grid ytics
+plot '{path}' using ($1-0.15):2 with impulses lw 4 lc rgb '#999999' title 'unrewarded', \\
+     '{path}' using ($1+0.15):3 with impulses lw 4 lc rgb '#1f4e9c' title 'rewarded (reward.kind=pirouette)'
+""", "sphere_pirouette.png")
+    seed, _, d = max(found, key=lambda x: label_share(x[2], "pirouette"))
+    b = series(d, ["body_x", "body_y", "reward", "learning_factor"])
+    every = 200
+    path = os.path.join(tmp, "pirouette_time.dat")
+    with open(path, "w") as f:
+        for i in range(0, len(b["t"]) - every, every):
+            dist = math.hypot(b["body_x"][i + every] - b["body_x"][i], b["body_y"][i + every] - b["body_y"][i])
+            v = dist / (b["t"][i + every] - b["t"][i])
+            spin = sum(b["reward"][i:i + every]) / every + 1
+            fm = sum(b["learning_factor"][i:i + every]) / every
+            f.write(f"{b['t'][i + every // 2] / 60} {v} {spin} {fm}\n")
+    gnuplot(f"""set title 'seed {seed}, rewarded with pirouette: net speed, spin about the vertical less the roll, and f (10 s means)'
+set xlabel 'simulated time (min)'; set ylabel 'm/s, rad/s'; set y2label 'f'
+set y2range [0:2]; set y2tics; set ytics nomirror; set key outside bottom center horizontal; set grid ytics
+plot '{path}' using 1:2 with lines lw 1.5 lc rgb '#6699cc' title 'net speed over 10 s (m/s)', \\
+     '{path}' using 1:3 with lines lw 1.5 lc rgb '#1f4e9c' title '|w_z| - |w_xy| (rad/s)', \\
+     '{path}' using 1:4 axes x1y2 with lines lc rgb '#cc6633' title 'f (right)'
+""", "sphere_pirouette_time.png")
+
 # the planar snake's phase lag between neighbouring joints, window by window (modes.csv), under
 # the opposite coupling's two shifts and untaught, all ten held-out seeds
 def lags(d):

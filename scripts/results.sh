@@ -8,8 +8,8 @@
 # (OUT/NAME/sweep.md, sweep.csv, survival.png). BIN (default build/bin) holds the programs and
 # playful-sweep, OUT (default out/results) gets the groups' folders. --quick runs each experiment
 # for 1/30 of its time, to try the script; --only runs the named groups alone and makes anew
-# only the tables that read no other group: every other table, and every picture, stays as the
-# document has it.
+# only the tables that read no other group, and the mode pictures of the bodies those groups
+# run: every other table and picture stays as the document has it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$root/build/bin}
@@ -582,8 +582,9 @@ def lags_of(run):
 def wilcoxon_p(differences):
     # the exact two-sided p of Wilcoxon's signed-rank test: zero differences dropped, ties given
     # their mean rank; the distribution of the positive ranks' sum by counting (ranks doubled to
-    # stay whole numbers)
-    d = [x for x in differences if x != 0]
+    # stay whole numbers); the differences rounded to 12 places first, so that shares of the same
+    # window counts tie exactly whatever their rounding error
+    d = [x for x in (round(v, 12) for v in differences) if x != 0]
     n = len(d)
     if n == 0:
         return 1.0
@@ -682,6 +683,52 @@ def speed_pair_table(title, base, rows):
     lines.append("p: the exact two-sided Wilcoxon signed-rank test of the paired mean speeds (same seed).\n")
 
 @table
+def label_pair_table(title, base, rows, label, spans):
+    # the share of a mode label's windows in the unrewarded runs `base` and in each rewarded group
+    # of `rows` (name, runs on the same seeds), over each span (s) from the start: the mean over
+    # the seeds, the seeds with a window of it, the ratio of the means, the seeds with more /
+    # fewer than their unrewarded twin and the exact Wilcoxon signed-rank p of the paired shares
+    def shares(runs_, span):
+        out = {}
+        for r in runs_:
+            w = [l for start, l in windows_of(r) if start < span]
+            if w:
+                out[r.seed] = w.count(label) / len(w)
+        return out
+    if not any(shares(base, spans[0])):
+        return
+    lines.append(f"### {title}\n")
+    head = "| reward | seeds |"
+    for span in spans:
+        head += (f" `{label}`, first {span / 60:.0f} min: mean (seeds with it) | ratio | more / fewer, p |")
+    lines.append(head)
+    lines.append("|---" * (2 + 3 * len(spans)) + "|")
+    cells = {}
+    for name, runs_ in [("none", base)] + rows:
+        row = f"| {name} |"
+        for i, span in enumerate(spans):
+            v0, v1 = shares(base, span), shares(runs_, span)
+            seeds = [k for k in v1 if k in v0]
+            if i == 0:
+                row += f" {len(seeds)} |"
+            m0 = sum(v0[k] for k in seeds) / len(seeds)
+            m1 = sum(v1[k] for k in seeds) / len(seeds)
+            d = [v1[k] - v0[k] for k in seeds]
+            ratio = f"{m1 / m0:.2f}" if m0 > 0 else ("1" if m1 == 0 else "inf")
+            p = wilcoxon_p(d)
+            test = "" if runs_ is base else (f"{sum(1 for x in d if x > 0)} / {sum(1 for x in d if x < 0)}, "
+                                            + (f"p = {p:.3f}" if p >= 0.001 else "p < 0.001"))
+            row += (f" {100 * m1:.2f} % ({sum(1 for k in seeds if v1[k] > 0)}) | {'1' if runs_ is base else ratio} "
+                    f"| {test} |")
+        lines.append(row)
+    lines.append("")
+    lines.append(f"Windows of 5 s. More / fewer: seeds with a larger / smaller share of `{label}` than their unrewarded "
+                 "twin (same seed); p: the exact two-sided Wilcoxon signed-rank test of the paired shares. "
+                 + " ".join(f"The first {span / 60:.0f} minutes of a run are the {span / 60:.0f}-minute run itself."
+                            for span in spans[:-1])
+                 + " (The simulation is deterministic.)\n")
+
+@table
 def coupling_table(title, rows, note):
     # per setting: the wave windows, the direction of the joints' phase lag (> 0: each joint
     # behind the next towards the tail, so the wave runs from the tail to the head), the share of
@@ -770,6 +817,13 @@ modes_table("Modes of the sphere on the open floor without its spin friction (sp
 modes_table("Modes of the sphere on the open floor without its spin friction, rewarded for spinning "
             "(reward.kind=spin, scale 3 rad/s, average 0.01), held-out seeds 11-20 (30 minutes)",
             runs("sphere_open_spin_free", range(11, 21), kind="spin"))
+label_pair_table("Sphere on the open floor without its spin friction, rewarded with `pirouette` (reward.kind=pirouette, "
+                 "scale 1 rad/s, average 1), held-out seeds 11-30 (60 minutes)",
+                 runs("sphere_open_pirouette", range(11, 31), kind="none"),
+                 [("pirouette", runs("sphere_open_pirouette", range(11, 31), kind="pirouette"))], "pirouette", (1800, 3600))
+modes_table("Modes of the sphere on the open floor without its spin friction, rewarded with `pirouette` "
+            "(reward.kind=pirouette, scale 1 rad/s, average 1), held-out seeds 11-30 (60 minutes)",
+            runs("sphere_open_pirouette", range(11, 31), kind="pirouette"))
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
@@ -861,10 +915,26 @@ families = [("legged", "dog or hippodog", held_out + hippodog, []),
             ("sphere", "sphere", sphere, []),
             ("wheeled", "wheeled robot", wheeled, camera(1.6, 1.0)),
             ("stamper", "stamper", stamper, camera(1.2, 0.6))]
-lines.append("### Pictures of the modes\n")
+# with --only, a family none of whose groups ran keeps its line of pictures as the document has it
+pictures_title = "### Pictures of the modes"
+kept_pictures = {}
+if partial and os.path.exists(doc):
+    was_text = open(doc).read()
+    if pictures_title in was_text:
+        section = was_text.split(pictures_title, 1)[1].split("\n### ", 1)[0]
+        for family, _, _, _ in families:
+            kept_pictures[family] = " ".join(l for l in section.splitlines() if f"(images/modes/{family}_" in l)
+lines.append(pictures_title + "\n")
 lines.append("Each from the first held-out seed that shows the mode, drawn in the middle of its longest "
              "stretch of windows under that label; a mode no seed shows has no picture.\n")
 for family, body, family_runs, view in families:
+    if partial and not any(r.group in only for r in family_runs):
+        lines.append(kept_pictures.get(family, "") + "\n")
+        continue
+    # this family's pictures are drawn anew: its old ones go (a mode no seed shows now has none)
+    for old in os.listdir(modes_dir) if partial else []:
+        if old.startswith(family + "_") and old.endswith(".png"):
+            os.remove(os.path.join(modes_dir, old))
     shown = []
     labels = []
     for r in family_runs:
@@ -906,6 +976,8 @@ for family, body, family_runs, view in families:
 # the homeokinetic hexapod's falls, from 15 minutes on), then resumed for half a second with 16
 # frames a second, the eight frames tiled 4 x 2 by ffmpeg
 lines.append("### The hexapod's steps under either brain\n")
+# it reads these groups alone (not what the pictures above read)
+groups_of["### The hexapod's steps under either brain"] = {"hexapod", "hexapod_dep"}
 lines.append("Seed 11 at 10 minutes, eight frames 1/16 s apart (left to right, then the second row).\n")
 shown = []
 for group, brain in (("hexapod", "homeokinesis"), ("hexapod_dep", "DEP")):
@@ -983,7 +1055,7 @@ if partial:
     # table goes after the one it follows now; the plots keep the old pictures and add the new
     # a table counts as made now when every group it reads was run now
     made = sections(body)
-    fresh = {t: x for t, x in made if groups_of.get(t) and groups_of[t] <= only or t == "### Plots"}
+    fresh = {t: x for t, x in made if groups_of.get(t) and groups_of[t] <= only or t in ("### Plots", pictures_title)}
     merged = [(t, fresh.get(t, x)) for t, x in sections(was)]
     known = {t for t, _ in merged}
     for i, (t, x) in enumerate(made):

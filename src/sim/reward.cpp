@@ -16,11 +16,13 @@ void RewardConfig::bind(ParamTable& t, const std::string& p) {
             {"speed", RewardKind::speed},
             {"heading", RewardKind::heading},
             {"spin", RewardKind::spin},
+            {"pirouette", RewardKind::pirouette},
             {"axis", RewardKind::axis},
             {"outward", RewardKind::outward}},
            "the reward that scales the brain's learning (none: plain learning)");
   t.real(p + ".scale", scale, Range::positive(1000), "m/s or rad/s",
-         "speed, heading, spin, outward: the speed or turning rate that is worth a reward of 0");
+         "speed, heading, spin, pirouette, outward: the speed or turning rate that is worth a "
+         "reward of 0");
   t.real(p + ".direction_deg", direction_deg, {-360, 360}, "deg",
          "heading: the rewarded direction, from +x towards +y");
   t.integer(p + ".axis", axis, {0, 2}, "-", "axis: the body axis to roll about (0 x, 1 y, 2 z)");
@@ -50,6 +52,12 @@ RewardFunction make_reward(const RewardConfig& c) {
     case RewardKind::spin:
       return [s](const Experiment& e) {
         return std::abs(e.robot().main_body().angular_velocity()[2]) / s - 1;
+      };
+    case RewardKind::pirouette:
+      return [s](const Experiment& e) {
+        // the turn about the vertical less the roll about the horizontal, world frame
+        const Vec3 w = e.robot().main_body().angular_velocity();
+        return (std::abs(w[2]) - std::hypot(w[0], w[1])) / s - 1;
       };
     case RewardKind::axis: {
       const int i = c.axis;

@@ -92,6 +92,17 @@ TEST(Reward, SpinIsTheTurnAboutTheVertical) {
   EXPECT_NEAR(reward_after_step(rig), -1.0, 0.1);
 }
 
+TEST(Reward, PirouetteIsTheTurnAboutTheVerticalLessTheRoll) {
+  Rig rig(reward_of(sim::RewardKind::pirouette, 1.0));
+  rig.move({0, 0, 0}, {0, 0, 3.0});
+  EXPECT_NEAR(reward_after_step(rig), 2.0, 0.1);
+  // a roll about a horizontal axis counts against it, whichever way it turns
+  rig.move({0, 0, 0}, {-3.0, 4.0, 3.0});
+  EXPECT_NEAR(reward_after_step(rig), (3.0 - 5.0) - 1, 0.15);
+  rig.move({0, 0, 0}, {3.0, 0, 0});
+  EXPECT_NEAR(reward_after_step(rig), -4.0, 0.1);
+}
+
 TEST(Reward, AxisRewardsRollingAboutTheChosenBodyAxisOnly) {
   // the crawler starts unrotated: its body axes are the world's
   sim::RewardConfig r = reward_of(sim::RewardKind::axis);
@@ -198,4 +209,6 @@ TEST(Reward, BadSettingsAreRefusedByName) {
   EXPECT_THROW(t.set("reward.scale", "0"), InputError);
   t.set("reward.kind", "spin");
   EXPECT_EQ(r.kind, sim::RewardKind::spin);
+  t.set("reward.kind", "pirouette");
+  EXPECT_EQ(r.kind, sim::RewardKind::pirouette);
 }

@@ -18,9 +18,10 @@ enum class RewardKind {
   none,     ///< no reward: the learning factor stays 1
   speed,    ///< |v| / scale - 1: the main body's speed
   heading,  ///< (v . d) / scale - 1: its velocity along the direction d (reward.direction_deg)
-  spin,     ///< |omega_z| / scale - 1: turning about the vertical (a pirouette)
-  axis,     ///< 1 - (|w_j| + |w_k|) / (|w_i| + 0.01): rolling about body axis i (reward.axis)
-  outward   ///< v_r / scale - 1: moving away from the arena's centre (across the barrier rings)
+  spin,     ///< |omega_z| / scale - 1: turning about the vertical (the original's pirouette reward)
+  pirouette,  ///< (|omega_z| - |omega_xy|) / scale - 1: turning about the vertical, not rolling
+  axis,       ///< 1 - (|w_j| + |w_k|) / (|w_i| + 0.01): rolling about body axis i (reward.axis)
+  outward     ///< v_r / scale - 1: moving away from the arena's centre (across the barrier rings)
 };
 
 /// Parameters of the reward and of how it scales the learning (the `reward.` keys).
