@@ -503,6 +503,10 @@ barrier_table("Hippodog with shorter legs and stronger servos (dog.front_leg_len
 motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes; the hurling snake 30)",
              [r for k in kinds for r in snakes[k]])
 head_table("The hurling snake's head, held-out seeds 11-20 (30 simulated minutes)", snakes["hurling"])
+head_table("The hurling snake's head for an hour, without the model's S (controller.factorS=0, as above), "
+           "held-out seeds 11-20", runs("snake_hurling_hour", range(11, 21), factorS="0.0"))
+head_table("The hurling snake's head for an hour with the model's S (controller.factorS=1, the setting before "
+           "the second fix), held-out seeds 11-20, for comparison", runs("snake_hurling_hour", range(11, 21), factorS="1.0"))
 head_table("The hurling snake's head on the tuning seeds 1-10 (the fix was chosen on these), apart",
            runs("snake_hurling_tuning", range(1, 11)))
 head_table("The hurling snake's head before the fix (snake.neighbour_contacts=false, snake.ball_friction=0.8, "

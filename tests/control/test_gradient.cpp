@@ -1,6 +1,8 @@
 // the analytic time loop error gradient against central differences of E_lambda, xi held fixed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "playful/control/homeokinesis.hpp"
@@ -133,4 +135,31 @@ TEST(Gradient, RejectsInconsistentShapes) {
   Point p = random_point(61, 3, 2);
   EXPECT_THROW(pc::tle_gradient(p.C.transpose(), p.h, p.A, p.S, p.x, p.xi, 1e-3),
                std::invalid_argument);
+}
+
+TEST(Gradient, WithoutSTheBiasStepPointsOutOfSaturation) {
+  // with S = 0, v = C^T mu, so sum_i (dE/dh)_i / y_i = 4 mu^T C C^T mu = 4 E >= 0: the descent
+  // step on h points, weighted by 1 / y, against the outputs, out of saturation, whatever A is
+  for (std::uint64_t seed = 71; seed <= 76; ++seed) {
+    Point p = random_point(seed, 3, 2);
+    p.S.setZero();
+    const pc::TleGradient g = pc::tle_gradient(p.C, p.h, p.A, p.S, p.x, p.xi, 1e-3);
+    const Eigen::VectorXd y = (p.C * p.x + p.h).array().tanh();
+    EXPECT_NEAR((g.dE_dh.array() / y.array()).sum(), 4 * g.E, 1e-9 * std::max(1.0, g.E));
+  }
+}
+
+TEST(Gradient, TheModelsSCanTurnTheBiasStepIntoSaturation) {
+  // the hurling snake's jam (docs/bodies.md): the motor seems to do nothing (a small), the output
+  // is near saturation (y = -0.95) and the loop Jacobian is S's. With S = -0.2 the descent step on
+  // h has the sign of y and drives it deeper; with S = 0 it leads out
+  const auto one = [](double v) { return Eigen::MatrixXd::Constant(1, 1, v); };
+  const auto vec = [](double v) { return Eigen::VectorXd::Constant(1, v); };
+  const Eigen::VectorXd x = vec(0.05), xi = vec(0.01), h = vec(-2.0);
+  const double y = std::tanh(3.5 * 0.05 - 2.0);
+  const pc::TleGradient with_s = pc::tle_gradient(one(3.5), h, one(0.01), one(-0.2), x, xi, 1e-4);
+  const pc::TleGradient plain = pc::tle_gradient(one(3.5), h, one(0.01), one(0.0), x, xi, 1e-4);
+  ASSERT_LT(y, -0.9);
+  EXPECT_GT(-with_s.dE_dh(0) * y, 0.0) << "the step on h deepens the saturation";
+  EXPECT_LT(-plain.dE_dh(0) * y, 0.0) << "the step on h leaves the saturation";
 }
