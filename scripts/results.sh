@@ -707,12 +707,14 @@ def label_pair_table(title, base, rows, label, spans):
         head += (f" `{label}`, first {span / 60:.0f} min: mean (seeds with it) | ratio | more / fewer, p |")
     lines.append(head)
     lines.append("|---" * (2 + 3 * len(spans)) + "|")
-    cells = {}
     for name, runs_ in [("none", base)] + rows:
         row = f"| {name} |"
         for i, span in enumerate(spans):
             v0, v1 = shares(base, span), shares(runs_, span)
             seeds = [k for k in v1 if k in v0]
+            if not seeds:
+                row += " | | |" if i else " 0 | | | |"
+                continue
             if i == 0:
                 row += f" {len(seeds)} |"
             m0 = sum(v0[k] for k in seeds) / len(seeds)
