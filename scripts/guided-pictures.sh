@@ -122,7 +122,7 @@ def label_share(d, label):
     with open(os.path.join(d, "modes.csv"), newline="") as f:
         w = [row["label"] for row in csv.DictReader(f)]
     return w.count(label) / len(w) if w else math.nan
-held = range(11, 31)
+held = range(11, 51)
 found = [(seed, run_dir("sphere_open_pirouette", seed, kind="none"), run_dir("sphere_open_pirouette", seed, kind="pirouette"))
          for seed in held]
 if all(summary(a) and summary(b) for _, a, b in found):
@@ -131,9 +131,9 @@ if all(summary(a) and summary(b) for _, a, b in found):
     with open(path, "w") as f:
         for seed, a, b in shares:
             f.write(f"{seed} {100 * a} {100 * b}\n")
-    gnuplot(f"""set title 'sphere without spin friction on the open floor, held-out seeds 11-30, 60 min: pirouette windows'
-set xlabel 'seed'; set ylabel 'pirouette windows (%)'; set xrange [10.5:30.5]; set yrange [0:*]; set xtics 11,1,30
-set key top left; set grid ytics
+    gnuplot(f"""set title 'sphere without spin friction on the open floor, held-out seeds 11-50, 60 min: pirouette windows'
+set xlabel 'seed'; set ylabel 'pirouette windows (%)'; set xrange [10.5:50.5]; set yrange [0:*]; set xtics 11,3,50
+set key top right; set grid ytics
 plot '{path}' using ($1-0.15):2 with impulses lw 4 lc rgb '#999999' title 'unrewarded', \\
      '{path}' using ($1+0.15):3 with impulses lw 4 lc rgb '#1f4e9c' title 'rewarded (reward.kind=pirouette)'
 """, "sphere_pirouette.png")

@@ -823,13 +823,15 @@ modes_table("Modes of the sphere on the open floor without its spin friction (sp
 modes_table("Modes of the sphere on the open floor without its spin friction, rewarded for spinning "
             "(reward.kind=spin, scale 3 rad/s, average 0.01), held-out seeds 11-20 (30 minutes)",
             runs("sphere_open_spin_free", range(11, 21), kind="spin"))
-label_pair_table("Sphere on the open floor without its spin friction, rewarded with `pirouette` (reward.kind=pirouette, "
-                 "scale 1 rad/s, average 1), held-out seeds 11-30 (60 minutes)",
-                 runs("sphere_open_pirouette", range(11, 31), kind="none"),
-                 [("pirouette", runs("sphere_open_pirouette", range(11, 31), kind="pirouette"))], "pirouette", (1800, 3600))
+for first, last in ((11, 30), (31, 50), (11, 50)):
+    label_pair_table("Sphere on the open floor without its spin friction, rewarded with `pirouette` (reward.kind=pirouette, "
+                     f"scale 1 rad/s, average 1), held-out seeds {first}-{last} (60 minutes)",
+                     runs("sphere_open_pirouette", range(first, last + 1), kind="none"),
+                     [("pirouette", runs("sphere_open_pirouette", range(first, last + 1), kind="pirouette"))],
+                     "pirouette", (1800, 3600))
 modes_table("Modes of the sphere on the open floor without its spin friction, rewarded with `pirouette` "
-            "(reward.kind=pirouette, scale 1 rad/s, average 1), held-out seeds 11-30 (60 minutes)",
-            runs("sphere_open_pirouette", range(11, 31), kind="pirouette"))
+            "(reward.kind=pirouette, scale 1 rad/s, average 1), held-out seeds 11-50 (60 minutes)",
+            runs("sphere_open_pirouette", range(11, 51), kind="pirouette"))
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
