@@ -463,7 +463,8 @@ held_out = runs("dog", range(11, 31))
 tuning = runs("dog_tuning", range(1, 11))
 hippodog = runs("hippodog", range(11, 21))
 snakes = {k: runs("snake", range(11, 21), kind=k) for k in kinds if k != "hurling"}
-# the hurling snake runs for 30 minutes in a group of its own (snake_hurling.toml)
+# the hurling snake runs for 30 minutes in a group of its own (snake_hurling.toml; its head on
+# seeds 11-30, beside the other snakes on 11-20)
 snakes["hurling"] = runs("snake_hurling", range(11, 21))
 sphere = runs("sphere", range(11, 21))
 wheeled = runs("wheeled", range(11, 21))
@@ -502,7 +503,7 @@ barrier_table("Hippodog with shorter legs and stronger servos (dog.front_leg_len
               runs("hippodog_short_legs_fine", range(11, 21)))
 motion_table("Snakes on a flat floor, seeds 11-20 (5 simulated minutes; the hurling snake 30)",
              [r for k in kinds for r in snakes[k]])
-head_table("The hurling snake's head, held-out seeds 11-20 (30 simulated minutes)", snakes["hurling"])
+head_table("The hurling snake's head, held-out seeds 11-30 (30 simulated minutes)", runs("snake_hurling", range(11, 31)))
 head_table("The hurling snake's head for an hour, without the model's S (controller.factorS=0, as above), "
            "held-out seeds 11-20", runs("snake_hurling_hour", range(11, 21), factorS="0.0"))
 head_table("The hurling snake's head for an hour with the model's S (controller.factorS=1, the setting before "
