@@ -137,7 +137,9 @@ set key top right; set grid ytics
 plot '{path}' using ($1-0.15):2 with impulses lw 4 lc rgb '#999999' title 'unrewarded', \\
      '{path}' using ($1+0.15):3 with impulses lw 4 lc rgb '#1f4e9c' title 'rewarded (reward.kind=pirouette)'
 """, "sphere_pirouette.png")
-    seed, _, d = max(found, key=lambda x: label_share(x[2], "pirouette"))
+    # the rewarded seed with the most pirouette windows, from the shares just read
+    best = max(range(len(found)), key=lambda i: shares[i][2])
+    seed, d = found[best][0], found[best][2]
     b = series(d, ["body_x", "body_y", "reward", "learning_factor"])
     every = 200
     path = os.path.join(tmp, "pirouette_time.dat")
