@@ -3,6 +3,7 @@
 // bit, bad input, and a step that allocates nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -188,12 +189,16 @@ TEST(Dep, InspectablesNameWhatTheyHold) {
   const auto& names = brain.inspectable_names();
   std::vector<double> v(names.size());
   brain.inspectables(v);
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == "C[1][1]") EXPECT_EQ(v[k], brain.C()(1, 1));
-    if (names[k] == "Cupd[0][1]") EXPECT_EQ(v[k], brain.C_upd()(0, 1));
-    if (names[k] == "h[1]") EXPECT_EQ(v[k], brain.h()(1));
-    if (names[k] == "M[0][0]") EXPECT_EQ(v[k], brain.M()(0, 0));
-  }
+  // the value under a name; a name that is missing fails the test
+  const auto value = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return it == names.end() ? std::nan("") : v[static_cast<std::size_t>(it - names.begin())];
+  };
+  EXPECT_EQ(value("C[1][1]"), brain.C()(1, 1));
+  EXPECT_EQ(value("Cupd[0][1]"), brain.C_upd()(0, 1));
+  EXPECT_EQ(value("h[1]"), brain.h()(1));
+  EXPECT_EQ(value("M[0][0]"), brain.M()(0, 0));
   EXPECT_EQ(names[0], "norming");
   EXPECT_NEAR(v[0], (brain.C_upd() * brain.M().transpose()).norm(), 1e-12);
 }
