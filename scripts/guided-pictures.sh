@@ -115,8 +115,9 @@ plot '{path}' using 1:2 with lines lw 1.5 lc rgb '#6699cc' title 'unrewarded', \
 """, "sphere_speed_time.png")
 
 # the sphere without its spin friction rewarded with `pirouette` on the open floor: each held-out
-# seed's share of `pirouette` windows over the hour, unrewarded and rewarded; then the rewarded
-# seed with the most of them over time (its ground speed, its spin about the vertical less its
+# seed's share of `pirouette` windows over the hour, unrewarded, rewarded with `pirouette` and (when
+# its group has run) with the original's `spin`; then the `pirouette`-rewarded seed with the most
+# of them over time (its ground speed, its spin about the vertical less its
 # roll, which is r + 1 at scale 1, and the learning factor f)
 def label_share(d, label):
     with open(os.path.join(d, "modes.csv"), newline="") as f:
@@ -125,17 +126,22 @@ def label_share(d, label):
 held = range(11, 51)
 found = [(seed, run_dir("sphere_open_pirouette", seed, kind="none"), run_dir("sphere_open_pirouette", seed, kind="pirouette"))
          for seed in held]
+spun = [run_dir("sphere_open_spin_hour", seed) for seed in held]
+spun = spun if all(summary(d) for d in spun) else None
 if all(summary(a) and summary(b) for _, a, b in found):
     path = os.path.join(tmp, "pirouette.dat")
     shares = [(seed, label_share(a, "pirouette"), label_share(b, "pirouette")) for seed, a, b in found]
     with open(path, "w") as f:
-        for seed, a, b in shares:
-            f.write(f"{seed} {100 * a} {100 * b}\n")
+        for i, (seed, a, b) in enumerate(shares):
+            c = 100 * label_share(spun[i], "pirouette") if spun else math.nan
+            f.write(f"{seed} {100 * a} {100 * b} {c}\n")
+    spin_bars = (f", \\\n     '{path}' using ($1+0.25):4 with impulses lw 3 lc rgb '#cc6633' "
+                 "title 'rewarded with the original spin (reward.kind=spin)'") if spun else ""
     gnuplot(f"""set title 'sphere without spin friction on the open floor, held-out seeds 11-50, 60 min: pirouette windows'
 set xlabel 'seed'; set ylabel 'pirouette windows (%)'; set xrange [10.5:50.5]; set yrange [0:*]; set xtics 11,3,50
 set key top right; set grid ytics
-plot '{path}' using ($1-0.15):2 with impulses lw 4 lc rgb '#999999' title 'unrewarded', \\
-     '{path}' using ($1+0.15):3 with impulses lw 4 lc rgb '#1f4e9c' title 'rewarded (reward.kind=pirouette)'
+plot '{path}' using ($1-0.25):2 with impulses lw 3 lc rgb '#999999' title 'unrewarded', \\
+     '{path}' using 1:3 with impulses lw 3 lc rgb '#1f4e9c' title 'rewarded with pirouette (reward.kind=pirouette)'{spin_bars}
 """, "sphere_pirouette.png")
     # the rewarded seed with the most pirouette windows, from the shares just read
     best = max(range(len(found)), key=lambda i: shares[i][2])

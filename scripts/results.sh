@@ -825,14 +825,20 @@ modes_table("Modes of the sphere on the open floor without its spin friction, re
             "(reward.kind=spin, scale 3 rad/s, average 0.01), held-out seeds 11-20 (30 minutes)",
             runs("sphere_open_spin_free", range(11, 21), kind="spin"))
 for first, last in ((11, 30), (31, 50), (11, 50)):
+    seeds_ = range(first, last + 1)
     label_pair_table("Sphere on the open floor without its spin friction, rewarded with `pirouette` (reward.kind=pirouette, "
-                     f"scale 1 rad/s, average 1), held-out seeds {first}-{last} (60 minutes)",
-                     runs("sphere_open_pirouette", range(first, last + 1), kind="none"),
-                     [("pirouette", runs("sphere_open_pirouette", range(first, last + 1), kind="pirouette"))],
+                     "scale 1 rad/s, average 1) and with the original's `spin` (reward.kind=spin, scale 3 rad/s, average 1), "
+                     f"held-out seeds {first}-{last} (60 minutes)",
+                     runs("sphere_open_pirouette", seeds_, kind="none"),
+                     [("pirouette", runs("sphere_open_pirouette", seeds_, kind="pirouette")),
+                      ("spin", runs("sphere_open_spin_hour", seeds_))],
                      "pirouette", (1800, 3600))
 modes_table("Modes of the sphere on the open floor without its spin friction, rewarded with `pirouette` "
             "(reward.kind=pirouette, scale 1 rad/s, average 1), held-out seeds 11-50 (60 minutes)",
             runs("sphere_open_pirouette", range(11, 51), kind="pirouette"))
+modes_table("Modes of the sphere on the open floor without its spin friction, rewarded with the original's `spin` "
+            "(reward.kind=spin, scale 3 rad/s, average 1), held-out seeds 11-50 (60 minutes)",
+            runs("sphere_open_spin_hour", range(11, 51)))
 modes_table("Modes of the wheeled robot, seeds 11-20 (5 minutes)", wheeled)
 modes_table("Modes of the rocking stamper, seeds 11-20 (10 minutes)", stamper)
 
