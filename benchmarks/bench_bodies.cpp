@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "playful/physics/bodies/dog.hpp"
-#include "playful/physics/bodies/snake.hpp"
-#include "playful/physics/bodies/sphere.hpp"
-#include "playful/physics/bodies/wheeled.hpp"
+#include "playful/robots/dog/dog.hpp"
+#include "playful/robots/snake/snake.hpp"
+#include "playful/robots/sphere/sphere.hpp"
+#include "playful/robots/wheeled/wheeled.hpp"
 
 namespace {
 

@@ -27,13 +27,13 @@
 #include <vector>
 
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/dog.hpp"
-#include "playful/physics/bodies/snake.hpp"
-#include "playful/sim/brains.hpp"
-#include "playful/sim/experiment.hpp"
-#include "playful/sim/metrics.hpp"
-#include "playful/sim/presets.hpp"
-#include "playful/sim/recorder.hpp"
+#include "playful/robots/dog/dog.hpp"
+#include "playful/robots/snake/snake.hpp"
+#include "playful/sim/analysis/metrics.hpp"
+#include "playful/sim/app/presets.hpp"
+#include "playful/sim/core/brains.hpp"
+#include "playful/sim/core/experiment.hpp"
+#include "playful/sim/output/recorder.hpp"
 
 namespace {
 

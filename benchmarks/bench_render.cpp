@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/dog.hpp"
 #include "playful/render/render.hpp"
+#include "playful/robots/dog/dog.hpp"
 
 namespace {
 

@@ -8,12 +8,12 @@
 
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/crawler.hpp"
 #include "playful/physics/world.hpp"
 #include "playful/render/config.hpp"
-#include "playful/sim/brains.hpp"
-#include "playful/sim/experiment.hpp"
-#include "playful/sim/program.hpp"
+#include "playful/robots/crawler/crawler.hpp"
+#include "playful/sim/app/program.hpp"
+#include "playful/sim/core/brains.hpp"
+#include "playful/sim/core/experiment.hpp"
 
 using namespace playful;
 

@@ -8,10 +8,10 @@
 
 #include "playful/control/homeokinesis.hpp"
 #include "playful/physics/arena.hpp"
-#include "playful/physics/bodies/crawler.hpp"
-#include "playful/sim/brains.hpp"
-#include "playful/sim/checkpoint.hpp"
-#include "playful/sim/experiment.hpp"
+#include "playful/robots/crawler/crawler.hpp"
+#include "playful/sim/core/brains.hpp"
+#include "playful/sim/core/experiment.hpp"
+#include "playful/sim/output/checkpoint.hpp"
 
 using namespace playful;
 

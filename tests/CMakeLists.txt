@@ -2,14 +2,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(PLAYFUL_TEST_LAYERS base control physics render sim)
+# base, control and render tests link their layer alone, which shows it needs nothing above it;
+# physics tests add the bodies (robots/) they build; the tests of the sim layers and the robots
+# link the whole library
+set(PLAYFUL_TEST_LAYERS base control physics render core analysis output app robots)
 foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   foreach(src IN LISTS tests)
     get_filename_component(name ${src} NAME_WE)
     set(target ${layer}_${name})
     add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE playful::${layer} GTest::gtest GTest::gtest_main)
+    if(layer MATCHES "^(base|control|render)$")
+      target_link_libraries(${target} PRIVATE playful::${layer})
+    elseif(layer STREQUAL "physics")
+      target_link_libraries(${target} PRIVATE playful::physics playful::bodies)
+    else()
+      target_link_libraries(${target} PRIVATE playful::playful)
+    endif()
+    target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
     # a test may include its layer's internal headers as "<layer>/<header>"
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     # the base layer's tests include its internal JSON reader, which needs nlohmann-json, and

@@ -24,10 +24,10 @@
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 #include "playful/render/renderer.hpp"
-#include "playful/sim/checkpoint.hpp"
-#include "playful/sim/programs.hpp"
-#include "playful/sim/recorder.hpp"
-#include "playful/sim/reward.hpp"
+#include "playful/sim/app/programs.hpp"
+#include "playful/sim/core/reward.hpp"
+#include "playful/sim/output/checkpoint.hpp"
+#include "playful/sim/output/recorder.hpp"
 
 namespace py = pybind11;
 using namespace playful;

@@ -1,6 +1,6 @@
 // crawler: the smallest experiment. Three capsules on two servos lie on a flat floor, wired to
 // the homeokinetic brain; left alone, the resting chain starts to wriggle.
-#include <playful/sim/programs.hpp>
+#include <playful/sim/app/programs.hpp>
 
 // the set-up (world, body, arena, brain, their defaults and the metrics) is in the library,
 // sim::bundled_program("crawler") in src/sim/programs/, which the Python module builds too

@@ -2,7 +2,7 @@
 // --set snake.kind=planar|servo3d|flatfoot|hurling: the planar and 3D servo snakes, the
 // flat-footed snake and the hurling snake (balls pushed at the head). The paper reports
 // coiling, hurling and jumping modes; summary.json reports how far and how fast it went.
-#include <playful/sim/programs.hpp>
+#include <playful/sim/app/programs.hpp>
 
 // the set-up (world, body, arena, brain, their defaults and the metrics) is in the library,
 // sim::bundled_program("snake") in src/sim/programs/, which the Python module builds too

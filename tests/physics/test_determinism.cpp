@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "playful/physics/bodies/crawler.hpp"
+#include "playful/robots/crawler/crawler.hpp"
 
 using namespace playful;
 using namespace playful::physics;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "playful/physics/bodies/crawler.hpp"
+#include "playful/robots/crawler/crawler.hpp"
 
 using namespace playful;
 using namespace playful::physics;

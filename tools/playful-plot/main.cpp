@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <playful/playful.hpp>
-#include <playful/sim/replot.hpp>
+#include <playful/sim/output/replot.hpp>
 
 int main(int argc, char** argv) {
   CLI::App app("remakes the plots of a playful run from its series.csv", "playful-plot");

@@ -1,0 +1,62 @@
+// checkpoint.hpp: a run's complete state at one control step, written by --checkpoint-every as
+// checkpoint.json and read by --resume. A resumed run continues bit for bit: the world (bodies,
+// servo targets, ODE's random state, the collision order), the loop (step count, hold, noise
+// generator and means), the controller (its state_json) and the recorder's row schedule are all
+// saved exactly. The metrics are not saved: a resumed run's metrics describe the resumed part.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "playful/params.hpp"
+#include "playful/physics/world.hpp"
+#include "playful/sim/core/experiment.hpp"
+
+namespace playful::sim {
+
+/// What checkpoint.json holds.
+struct Checkpoint {
+  std::string program;     ///< the program that wrote it
+  std::uint64_t seed = 0;  ///< its --seed
+  std::vector<std::pair<std::string, std::string>>
+      parameters;                    ///< every parameter as exact text, in table order
+  std::string robot;                 ///< the robot's name
+  std::vector<std::string> sensors;  ///< the robot's sensor names
+  std::vector<std::string> motors;   ///< the robot's motor names
+  physics::WorldState world;         ///< the world's state
+  ExperimentState experiment;        ///< the loop's state
+  std::string controller;            ///< the controller's state_json() text
+  double next_record = 0;            ///< simulated time of the recorder's next row, s
+  bool row_at_checkpoint = false;    ///< the recorder wrote a row at the checkpoint's step
+};
+
+/// The current state of a run.
+Checkpoint capture_checkpoint(const Experiment& experiment, const std::string& program,
+                              std::uint64_t seed, const ParamTable& params, double next_record,
+                              bool row_at_checkpoint);
+
+/// The checkpoint as JSON text (doubles in shortest round-trip form).
+std::string checkpoint_json(const Checkpoint& checkpoint);
+
+/// Reads checkpoint_json() text; throws InputError naming `source` and what is wrong (not JSON,
+/// a missing or mistyped member, a wrong length, a value that is not finite).
+Checkpoint parse_checkpoint(const std::string& text, const std::string& source);
+
+/// Reads a checkpoint file; throws InputError when it cannot be read or is malformed.
+Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+/// Throws InputError naming the first difference between the checkpoint and this run: the
+/// program, the seed or a parameter's value.
+void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& program,
+                          std::uint64_t seed, const ParamTable& params, const std::string& source);
+
+/// Checks the robot's name, sensors and motors against the checkpoint, then restores the world,
+/// the controller and the loop. Throws InputError on a mismatch (before changing anything when
+/// the robot differs).
+void restore_checkpoint(const Checkpoint& checkpoint, Experiment& experiment,
+                        const std::string& source);
+
+}  // namespace playful::sim

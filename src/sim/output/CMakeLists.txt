@@ -1,0 +1,25 @@
+# playful::output: what a run writes: series.csv, checkpoint.json, the replay, the frames and the
+# video with the brain panel, the gnuplot plots, summary.json. zlib, nlohmann-json, the viewer's
+# files from web/.
+file(GLOB PLAYFUL_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+playful_layer(output ${PLAYFUL_OUTPUT_SOURCES})
+target_link_libraries(playful_output PUBLIC playful_analysis playful_render
+                      PRIVATE playful_base nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
+# internal headers of the layers below, included as "base/...", "sim/..."
+target_include_directories(playful_output PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# the replay viewer's page and script, embedded from web/ (docs/viewer.md)
+set(PLAYFUL_REPLAY_WEB ${CMAKE_CURRENT_BINARY_DIR}/replay_web.cpp)
+add_custom_command(
+  OUTPUT ${PLAYFUL_REPLAY_WEB}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${PLAYFUL_REPLAY_WEB} -DHTML=${PROJECT_SOURCE_DIR}/web/index.html
+          -DJS=${PROJECT_SOURCE_DIR}/web/viewer.js -P ${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/viewer.js
+          ${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake
+  COMMENT "Embedding the replay viewer")
+target_sources(playful_output PRIVATE ${PLAYFUL_REPLAY_WEB})
+# three.js' CommonJS build, copied into every replay; scripts/install-web.sh installs it there
+# ($PLAYFUL_THREE_JS overrides it at run time)
+set(PLAYFUL_THREE_JS "${PROJECT_SOURCE_DIR}/build/web/node_modules/three/build/three.cjs"
+    CACHE FILEPATH "three.js' CommonJS build that --replay copies (build/three.cjs of npm's three)")
+set_property(SOURCE replay.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PLAYFUL_THREE_JS="${PLAYFUL_THREE_JS}")

@@ -1,0 +1,214 @@
+// checkpoints: a restored run continues bit for bit with both steppers; bad checkpoint text is
+// rejected with InputError naming what is wrong
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "playful/physics/arena.hpp"
+#include "playful/robots/crawler/crawler.hpp"
+#include "playful/sim/core/brains.hpp"
+#include "playful/sim/core/experiment.hpp"
+#include "playful/sim/output/checkpoint.hpp"
+
+using namespace playful;
+
+namespace {
+
+// a crawler in a walled square (walls give contacts with static geoms), all parameters bound
+struct Rig {
+  Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0,
+      const sim::ExperimentConfig& loop = {}) {
+    world_cfg.stepper = stepper;
+    exp_cfg = loop;
+    brain.kind = kind;
+    exp_cfg.hold_time = hold;
+    exp_cfg.control_interval = 2;
+    world_cfg.bind(params);
+    brain.bind(params);
+    exp_cfg.bind(params);
+    world = std::make_unique<physics::World>(world_cfg, 5);
+    arena = std::make_unique<physics::WalledSquare>(*world, physics::WalledSquareConfig{});
+    robot = std::make_unique<physics::Crawler>(*world, physics::CrawlerConfig{});
+    controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), brain);
+    experiment =
+        std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
+  }
+  void run(int steps) {
+    for (int i = 0; i < steps; ++i) experiment->step();
+  }
+  std::string checkpoint() const {
+    return sim::checkpoint_json(
+        sim::capture_checkpoint(*experiment, "test", 5, params, 0.0, false));
+  }
+  physics::WorldConfig world_cfg;
+  sim::BrainConfig brain;
+  sim::ExperimentConfig exp_cfg;
+  ParamTable params;
+  std::unique_ptr<physics::World> world;
+  std::unique_ptr<physics::WalledSquare> arena;
+  std::unique_ptr<physics::Crawler> robot;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+// runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
+// runs `after` steps; both hashes and the controllers' states must agree exactly
+void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before,
+                          int after, const sim::ExperimentConfig& loop = {}) {
+  Rig a(stepper, kind, hold, loop);
+  a.run(before);
+  const std::string text = a.checkpoint();
+  const double saved_time = a.world->time();
+  a.run(after);
+
+  Rig b(stepper, kind, hold, loop);
+  sim::restore_checkpoint(sim::parse_checkpoint(text, "test"), *b.experiment, "test");
+  EXPECT_EQ(b.world->time(), saved_time);
+  b.run(after);
+  EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
+  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+  EXPECT_EQ(a.world->time(), b.world->time());
+  EXPECT_EQ(a.experiment->control_steps(), b.experiment->control_steps());
+
+  // a rig that was not restored differs: the comparison can fail
+  Rig c(stepper, kind, hold, loop);
+  c.run(after);
+  EXPECT_NE(a.world->state_hash(), c.world->state_hash());
+}
+
+}  // namespace
+
+TEST(Checkpoint, QuickStepContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 300, 300);
+}
+
+TEST(Checkpoint, DenseStepContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::step, sim::BrainKind::homeokinesis, 0, 300, 300);
+}
+
+TEST(Checkpoint, SineControllerContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::sine, 0, 250, 250);
+}
+
+TEST(Checkpoint, HoldIsReleasedOrKeptAsSaved) {
+  // saved while held (hold 4 s, saved at 2 s) and after the release (hold 1 s)
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 4.0, 100, 250);
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 1.0, 100, 250);
+}
+
+// a cross-motor coupling with a delay: its remembered commands are saved and read back
+sim::ExperimentConfig delayed_coupling() {
+  sim::ExperimentConfig e;
+  e.guide.coupling = sim::CouplingKind::shift;
+  e.guide.delay = 5;
+  e.guide.gain = 3;
+  e.guide.threshold = 0;
+  return e;
+}
+
+// the behaviour memory with short windows, so that it keeps and replays within the run
+sim::ExperimentConfig short_memory() {
+  sim::ExperimentConfig e;
+  e.reward.kind = sim::RewardKind::speed;
+  e.reward.scale = 0.05;
+  e.memory.enabled = true;
+  e.memory.window = 10;
+  e.memory.warmup = 3;
+  e.memory.gain = 2;
+  e.memory.explore = 0.5;
+  return e;
+}
+
+TEST(Checkpoint, RunWithTheBehaviourMemoryContinuesBitForBit) {
+  // saved in the middle of a window, with snapshots kept and replayed before and after
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 305, 300,
+                       short_memory());
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, short_memory());
+  a.run(305);
+  ASSERT_NE(a.experiment->memory(), nullptr);
+  EXPECT_GT(a.experiment->memory()->kept(), 0);
+  EXPECT_GT(a.experiment->memory()->replay_windows(), 0);
+  const std::string text = a.checkpoint();
+  EXPECT_NE(text.find("\"memory\""), std::string::npos);
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+}
+
+TEST(Checkpoint, CoupledRunContinuesBitForBit) {
+  expect_bit_identical(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, 300, 300,
+                       delayed_coupling());
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
+  a.run(50);
+  const std::string text = a.checkpoint();
+  EXPECT_NE(text.find("coupling_history"), std::string::npos);
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+}
+
+TEST(Checkpoint, TextRoundTrips) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  a.run(50);
+  const std::string text = a.checkpoint();
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+}
+
+TEST(Checkpoint, RejectsGarbageTruncationAndWrongShapes) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  a.run(20);
+  const std::string text = a.checkpoint();
+  auto rejects = [](const std::string& t, const std::string& needle) {
+    try {
+      sim::parse_checkpoint(t, "f");
+      ADD_FAILURE() << "accepted, expected an error naming " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  rejects("", "not valid JSON");
+  rejects("garbage", "not valid JSON");
+  rejects(text.substr(0, text.size() / 2), "truncated");
+  rejects("[1, 2]", "not an object");
+  rejects("{}", "'format' is missing");
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.rfind(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  rejects(replaced("\"quaternion\": [", "\"quaternion\": [1, "), "quaternion");
+  rejects(replaced("\"seed\": 5", "\"seed\": -5"), "seed");
+  rejects(replaced("\"version\": 1", "\"version\": 9"), "version");
+  rejects(replaced("\"position\": [", "\"position\": [\"x\", "), "position");
+
+  // restoring checks the sizes against the rig
+  Rig b(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  auto c = sim::parse_checkpoint(text, "f");
+  c.world.bodies.pop_back();
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.sensors[0] = "other";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.world.geom_order[0] = c.world.geom_order[1];
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.experiment.noise_rng = "1 2 3";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+  c = sim::parse_checkpoint(text, "f");
+  c.controller = "{\"format\": \"playful.homeokinesis.state\"}";
+  EXPECT_THROW(sim::restore_checkpoint(c, *b.experiment, "f"), InputError);
+}
+
+TEST(Checkpoint, ChecksProgramSeedAndParameters) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  const auto c = sim::parse_checkpoint(a.checkpoint(), "f");
+  EXPECT_NO_THROW(sim::check_checkpoint_run(c, "test", 5, a.params, "f"));
+  EXPECT_THROW(sim::check_checkpoint_run(c, "other", 5, a.params, "f"), InputError);
+  EXPECT_THROW(sim::check_checkpoint_run(c, "test", 6, a.params, "f"), InputError);
+  a.params.set("world.gravity", "9");
+  try {
+    sim::check_checkpoint_run(c, "test", 5, a.params, "f");
+    ADD_FAILURE() << "a changed parameter was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.gravity"), std::string::npos) << e.what();
+  }
+}
