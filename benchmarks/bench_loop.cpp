@@ -33,6 +33,8 @@
 #include "playful/sim/app/presets.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/mechanisms.hpp"
+#include "playful/sim/core/memory.hpp"
 #include "playful/sim/output/recorder.hpp"
 
 namespace {
@@ -186,6 +188,7 @@ struct LongSnake {
   ph::SnakeConfig snake_config;
   sim::BrainConfig brain_config;
   sim::ExperimentConfig experiment_config;
+  sim::MechanismsConfig mechanisms;
   std::unique_ptr<ph::World> world;
   std::unique_ptr<ph::FlatFloor> floor;
   std::unique_ptr<ph::Snake> snake;
@@ -197,17 +200,17 @@ struct LongSnake {
   explicit LongSnake(int guide = 0) {
     sim::long_snake_setup(world_config, snake_config, brain_config, experiment_config);
     if (guide == 1) {
-      experiment_config.guide.coupling = sim::CouplingKind::shift;
-      experiment_config.guide.delay = 25;
-      experiment_config.guide.gain = 5;
+      mechanisms.guide.coupling = sim::CouplingKind::shift;
+      mechanisms.guide.delay = 25;
+      mechanisms.guide.gain = 5;
     }
     if (guide >= 2) {
-      experiment_config.reward.kind = sim::RewardKind::speed;
-      experiment_config.reward.scale = 0.05;
+      mechanisms.reward.kind = sim::RewardKind::speed;
+      mechanisms.reward.scale = 0.05;
     }
     if (guide == 3) {
-      experiment_config.memory.enabled = true;
-      experiment_config.memory.gain = 1;
+      mechanisms.memory.enabled = true;
+      mechanisms.memory.gain = 1;
     }
     world = std::make_unique<ph::World>(world_config, 1);
     floor = std::make_unique<ph::FlatFloor>(*world);
@@ -215,6 +218,7 @@ struct LongSnake {
     brain = sim::make_brain(snake->sensor_count(), snake->motor_count(), brain_config);
     experiment = std::make_unique<sim::Experiment>(*world, *snake, *brain, floor.get(),
                                                    experiment_config, 1);
+    mechanisms.add_hooks(*experiment, 1);
   }
   double control_period() const { return experiment->control_period(); }
 };
@@ -253,9 +257,11 @@ void BM_LongSnakeControlStep(benchmark::State& state) {
     state.counters["x_realtime"] =
         benchmark::Counter(s.control_period(), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["contacts"] = s.world->last_contacts();
-    if (const auto* m = s.experiment->memory())
+    if (const auto* hook = s.experiment->find<sim::MemoryHook>()) {
+      const auto& m = hook->memory();
       state.counters["replayed"] =
-          m->windows() > 0 ? static_cast<double>(m->replay_windows()) / m->windows() : 0.0;
+          m.windows() > 0 ? static_cast<double>(m.replay_windows()) / m.windows() : 0.0;
+    }
     series.finish();
   }
   std::filesystem::remove(file);

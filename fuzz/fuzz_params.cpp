@@ -14,6 +14,7 @@
 #include "playful/sim/app/program.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/mechanisms.hpp"
 
 using namespace playful;
 
@@ -24,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   physics::FloorConfig floor;
   sim::BrainConfig brain;
   sim::ExperimentConfig experiment;
+  sim::MechanismsConfig mechanisms;
   render::RenderConfig render;
   render::CameraConfig camera;
   render::VideoConfig video;
@@ -33,6 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   floor.bind(table, "arena");
   brain.bind(table);
   experiment.bind(table);
+  mechanisms.bind(table);
   render.bind(table, "render");
   camera.bind(table, "camera");
   video.bind(table, "video");
@@ -73,6 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     body.validate();
     brain.validate();
     experiment.validate();
+    mechanisms.validate();
     render.validate();
     camera.validate();
     video.validate();

@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // the brain's own state file
   try {
     auto brain = control::Homeokinesis::from_state_json(text, "fuzz");
-    rig.controller->restore_state_json(brain.state_json());
+    control::capability<control::Savable>(*rig.controller)->restore_state_json(brain.state_json());
   } catch (const InputError&) {
   }
   // a checkpoint, restored into the rig when it parses

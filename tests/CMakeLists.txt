@@ -26,6 +26,9 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
     # read gzip files back with zlib's own reader
     if(layer STREQUAL "base")
       target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+    elseif(layer STREQUAL "output")
+      # the checkpoint tests edit checkpoint.json
+      target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
     endif()
     target_compile_definitions(${target} PRIVATE
       PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -25,6 +25,8 @@
 #include "playful/errors.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/sim/app/programs.hpp"
+#include "playful/sim/core/guide.hpp"
+#include "playful/sim/core/memory.hpp"
 #include "playful/sim/core/reward.hpp"
 #include "playful/sim/output/checkpoint.hpp"
 #include "playful/sim/output/recorder.hpp"
@@ -279,7 +281,8 @@ class PyExperiment {
     BusyGuard guard(busy_);
     auto c = sim::capture_checkpoint(e(), info_.name, seed_, program_.params(),
                                      e().time() + sim::RunOptions{}.record_interval, true);
-    c.controller = brain_->state_json();
+    const auto* savable = control::capability<const control::Savable>(*brain_);
+    c.controller = savable ? savable->state_json() : "{}";
     base::write_file_atomically(path, sim::checkpoint_json(c));
   }
 
@@ -324,17 +327,31 @@ class PyExperiment {
   // fn(experiment) -> reward after each step, or None for the configured reward (reward.*)
   void set_reward(const py::object& fn) {
     BusyGuard guard(busy_);
+    const sim::RewardConfig& config = parts_.mechanisms.reward;
+    sim::RewardFunction reward;
     if (fn.is_none()) {
-      e().set_reward(sim::make_reward(e().config().reward));
+      reward = sim::make_reward(config);
     } else {
       if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_reward: not callable");
-      auto reward = std::make_shared<PythonFunction>(fn);
-      e().set_reward([this, reward](const sim::Experiment&) {
+      auto python = std::make_shared<PythonFunction>(fn);
+      reward = [this, python](const sim::Experiment&) {
         py::gil_scoped_acquire gil;
-        const double r = (*reward)(self()).cast<double>();
+        const double r = (*python)(self()).cast<double>();
         if (!std::isfinite(r)) throw NumericalError("reward: the Python reward is not finite");
         return r;
-      });
+      };
+    }
+    // the reward hook takes the function, comes with it or goes without one
+    auto* hook = e().find<sim::RewardHook>();
+    if (reward && hook) {
+      hook->set_function(std::move(reward));
+    } else if (reward) {
+      e().add_hook(std::make_unique<sim::RewardHook>(config, std::move(reward)));
+    } else if (hook) {
+      if (e().find<sim::MemoryHook>())
+        throw InputError(
+            "memory.enabled: the behaviour memory needs a reward; it cannot be removed");
+      e().remove_hook(sim::RewardHook::kName);
     }
     // the reward's columns come and go with it
     columns_ = sim::series_columns(e());
@@ -346,20 +363,31 @@ class PyExperiment {
   void set_teacher(const py::object& fn, double gain) {
     BusyGuard guard(busy_);
     if (fn.is_none()) {
-      e().set_teacher({});
+      e().remove_hook(sim::TeacherHook::kName);
       return;
     }
     if (!PyCallable_Check(fn.ptr())) throw py::type_error("set_teacher: not callable");
     if (!std::isfinite(gain) || gain < 0)
       throw py::value_error("set_teacher: gain " + format_real(gain) + " is not a number >= 0");
     auto teacher = std::make_shared<PythonFunction>(fn);
-    e().set_teacher([this, teacher, gain](const sim::Experiment&, std::span<double> target) {
-      py::gil_scoped_acquire gil;
-      const py::object result = (*teacher)(self());
-      if (result.is_none()) return 0.0;
-      motor_values(result, target, "teacher");
-      return gain;
-    });
+    // the teacher runs after the other hooks and replaces their teaching
+    e().remove_hook(sim::TeacherHook::kName);
+    e().add_hook(std::make_unique<sim::TeacherHook>(
+        [this, teacher, gain](const sim::Experiment&, std::span<double> target) {
+          py::gil_scoped_acquire gil;
+          const py::object result = (*teacher)(self());
+          if (result.is_none()) return 0.0;
+          motor_values(result, target, "teacher");
+          return gain;
+        }));
+  }
+
+  // the hook whose teaching the brain got before the last step: the teacher's, the coupling's
+  // or the memory's; null without one
+  const sim::TeachingHook* teaching() const {
+    if (const auto* t = e().find<sim::TeacherHook>()) return t;
+    if (const auto* c = e().find<sim::CouplingHook>()) return c;
+    return e().find<sim::MemoryHook>();
   }
 
   // the existing Python object of this experiment, not a new one (GIL held by the caller)
@@ -549,7 +577,11 @@ PYBIND11_MODULE(_playful, m) {
           },
           "the inverse model (m, n) (dep)")
       .def(
-          "state_json", [](const BrainView& b) { return b.owner->brain().state_json(); },
+          "state_json",
+          [](const BrainView& b) {
+            const auto* s = control::capability<const control::Savable>(b.owner->brain());
+            return s ? s->state_json() : std::string("{}");
+          },
           "everything the brain has learned, as the JSON text a checkpoint holds");
 
   py::class_<PyExperiment>(m, "Experiment", "a bundled program's experiment (playful.Experiment)")
@@ -606,19 +638,29 @@ PYBIND11_MODULE(_playful, m) {
           },
           "the main body's angular velocity, (3,) rad/s, world frame")
       .def_property_readonly(
-          "rewarded", [](const PyExperiment& x) { return x.e().rewarded(); },
+          "rewarded",
+          [](const PyExperiment& x) { return x.e().find<sim::RewardHook>() != nullptr; },
           "True when a reward scales the learning")
       .def_property_readonly(
-          "reward", [](const PyExperiment& x) { return x.e().reward(); },
+          "reward",
+          [](const PyExperiment& x) {
+            const auto* r = x.e().find<sim::RewardHook>();
+            return r ? r->reward() : 0.0;
+          },
           "the reward of the last step (0 without one)")
       .def_property_readonly(
-          "learning_factor", [](const PyExperiment& x) { return x.e().learning_factor(); },
+          "learning_factor",
+          [](const PyExperiment& x) {
+            const auto* r = x.e().find<sim::RewardHook>();
+            return r ? r->factor() : 1.0;
+          },
           "the factor on the brain's next learning step: 1 - reward.gain tanh(mean reward)")
       .def_property_readonly(
           "memory",
           [](const PyExperiment& x) -> py::object {
-            const auto* memory = x.e().memory();
-            if (!memory) return py::none();
+            const auto* hook = x.e().find<sim::MemoryHook>();
+            if (!hook) return py::none();
+            const auto* memory = &hook->memory();
             py::dict d;
             d["windows"] = memory->windows();
             d["replay_windows"] = memory->replay_windows();
@@ -656,11 +698,19 @@ PYBIND11_MODULE(_playful, m) {
       .def("set_teacher", &PyExperiment::set_teacher, py::arg("fn"), py::arg("gain") = 1.0,
            "teaches the brain fn(experiment) -> motor target or None before each step at gain")
       .def_property_readonly(
-          "teaching_gain", [](const PyExperiment& x) { return x.e().teaching_gain(); },
+          "teaching_gain",
+          [](const PyExperiment& x) {
+            const auto* t = x.teaching();
+            return t ? t->gain() : 0.0;
+          },
           "the teaching gain given before the last step (0: none)")
       .def_property_readonly(
           "teaching_target",
-          [](const PyExperiment& x) { return to_array(x.e().teaching_target()); },
+          [](const PyExperiment& x) {
+            const auto* t = x.teaching();
+            return t ? to_array(t->target())
+                     : to_array(std::vector<double>(x.e().robot().motor_count(), 0.0));
+          },
           "the motor target given before the last step, (m,) float64 (valid when teaching_gain > "
           "0)")
       .def("set_reward", &PyExperiment::set_reward, py::arg("fn"),

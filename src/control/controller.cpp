@@ -12,44 +12,6 @@ Controller::Controller(std::size_t n, std::size_t m) : n_(n), m_(m) {
     throw std::invalid_argument("controller needs at least one sensor and one motor");
 }
 
-const std::vector<std::string>& Controller::inspectable_names() const {
-  static const std::vector<std::string> none;
-  return none;
-}
-
-void Controller::inspectables(std::span<double>) const {}
-
-double Controller::inspectable(std::size_t index) const {
-  const std::size_t count = inspectable_names().size();
-  if (index >= count)
-    throw std::out_of_range("controller: inspectable " + std::to_string(index) + " of " +
-                            std::to_string(count));
-  inspect_buffer_.resize(count);
-  inspectables(inspect_buffer_);
-  return inspect_buffer_[index];
-}
-
-void Controller::set_motor_teaching(std::span<const double> target, double) {
-  if (target.size() != m_)
-    throw std::invalid_argument("controller: motor teaching of " + std::to_string(target.size()) +
-                                " values for " + std::to_string(m_) + " motors");
-}
-
-void Controller::set_sensor_teaching(std::span<const double> target, double) {
-  if (target.size() != n_)
-    throw std::invalid_argument("controller: sensor teaching of " + std::to_string(target.size()) +
-                                " values for " + std::to_string(n_) + " sensors");
-}
-
-std::string Controller::state_json() const { return "{}"; }
-
-void Controller::restore_state_json(const std::string& text) {
-  // a stateless controller accepts only an empty object
-  const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object() || !j.empty())
-    throw InputError("controller state: expected {} for a controller without state");
-}
-
 void Controller::check_sizes(std::span<const double> x, std::span<double> y) const {
   if (x.size() != n_)
     throw std::invalid_argument("controller: " + std::to_string(x.size()) +

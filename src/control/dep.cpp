@@ -170,22 +170,29 @@ void Dep::inspectables(std::span<double> out) const {
   if (out.size() != names_.size())
     throw std::invalid_argument("dep: " + std::to_string(out.size()) +
                                 " inspectable slots, expected " + std::to_string(names_.size()));
-  out[0] = norming_;
-  for (std::size_t k = 0; k < entries_.size(); ++k) {
-    const Entry& e = entries_[k];
-    switch (e.what) {
-      case 'C':
-        out[k + 1] = C_(e.i, e.j);
-        break;
-      case 'U':
-        out[k + 1] = C_upd_(e.i, e.j);
-        break;
-      case 'h':
-        out[k + 1] = h_(e.i);
-        break;
-      default:
-        out[k + 1] = M_(e.i, e.j);
-    }
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = entry_value(k);
+}
+
+double Dep::inspectable(std::size_t index) const {
+  if (index >= names_.size())
+    throw std::out_of_range("dep: inspectable " + std::to_string(index) + " of " +
+                            std::to_string(names_.size()));
+  return entry_value(index);
+}
+
+double Dep::entry_value(std::size_t k) const {
+  // "norming" first, then the matrix and vector entries
+  if (k == 0) return norming_;
+  const Entry& e = entries_[k - 1];
+  switch (e.what) {
+    case 'C':
+      return C_(e.i, e.j);
+    case 'U':
+      return C_upd_(e.i, e.j);
+    case 'h':
+      return h_(e.i);
+    default:
+      return M_(e.i, e.j);
   }
 }
 

@@ -365,14 +365,19 @@ void Homeokinesis::set_learning_factor(double factor) {
 }
 
 void Homeokinesis::set_motor_teaching(std::span<const double> target, double gain) {
-  Controller::set_motor_teaching(target, gain);
+  if (target.size() != static_cast<std::size_t>(m_))
+    throw std::invalid_argument("homeokinesis: motor teaching of " + std::to_string(target.size()) +
+                                " values for " + std::to_string(m_) + " motors");
   for (Eigen::Index i = 0; i < m_; ++i)
     teach_y_(i) = std::clamp(target[static_cast<std::size_t>(i)], -kTeachLimit, kTeachLimit);
   teach_gain_ = std::isfinite(gain) && gain > 0 && teach_y_.allFinite() ? gain : 0.0;
 }
 
 void Homeokinesis::set_sensor_teaching(std::span<const double> target, double gain) {
-  Controller::set_sensor_teaching(target, gain);
+  if (target.size() != static_cast<std::size_t>(n_))
+    throw std::invalid_argument("homeokinesis: sensor teaching of " +
+                                std::to_string(target.size()) + " values for " +
+                                std::to_string(n_) + " sensors");
   // the motor output that the self-model says gives `target` from the last sensors
   teach_rhs_ = Eigen::Map<const Eigen::VectorXd>(target.data(), n_) - b_;
   if (t_ >= 1) teach_rhs_.noalias() -= S_ * x_buf_.col(slot(t_ - 1));

@@ -184,7 +184,9 @@ TEST(Programs, SetControllerSwapsTheBrainOfARunningExperiment) {
   for (double y : e.motors()) EXPECT_EQ(y, 0.25);
   EXPECT_EQ(e.control_steps(), 3u);
   e.set_controller(*b.parts.controller);
-  EXPECT_EQ(e.inspectables().size(), b.parts.controller->inspectable_names().size());
+  EXPECT_EQ(
+      e.inspectables().size(),
+      control::capability<control::Inspectable>(*b.parts.controller)->inspectable_names().size());
   Fixed wrong(e.robot().sensor_count() + 1, e.robot().motor_count(), 0);
   EXPECT_THROW(e.set_controller(wrong), std::invalid_argument);
 }

@@ -495,9 +495,10 @@ TEST(Homeokinesis, UnstableModesCountTheEigenvaluesBeyondOne) {
   brain.set_controller(R, Eigen::VectorXd::Zero(3));
   for (int t = 0; t < 3; ++t) brain.step_no_learning(x, y);
   EXPECT_EQ(brain.unstable_modes(), 2);
-  // a controller without a loop matrix has none
+  // a controller without a loop matrix is not inspectable: it has no such modes to ask for
   pc::SineController sine(3, 3);
-  EXPECT_FALSE(sine.unstable_modes());
+  EXPECT_EQ(pc::capability<pc::Inspectable>(sine), nullptr);
+  EXPECT_NE(pc::capability<pc::Inspectable>(brain), nullptr);
 }
 
 TEST(Homeokinesis, StepAllocatesNothing) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../malloc_counter.hpp"
+#include "playful/control/dep.hpp"
 #include "playful/control/homeokinesis.hpp"
 
 namespace pc = playful::control;
@@ -216,10 +217,12 @@ TEST(Teaching, WrongSizesThrowAndTargetsAreClipped) {
   b.set_motor_teaching(two, 1);
   EXPECT_EQ(b.teaching_target()(0), 0.95);
   EXPECT_EQ(b.teaching_target()(1), -0.95);
-  // a controller that cannot be taught checks the size and ignores the rest
+  // only the brains that can be taught say so; DEP and the sine cannot
   pc::SineController sine(3, 2);
-  EXPECT_THROW(sine.set_motor_teaching(three, 1), std::invalid_argument);
-  EXPECT_NO_THROW(sine.set_motor_teaching(two, 1));
+  pc::Dep dep(3, 2);
+  EXPECT_NE(pc::capability<pc::Teachable>(b), nullptr);
+  EXPECT_EQ(pc::capability<pc::Teachable>(sine), nullptr);
+  EXPECT_EQ(pc::capability<pc::Teachable>(dep), nullptr);
 }
 
 TEST(Teaching, TaughtStepAllocatesNothing) {

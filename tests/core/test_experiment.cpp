@@ -100,7 +100,7 @@ TEST(Experiment, MismatchedControllerThrows) {
 
 TEST(Experiment, InspectablesOneByOneOrAll) {
   Rig rig(4);
-  const auto& names = rig.controller->inspectable_names();
+  const auto& names = rig.experiment->inspectable_names();
   ASSERT_GT(names.size(), 3u);
   for (int t = 0; t < 30; ++t) {
     rig.experiment->step();
@@ -110,7 +110,7 @@ TEST(Experiment, InspectablesOneByOneOrAll) {
     ASSERT_EQ(all.size(), names.size());
     EXPECT_EQ(all[0], e);
     std::vector<double> direct(names.size());
-    rig.controller->inspectables(direct);
+    rig.experiment->inspectable()->inspectables(direct);
     for (std::size_t i = 0; i < names.size(); ++i) {
       EXPECT_EQ(all[i], direct[i]) << names[i];
       EXPECT_EQ(rig.experiment->inspectable(i), direct[i]) << names[i];

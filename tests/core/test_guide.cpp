@@ -1,8 +1,8 @@
-// test_guide.cpp: teaching by cross-motor coupling and by the behaviour memory in the experiment
-// loop. The target handed to the brain before each step is the coupling's map of the last
-// motors, or the replayed snapshot's command; the taught brain learns otherwise than its
-// untaught twin, a memory of gain 0 is the reward alone, a teacher function replaces the
-// coupling, a taught run is restored bit for bit, and bad settings are refused by name.
+// test_guide.cpp: teaching by cross-motor coupling and by the behaviour memory, as hooks of the
+// experiment loop. The target handed to the brain before each step is the coupling's map of the
+// last motors, or the replayed snapshot's command; the taught brain learns otherwise than its
+// untaught twin, a memory of gain 0 is the reward alone, a teacher hook replaces the coupling's
+// teaching, a taught run is restored bit for bit, and bad settings are refused by name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,33 +20,42 @@
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
 #include "playful/sim/core/guide.hpp"
+#include "playful/sim/core/mechanisms.hpp"
+#include "playful/sim/core/memory.hpp"
 
 namespace {
 
 using namespace playful;
 
-// the loop's settings with a teaching
-sim::ExperimentConfig with_guide(const sim::GuideConfig& guide) {
-  sim::ExperimentConfig c;
+// the mechanisms with a teaching
+sim::MechanismsConfig with_guide(const sim::GuideConfig& guide) {
+  sim::MechanismsConfig c;
   c.guide = guide;
   return c;
+}
+
+// the brain's saved state
+std::string state_of(const control::Controller& c) {
+  return control::capability<const control::Savable>(c)->state_json();
 }
 
 // a homeokinetic snake on the floor
 struct Rig {
   explicit Rig(sim::GuideConfig guide) : Rig(with_guide(guide)) {}
-  explicit Rig(const sim::ExperimentConfig& loop)
+  explicit Rig(const sim::MechanismsConfig& mechanisms)
       : world(physics::WorldConfig{}, 1), robot(world, {}) {
     brain.kind = sim::BrainKind::homeokinesis;
     brain.homeokinesis.c0 = 1.2;
     controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
-    cfg = loop;
-    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr, cfg, 3);
+    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr,
+                                                   sim::ExperimentConfig{}, 3);
+    mechanisms.add_hooks(*experiment, 3);
   }
+  // the coupling hook
+  const sim::CouplingHook& coupling() const { return *experiment->find<sim::CouplingHook>(); }
   physics::World world;
   physics::Snake robot;
   sim::BrainConfig brain;
-  sim::ExperimentConfig cfg;
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<sim::Experiment> experiment;
 };
@@ -64,21 +73,21 @@ sim::GuideConfig shift_by(int k, double gain = 2.0, int delay = 1) {
 
 TEST(Guide, TheTargetIsTheCouplingOfTheLastMotors) {
   Rig rig(shift_by(2));
-  ASSERT_TRUE(rig.experiment->taught());
+  ASSERT_NE(rig.experiment->find<sim::CouplingHook>(), nullptr);
   const std::size_t m = rig.robot.motor_count();
   const auto coupling = control::MotorCoupling::shift(m, 2, 0.4);
   std::vector<double> last(m), want(m);
   rig.experiment->step();
-  EXPECT_EQ(rig.experiment->teaching_gain(), 0.0) << "nothing to copy before the first step";
+  EXPECT_EQ(rig.coupling().gain(), 0.0) << "nothing to copy before the first step";
   int pulled = 0;
   for (int k = 0; k < 200; ++k) {
     const auto y = rig.experiment->motors();
     last.assign(y.begin(), y.end());
     rig.experiment->step();
     coupling.targets(last, want);
-    const auto t = rig.experiment->teaching_target();
+    const auto t = rig.coupling().target();
     ASSERT_EQ(std::vector<double>(t.begin(), t.end()), want) << "step " << k;
-    EXPECT_EQ(rig.experiment->teaching_gain(), 2.0);
+    EXPECT_EQ(rig.coupling().gain(), 2.0);
     for (std::size_t i = 0; i < m; ++i) pulled += want[i] != std::clamp(last[i], -0.95, 0.95);
   }
   EXPECT_GT(pulled, 0) << "some motors were pulled towards their sources";
@@ -86,12 +95,12 @@ TEST(Guide, TheTargetIsTheCouplingOfTheLastMotors) {
 
 TEST(Guide, ATaughtBrainLearnsOtherwiseThanItsTwin) {
   Rig taught(shift_by(2)), plain(sim::GuideConfig{});
-  EXPECT_FALSE(plain.experiment->taught());
+  EXPECT_TRUE(plain.experiment->hooks().empty());
   for (int k = 0; k < 300; ++k) {
     taught.experiment->step();
     plain.experiment->step();
   }
-  EXPECT_NE(taught.controller->state_json(), plain.controller->state_json());
+  EXPECT_NE(state_of(*taught.controller), state_of(*plain.controller));
   // gain 0 is no teaching at all: the same run bit for bit
   Rig zero(shift_by(2, 0.0));
   Rig none(sim::GuideConfig{});
@@ -99,32 +108,49 @@ TEST(Guide, ATaughtBrainLearnsOtherwiseThanItsTwin) {
     zero.experiment->step();
     none.experiment->step();
   }
-  EXPECT_EQ(zero.controller->state_json(), none.controller->state_json());
+  EXPECT_EQ(state_of(*zero.controller), state_of(*none.controller));
 }
 
-TEST(Guide, ATeacherFunctionReplacesTheCoupling) {
-  Rig rig(shift_by(2));
-  int calls = 0;
-  rig.experiment->set_teacher([&calls](const sim::Experiment&, std::span<double> target) {
-    ++calls;
-    for (double& t : target) t = 0.5;
-    return 0.25;
-  });
+TEST(Guide, ATeacherHookReplacesTheCouplingsTeaching) {
+  // a teacher of a fixed target, at gain 0.25 every other step and 0 in between
+  auto teacher = [](int& calls) {
+    return std::make_unique<sim::TeacherHook>(
+        [&calls](const sim::Experiment&, std::span<double> t) {
+          ++calls;
+          for (double& v : t) v = 0.5;
+          return calls % 2 ? 0.25 : 0.0;
+        });
+  };
+  Rig rig(shift_by(2)), alone(sim::GuideConfig{}), coupled(shift_by(2));
+  int calls = 0, alone_calls = 0;
+  auto& hook = static_cast<sim::TeacherHook&>(rig.experiment->add_hook(teacher(calls)));
+  alone.experiment->add_hook(teacher(alone_calls));
+  EXPECT_EQ(rig.experiment->hooks().back()->name(), "teacher");
   for (int k = 0; k < 10; ++k) rig.experiment->step();
   EXPECT_EQ(calls, 9) << "called before every step but the first";
-  EXPECT_EQ(rig.experiment->teaching_gain(), 0.25);
-  EXPECT_EQ(rig.experiment->teaching_target()[0], 0.5);
-  // a teacher's bad gain stops the run
-  rig.experiment->set_teacher([](const sim::Experiment&, std::span<double>) { return -1.0; });
-  EXPECT_THROW(rig.experiment->step(), NumericalError);
-  // an empty teacher gives the teaching back to the coupling
-  rig.experiment->set_teacher({});
-  EXPECT_TRUE(rig.experiment->taught());
+  EXPECT_EQ(hook.gain(), 0.25);
+  EXPECT_EQ(hook.target()[0], 0.5);
   rig.experiment->step();
-  EXPECT_EQ(rig.experiment->teaching_gain(), 2.0);
+  EXPECT_EQ(hook.gain(), 0.0);
+  EXPECT_EQ(rig.coupling().gain(), 2.0) << "the coupling computed its target all the same";
+  // the brain learned as under the teacher alone, the steps of gain 0 included: the teacher's
+  // target and gain replaced the coupling's
+  for (int k = 0; k < 11; ++k) alone.experiment->step();
+  for (int k = 0; k < 11; ++k) coupled.experiment->step();
+  EXPECT_EQ(state_of(*rig.controller), state_of(*alone.controller));
+  EXPECT_NE(state_of(*rig.controller), state_of(*coupled.controller));
+  // a teacher's bad gain stops the run
+  rig.experiment->remove_hook("teacher");
+  rig.experiment->add_hook(std::make_unique<sim::TeacherHook>(
+      [](const sim::Experiment&, std::span<double>) { return -1.0; }));
+  EXPECT_THROW(rig.experiment->step(), NumericalError);
+  // without the teacher the coupling teaches again; a second hook of one name is refused
+  EXPECT_TRUE(rig.experiment->remove_hook("teacher"));
+  EXPECT_FALSE(rig.experiment->remove_hook("teacher"));
+  EXPECT_THROW(rig.experiment->add_hook(std::make_unique<sim::CouplingHook>(shift_by(1), 5)),
+               InputError);
   Rig plain(sim::GuideConfig{});
-  EXPECT_FALSE(plain.experiment->taught());
-  EXPECT_EQ(plain.experiment->coupling(), nullptr);
+  EXPECT_EQ(plain.experiment->find<sim::CouplingHook>(), nullptr);
 }
 
 TEST(Guide, ATaughtRunRestoresBitForBit) {
@@ -132,26 +158,25 @@ TEST(Guide, ATaughtRunRestoresBitForBit) {
   Rig a(shift_by(-2, 2.0, 7));
   for (int k = 0; k < 80; ++k) a.experiment->step();
   const auto saved = a.experiment->state();
-  const std::string brain = a.controller->state_json();
+  const auto coupling = a.coupling().state();
+  const std::string brain = state_of(*a.controller);
   const auto world = a.world.state();
   for (int k = 0; k < 80; ++k) a.experiment->step();
 
-  EXPECT_EQ(saved.coupling_history.size(), 7 * a.robot.motor_count());
-  Rig b(shift_by(-2, 2.0, 7));
-  b.world.restore(world);
-  b.controller->restore_state_json(brain);
-  b.experiment->restore(saved);
-  for (int k = 0; k < 80; ++k) b.experiment->step();
-  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+  EXPECT_EQ(coupling.get_numbers("history", "coupling").size(), 7 * a.robot.motor_count());
+  auto restored = [&](const sim::HookState& hook) {
+    auto r = std::make_unique<Rig>(shift_by(-2, 2.0, 7));
+    r->world.restore(world);
+    control::capability<control::Savable>(*r->controller)->restore_state_json(brain);
+    r->experiment->restore(saved);
+    r->experiment->hook("coupling")->restore(hook);
+    for (int k = 0; k < 80; ++k) r->experiment->step();
+    return r;
+  };
+  EXPECT_EQ(state_of(*a.controller), state_of(*restored(coupling)->controller));
   // without the history the run goes otherwise
-  Rig c(shift_by(-2, 2.0, 7));
-  c.world.restore(world);
-  c.controller->restore_state_json(brain);
-  auto forgetful = saved;
-  forgetful.coupling_history.clear();
-  c.experiment->restore(forgetful);
-  for (int k = 0; k < 80; ++k) c.experiment->step();
-  EXPECT_NE(a.controller->state_json(), c.controller->state_json());
+  const sim::HookState forgetful{{{"history", {}}}, {}};
+  EXPECT_NE(state_of(*a.controller), state_of(*restored(forgetful)->controller));
 }
 
 TEST(Guide, BadSettingsAreRefusedByName) {
@@ -196,26 +221,30 @@ namespace {
 
 // a homeokinetic crawler in a walled square, on its floor
 struct CrawlerRig {
-  explicit CrawlerRig(const sim::ExperimentConfig& loop)
+  explicit CrawlerRig(const sim::MechanismsConfig& mechanisms)
       : world(physics::WorldConfig{}, 5),
         arena(world, physics::WalledSquareConfig{}),
         robot(world, physics::CrawlerConfig{}) {
     controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), sim::BrainConfig{});
-    cfg = loop;
+    sim::ExperimentConfig cfg;
     cfg.control_interval = 2;
     experiment = std::make_unique<sim::Experiment>(world, robot, *controller, &arena, cfg, 5);
+    mechanisms.add_hooks(*experiment, 5);
+  }
+  // the behaviour memory
+  const control::BehaviourMemory& memory() const {
+    return experiment->find<sim::MemoryHook>()->memory();
   }
   physics::World world;
   physics::WalledSquare arena;
   physics::Crawler robot;
-  sim::ExperimentConfig cfg;
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<sim::Experiment> experiment;
 };
 
 // the crawler rewarded for speed, with a behaviour memory of short windows
-sim::ExperimentConfig remembering(double gain) {
-  sim::ExperimentConfig c;
+sim::MechanismsConfig remembering(double gain) {
+  sim::MechanismsConfig c;
   c.reward.kind = sim::RewardKind::speed;
   c.reward.scale = 0.05;
   c.memory.enabled = true;
@@ -229,9 +258,9 @@ sim::ExperimentConfig remembering(double gain) {
 
 TEST(Guide, TheMemoryTeachesTheReplayedSnapshotsCommand) {
   CrawlerRig rig(remembering(3.0));
-  const auto* memory = rig.experiment->memory();
-  ASSERT_NE(memory, nullptr);
-  EXPECT_TRUE(rig.experiment->taught());
+  const auto* hook = rig.experiment->find<sim::MemoryHook>();
+  ASSERT_NE(hook, nullptr);
+  const auto* memory = &hook->memory();
   const auto n = static_cast<Eigen::Index>(rig.robot.sensor_count());
   int replayed = 0;
   for (int k = 0; k < 600; ++k) {
@@ -246,11 +275,11 @@ TEST(Guide, TheMemoryTeachesTheReplayedSnapshotsCommand) {
     rig.experiment->step();
     if (active < 0 || k == 0) continue;
     ++replayed;
-    ASSERT_GT(rig.experiment->teaching_gain(), 0.0);
+    ASSERT_GT(hook->gain(), 0.0);
     const Eigen::VectorXd x =
         Eigen::Map<const Eigen::VectorXd>(rig.experiment->noisy_sensors().data(), n);
     const Eigen::VectorXd want = (C * x + h).array().tanh();
-    const auto t = rig.experiment->teaching_target();
+    const auto t = hook->target();
     for (Eigen::Index i = 0; i < want.size(); ++i)
       ASSERT_NEAR(t[static_cast<std::size_t>(i)], want(i), 1e-14) << "step " << k;
   }
@@ -268,25 +297,26 @@ TEST(Guide, AMemoryOfGainZeroIsTheRewardAlone) {
     reward.experiment->step();
     taught.experiment->step();
   }
-  EXPECT_GT(zero.experiment->memory()->kept(), 0);
-  EXPECT_EQ(zero.experiment->memory()->replay_windows(), 0);
-  EXPECT_EQ(zero.controller->state_json(), reward.controller->state_json());
+  EXPECT_GT(zero.memory().kept(), 0);
+  EXPECT_EQ(zero.memory().replay_windows(), 0);
+  EXPECT_EQ(state_of(*zero.controller), state_of(*reward.controller));
   EXPECT_EQ(zero.world.state_hash(), reward.world.state_hash());
   // with a gain the replays change the run
-  EXPECT_GT(taught.experiment->memory()->replay_windows(), 0);
-  EXPECT_TRUE(taught.controller->state_json() != reward.controller->state_json());
+  EXPECT_GT(taught.memory().replay_windows(), 0);
+  EXPECT_TRUE(state_of(*taught.controller) != state_of(*reward.controller));
 }
 
 TEST(Guide, TheMemoryNeedsARewardAndTheHomeokineticBrainAndNoCoupling) {
-  auto expect_refused = [](const sim::ExperimentConfig& loop, sim::BrainKind kind,
+  auto expect_refused = [](const sim::MechanismsConfig& mechanisms, sim::BrainKind kind,
                            const std::string& needle) {
     physics::World world(physics::WorldConfig{}, 1);
     physics::Snake robot(world, {});
     sim::BrainConfig brain;
     brain.kind = kind;
     auto controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
+    sim::Experiment e(world, robot, *controller, nullptr, {}, 3);
     try {
-      sim::Experiment e(world, robot, *controller, nullptr, loop, 3);
+      mechanisms.add_hooks(e, 3);
       ADD_FAILURE() << "accepted, expected an error naming " << needle;
     } catch (const InputError& x) {
       EXPECT_NE(std::string(x.what()).find(needle), std::string::npos) << x.what();
@@ -299,7 +329,4 @@ TEST(Guide, TheMemoryNeedsARewardAndTheHomeokineticBrainAndNoCoupling) {
   auto coupled = remembering(1.0);
   coupled.guide = shift_by(1);
   expect_refused(coupled, sim::BrainKind::homeokinesis, "guide.coupling");
-  // nor can its reward be taken away
-  CrawlerRig rig(remembering(1.0));
-  EXPECT_THROW(rig.experiment->set_reward({}), InputError);
 }

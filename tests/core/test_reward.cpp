@@ -15,6 +15,7 @@
 #include "playful/robots/crawler/crawler.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/mechanisms.hpp"
 #include "playful/sim/core/reward.hpp"
 
 namespace {
@@ -28,8 +29,16 @@ struct Rig {
       : world(free_world(), 1), robot(world, physics::CrawlerConfig{}, {1.0, 0.5, 0}) {
     brain.kind = kind;
     controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
-    cfg.reward = reward;
-    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr, cfg, 1);
+    experiment = std::make_unique<sim::Experiment>(world, robot, *controller, nullptr,
+                                                   sim::ExperimentConfig{}, 1);
+    mechanisms.reward = reward;
+    mechanisms.add_hooks(*experiment, 1);
+  }
+  // the reward hook (null without a reward)
+  sim::RewardHook* hook() const { return experiment->find<sim::RewardHook>(); }
+  // the brain's saved state
+  std::string brain_state() const {
+    return control::capability<const control::Savable>(*controller)->state_json();
   }
   static physics::WorldConfig free_world() {
     physics::WorldConfig w;
@@ -45,7 +54,7 @@ struct Rig {
   physics::World world;
   physics::Crawler robot;
   sim::BrainConfig brain;
-  sim::ExperimentConfig cfg;
+  sim::MechanismsConfig mechanisms;
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<sim::Experiment> experiment;
 };
@@ -59,7 +68,7 @@ sim::RewardConfig reward_of(sim::RewardKind kind, double scale = 0.5) {
 
 double reward_after_step(Rig& rig) {
   rig.experiment->step();
-  return rig.experiment->reward();
+  return rig.hook()->reward();
 }
 
 }  // namespace
@@ -131,20 +140,24 @@ TEST(Reward, OutwardIsTheSpeedAwayFromTheCentre) {
 TEST(Reward, TheLearningFactorFollowsTheRunningMean) {
   sim::RewardConfig r;
   r.average = 0.1;
-  Rig rig(r);
-  rig.experiment->set_reward([](const sim::Experiment&) { return 2.0; });
+  Rig rig(r, sim::BrainKind::homeokinesis);
+  ASSERT_EQ(rig.hook(), nullptr) << "reward.kind none adds no hook";
+  auto& hook = static_cast<sim::RewardHook&>(rig.experiment->add_hook(
+      std::make_unique<sim::RewardHook>(r, [](const sim::Experiment&) { return 2.0; })));
+  const auto& brain = static_cast<const control::Homeokinesis&>(*rig.controller);
   for (int k = 1; k <= 20; ++k) {
     rig.experiment->step();
     const double mean = 2.0 * (1 - std::pow(0.9, k));
-    EXPECT_NEAR(rig.experiment->learning_factor(), 1 - 0.99 * std::tanh(mean), 1e-12) << k;
+    EXPECT_NEAR(hook.factor(), 1 - 0.99 * std::tanh(mean), 1e-12) << k;
+    EXPECT_EQ(brain.learning_factor(), hook.factor()) << "handed to the brain";
   }
   EXPECT_NEAR(sim::learning_factor(r, 100), 0.01, 1e-12);
   EXPECT_NEAR(sim::learning_factor(r, -100), 1.99, 1e-12);
-  // no reward: the factor goes back to 1
-  rig.experiment->set_reward({});
+  // no reward: the brain's factor goes back to 1
+  EXPECT_TRUE(rig.experiment->remove_hook("reward"));
   rig.experiment->step();
-  EXPECT_FALSE(rig.experiment->rewarded());
-  EXPECT_EQ(rig.experiment->learning_factor(), 1.0);
+  EXPECT_EQ(rig.hook(), nullptr);
+  EXPECT_EQ(brain.learning_factor(), 1.0);
 }
 
 TEST(Reward, TheHomeokineticStepIsScaledByTheFactorExactly) {
@@ -185,19 +198,22 @@ TEST(Reward, ARewardedRunHasItsTwoColumnsAndRestoresBitForBit) {
   Rig a(reward_of(sim::RewardKind::speed, 0.01), sim::BrainKind::homeokinesis);
   for (int k = 0; k < 50; ++k) a.experiment->step();
   const auto saved = a.experiment->state();
-  const std::string brain = a.controller->state_json();
+  const auto reward = a.hook()->state();
+  const std::string brain = a.brain_state();
   const auto world = a.world.state();
-  EXPECT_NE(saved.reward_mean, 0.0);
+  const double mean = reward.get_number("mean", "reward");
+  EXPECT_NE(mean, 0.0);
   for (int k = 0; k < 50; ++k) a.experiment->step();
 
   Rig b(reward_of(sim::RewardKind::speed, 0.01), sim::BrainKind::homeokinesis);
   b.world.restore(world);
-  b.controller->restore_state_json(brain);
+  control::capability<control::Savable>(*b.controller)->restore_state_json(brain);
   b.experiment->restore(saved);
-  EXPECT_EQ(b.experiment->learning_factor(), 1 - 0.99 * std::tanh(saved.reward_mean));
+  b.hook()->restore(reward);
+  EXPECT_EQ(b.hook()->factor(), 1 - 0.99 * std::tanh(mean));
   for (int k = 0; k < 50; ++k) b.experiment->step();
-  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
-  EXPECT_EQ(a.experiment->learning_factor(), b.experiment->learning_factor());
+  EXPECT_EQ(a.brain_state(), b.brain_state());
+  EXPECT_EQ(a.hook()->factor(), b.hook()->factor());
 }
 
 TEST(Reward, BadSettingsAreRefusedByName) {

@@ -1,14 +1,18 @@
-// checkpoints: a restored run continues bit for bit with both steppers; bad checkpoint text is
-// rejected with InputError naming what is wrong
+// checkpoints: a restored run continues bit for bit with both steppers and with each hook; a
+// version 1 checkpoint (before the hooks) is read too; bad checkpoint text is rejected with
+// InputError naming what is wrong
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "playful/physics/arena.hpp"
 #include "playful/robots/crawler/crawler.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/mechanisms.hpp"
+#include "playful/sim/core/memory.hpp"
 #include "playful/sim/output/checkpoint.hpp"
 
 using namespace playful;
@@ -18,21 +22,27 @@ namespace {
 // a crawler in a walled square (walls give contacts with static geoms), all parameters bound
 struct Rig {
   Rig(physics::Stepper stepper, sim::BrainKind kind, double hold = 0,
-      const sim::ExperimentConfig& loop = {}) {
+      const sim::MechanismsConfig& hooks = {}) {
     world_cfg.stepper = stepper;
-    exp_cfg = loop;
+    mechanisms = hooks;
     brain.kind = kind;
     exp_cfg.hold_time = hold;
     exp_cfg.control_interval = 2;
     world_cfg.bind(params);
     brain.bind(params);
     exp_cfg.bind(params);
+    mechanisms.bind(params);
     world = std::make_unique<physics::World>(world_cfg, 5);
     arena = std::make_unique<physics::WalledSquare>(*world, physics::WalledSquareConfig{});
     robot = std::make_unique<physics::Crawler>(*world, physics::CrawlerConfig{});
     controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), brain);
     experiment =
         std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(), exp_cfg, 5);
+    mechanisms.add_hooks(*experiment, 5);
+  }
+  std::string brain_state() const {
+    const auto* s = control::capability<const control::Savable>(*controller);
+    return s ? s->state_json() : "{}";
   }
   void run(int steps) {
     for (int i = 0; i < steps; ++i) experiment->step();
@@ -44,6 +54,7 @@ struct Rig {
   physics::WorldConfig world_cfg;
   sim::BrainConfig brain;
   sim::ExperimentConfig exp_cfg;
+  sim::MechanismsConfig mechanisms;
   ParamTable params;
   std::unique_ptr<physics::World> world;
   std::unique_ptr<physics::WalledSquare> arena;
@@ -55,7 +66,7 @@ struct Rig {
 // runs `before` steps, checkpoints, runs `after` more; a second rig restored from the checkpoint
 // runs `after` steps; both hashes and the controllers' states must agree exactly
 void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double hold, int before,
-                          int after, const sim::ExperimentConfig& loop = {}) {
+                          int after, const sim::MechanismsConfig& loop = {}) {
   Rig a(stepper, kind, hold, loop);
   a.run(before);
   const std::string text = a.checkpoint();
@@ -67,7 +78,7 @@ void expect_bit_identical(physics::Stepper stepper, sim::BrainKind kind, double 
   EXPECT_EQ(b.world->time(), saved_time);
   b.run(after);
   EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
-  EXPECT_EQ(a.controller->state_json(), b.controller->state_json());
+  EXPECT_EQ(a.brain_state(), b.brain_state());
   EXPECT_EQ(a.world->time(), b.world->time());
   EXPECT_EQ(a.experiment->control_steps(), b.experiment->control_steps());
 
@@ -98,8 +109,8 @@ TEST(Checkpoint, HoldIsReleasedOrKeptAsSaved) {
 }
 
 // a cross-motor coupling with a delay: its remembered commands are saved and read back
-sim::ExperimentConfig delayed_coupling() {
-  sim::ExperimentConfig e;
+sim::MechanismsConfig delayed_coupling() {
+  sim::MechanismsConfig e;
   e.guide.coupling = sim::CouplingKind::shift;
   e.guide.delay = 5;
   e.guide.gain = 3;
@@ -108,8 +119,8 @@ sim::ExperimentConfig delayed_coupling() {
 }
 
 // the behaviour memory with short windows, so that it keeps and replays within the run
-sim::ExperimentConfig short_memory() {
-  sim::ExperimentConfig e;
+sim::MechanismsConfig short_memory() {
+  sim::MechanismsConfig e;
   e.reward.kind = sim::RewardKind::speed;
   e.reward.scale = 0.05;
   e.memory.enabled = true;
@@ -126,11 +137,14 @@ TEST(Checkpoint, RunWithTheBehaviourMemoryContinuesBitForBit) {
                        short_memory());
   Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, short_memory());
   a.run(305);
-  ASSERT_NE(a.experiment->memory(), nullptr);
-  EXPECT_GT(a.experiment->memory()->kept(), 0);
-  EXPECT_GT(a.experiment->memory()->replay_windows(), 0);
+  const auto* hook = a.experiment->find<sim::MemoryHook>();
+  ASSERT_NE(hook, nullptr);
+  EXPECT_GT(hook->memory().kept(), 0);
+  EXPECT_GT(hook->memory().replay_windows(), 0);
   const std::string text = a.checkpoint();
-  EXPECT_NE(text.find("\"memory\""), std::string::npos);
+  const auto hooks = nlohmann::json::parse(text)["hooks"];
+  EXPECT_TRUE(hooks.contains("reward") && hooks.contains("memory")) << hooks.dump();
+  EXPECT_TRUE(hooks["memory"]["rng"].is_string());
   EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
 }
 
@@ -140,8 +154,61 @@ TEST(Checkpoint, CoupledRunContinuesBitForBit) {
   Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
   a.run(50);
   const std::string text = a.checkpoint();
-  EXPECT_NE(text.find("coupling_history"), std::string::npos);
+  const auto history = nlohmann::json::parse(text)["hooks"]["coupling"]["history"];
+  EXPECT_EQ(history.size(), 5 * a.robot->motor_count());
   EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+}
+
+TEST(Checkpoint, EachHookOfTheRunMustHaveItsSectionAndNoOther) {
+  Rig coupled(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
+  Rig plain(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  coupled.run(20);
+  plain.run(20);
+  auto expect_refused = [](const std::string& text, sim::Experiment& e, const std::string& needle) {
+    try {
+      sim::restore_checkpoint(sim::parse_checkpoint(text, "f"), e, "f");
+      ADD_FAILURE() << "accepted, expected an error naming " << needle;
+    } catch (const InputError& x) {
+      EXPECT_NE(std::string(x.what()).find(needle), std::string::npos) << x.what();
+    }
+  };
+  expect_refused(plain.checkpoint(), *coupled.experiment, "lacks the state of the coupling hook");
+  expect_refused(coupled.checkpoint(), *plain.experiment, "has the state of a coupling hook");
+  // a section of the wrong shape is refused by the hook
+  auto j = nlohmann::json::parse(coupled.checkpoint());
+  j["hooks"]["coupling"]["history"] = {1.0, 2.0, 3.0};
+  Rig other(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
+  expect_refused(j.dump(), *other.experiment, "coupling state");
+}
+
+TEST(Checkpoint, AVersionOneCheckpointRestoresBitForBit) {
+  // version 1 kept the reward, the coupling's history and the memory in "experiment"
+  auto old_format = [](const std::string& text) {
+    auto j = nlohmann::json::parse(text);
+    j["version"] = 1;
+    auto& ex = j["experiment"];
+    const auto& hooks = j["hooks"];
+    ex["reward"] = hooks.contains("reward") ? hooks["reward"]["reward"][0] : nlohmann::json(0.0);
+    ex["reward_mean"] = hooks.contains("reward") ? hooks["reward"]["mean"][0] : nlohmann::json(0.0);
+    if (hooks.contains("coupling")) ex["coupling_history"] = hooks["coupling"]["history"];
+    if (hooks.contains("memory"))
+      ex["memory"] = {{"numbers", hooks["memory"]["numbers"]}, {"rng", hooks["memory"]["rng"]}};
+    j.erase("hooks");
+    return j.dump(1);
+  };
+  for (const auto& hooks : {short_memory(), delayed_coupling(), sim::MechanismsConfig{}}) {
+    Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, hooks);
+    a.run(205);
+    const std::string text = old_format(a.checkpoint());
+    a.run(200);
+    Rig b(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, hooks);
+    const auto c = sim::parse_checkpoint(text, "old");
+    EXPECT_EQ(c.version, 1);
+    sim::restore_checkpoint(c, *b.experiment, "old");
+    b.run(200);
+    EXPECT_EQ(a.brain_state(), b.brain_state());
+    EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
+  }
 }
 
 TEST(Checkpoint, TextRoundTrips) {
@@ -176,7 +243,7 @@ TEST(Checkpoint, RejectsGarbageTruncationAndWrongShapes) {
   };
   rejects(replaced("\"quaternion\": [", "\"quaternion\": [1, "), "quaternion");
   rejects(replaced("\"seed\": 5", "\"seed\": -5"), "seed");
-  rejects(replaced("\"version\": 1", "\"version\": 9"), "version");
+  rejects(replaced("\"version\": 2", "\"version\": 9"), "version");
   rejects(replaced("\"position\": [", "\"position\": [\"x\", "), "position");
 
   // restoring checks the sizes against the rig

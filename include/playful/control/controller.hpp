@@ -1,5 +1,6 @@
-// controller.hpp: the interface every controller implements, and two trivial ones (sine and
-// constant) for tests and comparisons. Knows nothing of physics.
+// controller.hpp: the interface every controller implements (a step with and without learning),
+// and two trivial ones (sine and constant) for tests and comparisons. What a controller can do
+// beyond that it says by inheriting the interfaces of capabilities.hpp. Knows nothing of physics.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "playful/control/capabilities.hpp"
 #include "playful/params.hpp"
 
 namespace playful::control {
@@ -29,36 +31,6 @@ class Controller {
   virtual void step(std::span<const double> x, std::span<double> y) = 0;
   /// the same step with every learned quantity held fixed
   virtual void step_no_learning(std::span<const double> x, std::span<double> y) = 0;
-  /// names of the values worth recording (e.g. "E", "C[0][0]"); fixed after construction
-  virtual const std::vector<std::string>& inspectable_names() const;
-  /// writes the current inspectable values, in the order of inspectable_names()
-  virtual void inspectables(std::span<double> out) const;
-  /// the current value of one inspectable (index into inspectable_names(); throws
-  /// std::out_of_range past the end). The default reads them all into a buffer sized on first
-  /// use; a controller with a costly inspectable overrides it to compute only what is asked.
-  virtual double inspectable(std::size_t index) const;
-  /// the number of eigenvalues of the sensorimotor loop's matrix L with modulus above 1 (the
-  /// directions the loop amplifies), for a controller that has such a matrix; none otherwise
-  virtual std::optional<int> unstable_modes() const { return std::nullopt; }
-  /// scales the controller's coming learning steps by `factor` (1: plain learning), as the
-  /// behaviour-based reinforcement asks (sim::RewardConfig); a controller whose learning cannot
-  /// be scaled so ignores it
-  virtual void set_learning_factor(double factor) { (void)factor; }
-  /// a teaching signal for the coming learning step only: pulls the motor output of the last
-  /// step towards `target` (m values, each clipped to [-0.95, 0.95]) with strength `gain` (0:
-  /// none), added to the controller's own learning (guided self-organisation); a controller
-  /// that cannot be taught ignores it. Throws std::invalid_argument on a wrong size.
-  virtual void set_motor_teaching(std::span<const double> target, double gain);
-  /// distal teaching for the coming learning step: a sensor target (n values) that the
-  /// controller turns into a motor target through its self-model, then as set_motor_teaching;
-  /// a controller without a self-model ignores it. Throws std::invalid_argument on a wrong size.
-  virtual void set_sensor_teaching(std::span<const double> target, double gain);
-  /// everything the controller has learned or counted, as JSON text (doubles round-trip
-  /// exactly), for checkpoints; "{}" for a controller without state
-  virtual std::string state_json() const;
-  /// continues from text written by state_json() of a controller of the same kind and sizes;
-  /// throws InputError on malformed text or wrong shapes
-  virtual void restore_state_json(const std::string& text);
 
  protected:
   /// throws std::invalid_argument unless x has n and y has m entries
@@ -67,7 +39,6 @@ class Controller {
  private:
   std::size_t n_;
   std::size_t m_;
-  mutable std::vector<double> inspect_buffer_;  // for the default inspectable()
 };
 
 /// Parameters of the sine controller.
@@ -82,7 +53,7 @@ struct SineConfig {
 };
 
 /// y_i = amplitude sin(2 pi t / period + i phase_shift), ignoring the sensors.
-class SineController : public Controller {
+class SineController : public Controller, public Savable {
  public:
   /// n sensors, m motors
   SineController(std::size_t n, std::size_t m, const SineConfig& config = {});

@@ -64,7 +64,7 @@ struct DepConfig {
 /// The DEP brain. Starts with C_upd = init_feedback I, h = 0 and the inverse model M = I (m x n,
 /// or [I I] when n >= 2m, for sensors that come twice); C is C_upd normalised. The step allocates
 /// nothing after construction; the same inputs give bit-identical results.
-class Dep : public Controller {
+class Dep : public Controller, public Inspectable, public Savable, public TanhPolicy {
  public:
   /// a brain for n sensors and m motors; validates the config (InputError)
   Dep(std::size_t n, std::size_t m, const DepConfig& config = {});
@@ -79,6 +79,10 @@ class Dep : public Controller {
   const std::vector<std::string>& inspectable_names() const override;
   /// the current values, in the order of inspectable_names()
   void inspectables(std::span<double> out) const override;
+  /// one current value
+  double inspectable(std::size_t index) const override;
+  /// C and M
+  BrainMatrices matrices() const override { return {{&C_, &M_}, {"C", "M"}}; }
   /// eigenvalues of the loop's linearisation M^T g' C (n x n) with modulus above 1, solved
   /// when asked (cached inside this const call: not for concurrent callers)
   std::optional<int> unstable_modes() const override;
@@ -86,11 +90,11 @@ class Dep : public Controller {
   /// the parameters
   const DepConfig& config() const { return cfg_; }
   /// the acting controller matrix (m x n)
-  const Eigen::MatrixXd& C() const { return C_; }
+  const Eigen::MatrixXd& C() const override { return C_; }
   /// the filtered, not normalised matrix (m x n)
   const Eigen::MatrixXd& C_upd() const { return C_upd_; }
   /// the bias (m)
-  const Eigen::VectorXd& h() const { return h_; }
+  const Eigen::VectorXd& h() const override { return h_; }
   /// the inverse model (m x n): motor velocities from sensor velocities
   const Eigen::MatrixXd& M() const { return M_; }
   /// sets C_upd (m x n) and renormalises C; throws std::invalid_argument on a wrong shape or a
@@ -112,6 +116,7 @@ class Dep : public Controller {
   void run(std::span<const double> x, std::span<double> y, bool learn);
   void normalise();
   void build_inspectables();
+  double entry_value(std::size_t k) const;
   Eigen::Index slot(std::uint64_t t) const { return static_cast<Eigen::Index>(t % slots_); }
 
   DepConfig cfg_;

@@ -149,7 +149,12 @@ TleGradient tle_gradient(const Eigen::MatrixXd& C, const Eigen::VectorXd& h,
 /// gradient; model learning by the delta rule; act y_t = tanh(C x_smooth + h). Learning starts
 /// once x_{t-d} and y_{t-d} exist. Deterministic: the same inputs give bit-identical results.
 /// The step allocates nothing after construction.
-class Homeokinesis : public Controller {
+class Homeokinesis : public Controller,
+                     public Inspectable,
+                     public Teachable,
+                     public LearningModulated,
+                     public Savable,
+                     public TanhPolicy {
  public:
   /// a "juvenile" brain: C = c0 I, h = 0, A = I, S = 0, b = 0; validates the config (InputError)
   Homeokinesis(std::size_t n, std::size_t m, const HomeokinesisConfig& config = {});
@@ -166,13 +171,15 @@ class Homeokinesis : public Controller {
   void inspectables(std::span<double> out) const override;
   /// one current value; only "feedback" costs an eigenvalue solve (see feedback())
   double inspectable(std::size_t index) const override;
+  /// C and A
+  BrainMatrices matrices() const override { return {{&C_, &A_}, {"C", "A"}}; }
 
   /// the parameters
   const HomeokinesisConfig& config() const { return cfg_; }
   /// controller matrix (m x n)
-  const Eigen::MatrixXd& C() const { return C_; }
+  const Eigen::MatrixXd& C() const override { return C_; }
   /// controller bias (m)
-  const Eigen::VectorXd& h() const { return h_; }
+  const Eigen::VectorXd& h() const override { return h_; }
   /// model response to motors (n x m)
   const Eigen::MatrixXd& A() const { return A_; }
   /// model response to sensors (n x n)

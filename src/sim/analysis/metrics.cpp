@@ -32,7 +32,7 @@ StandardMetrics::StandardMetrics(const Experiment& e, const MetricsConfig& confi
   sum_.assign(n_, 0.0);
   sum_sq_.assign(n_, 0.0);
   // find the learning inspectables by name
-  const auto& names = e.controller().inspectable_names();
+  const auto& names = e.inspectable_names();
   has_inspectables_ = !names.empty();
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == "E") index_e_ = static_cast<int>(i);

@@ -722,7 +722,7 @@ struct ModesObserver::Impl {
     row.generic = features->window(last_samples(window_samples), window_samples, sample_dt, phase);
     const std::size_t pi_k = std::min(ring_filled, ring_size);
     row.generic.pi_nats = features->predictive_information(last_samples(pi_k), pi_k);
-    row.generic.unstable = e.controller().unstable_modes().value_or(-1);
+    row.generic.unstable = e.inspectable() ? e.inspectable()->unstable_modes().value_or(-1) : -1;
     row.speed = seconds > 0 ? path / seconds : 0;
     const Vec3 end = e.robot().main_body().position();
     const double turn = samples > 0 ? turn_sum / static_cast<double>(samples) : 0;

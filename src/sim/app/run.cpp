@@ -12,7 +12,6 @@
 #include "playful/sim/output/recorder.hpp"
 #include "sim/app/run_loop.hpp"
 #include "sim/output/frames.hpp"
-#include "sim/output/memory_report.hpp"
 #include "sim/output/plots.hpp"
 #include "sim/output/replay_writer.hpp"
 #include "sim/output/summary.hpp"
@@ -113,8 +112,10 @@ int Run::execute(Experiment& e) {
   };
   close([&] { series.finish(); });
   if (modes) close([&] { modes->write_csv(opts_.out); });
-  if (e.memory())
-    close([&] { write_memory_csv(*e.memory(), modes ? &*modes : nullptr, opts_.out); });
+  // the hooks' own files (memory.csv), with the modes' labels
+  LabelAt label_at;
+  if (modes) label_at = [&modes](double t) { return modes->label_at(t); };
+  for (const auto& h : e.hooks()) close([&] { h->write_files(opts_.out, label_at); });
   if (frames) close([&] { frames->finish(); });
   if (replay)
     close([&] { replay->finish(modes ? opts_.out / "modes.csv" : std::filesystem::path()); });
@@ -132,7 +133,7 @@ int Run::execute(Experiment& e) {
   standard.report(summary.metrics());
   for (auto* m : metrics_) m->report(summary.metrics());
   if (modes) modes->report(summary.metrics());
-  if (e.memory()) report_memory(*e.memory(), summary.metrics());
+  for (const auto& h : e.hooks()) h->report(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
   summary.write(opts_.out);
   print_closing(program_, opts_, e.time(), wall_s, loop.wall_s(), outcome);

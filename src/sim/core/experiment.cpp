@@ -1,10 +1,10 @@
 #include "playful/sim/core/experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 
 namespace playful::sim {
@@ -18,9 +18,6 @@ void ExperimentConfig::bind(ParamTable& t, const std::string& p) {
          "the robot's main body is held fixed this long at the start");
   t.flag(p + ".learning", learning, "false: the controller acts with its learned state frozen");
   noise.bind(t, "noise");
-  reward.bind(t, "reward");
-  guide.bind(t, "guide");
-  memory.bind(t, "memory");
 }
 
 namespace {
@@ -31,15 +28,6 @@ void check_controller_sizes(const control::Controller& c, const physics::Robot& 
         "experiment: the controller has " + std::to_string(c.sensor_count()) + " sensors and " +
         std::to_string(c.motor_count()) + " motors, the robot " +
         std::to_string(robot.sensor_count()) + " and " + std::to_string(robot.motor_count()));
-}
-// the homeokinetic brain whose (C, h) the behaviour memory keeps; InputError for another brain
-control::Homeokinesis& remembered_brain(control::Controller& c) {
-  auto* h = dynamic_cast<control::Homeokinesis*>(&c);
-  if (!h)
-    throw InputError(
-        "memory.enabled: the behaviour memory needs the homeokinetic brain "
-        "(brain.kind=homeokinesis)");
-  return *h;
 }
 }  // namespace
 
@@ -54,42 +42,54 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
       noise_(robot.sensor_count(), config.noise, seed ^ 0x9e3779b97f4a7c15ull),
       x_(robot.sensor_count(), 0.0),
       x_noisy_(robot.sensor_count(), 0.0),
-      y_(robot.motor_count(), 0.0),
-      inspect_(controller.inspectable_names().size(), 0.0),
-      teach_(robot.motor_count(), 0.0) {
+      y_(robot.motor_count(), 0.0) {
   cfg_.validate();
   check_controller_sizes(controller, robot);
+  find_capabilities();
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);
     holding_ = true;
   }
-  reward_fn_ = make_reward(cfg_.reward);
-  coupling_ = cfg_.guide.coupling_for(robot.motor_count());
-  // the behaviour memory teaches alone: a coupling would fight it for the target
-  if (cfg_.memory.enabled) {
-    if (coupling_)
-      throw InputError("memory.enabled: the behaviour memory cannot be used with guide.coupling");
-    if (!reward_fn_)
-      throw InputError("memory.enabled: the behaviour memory needs a reward (reward.kind)");
-    brain_ = &remembered_brain(controller);
-    memory_.emplace(robot.sensor_count(), robot.motor_count(), cfg_.memory,
-                    seed ^ 0x6a09e667f3bcc909ull);
+}
+
+Experiment::~Experiment() = default;
+
+void Experiment::find_capabilities() {
+  // looked up once here, never in the step
+  inspectable_ = control::capability<const control::Inspectable>(*controller_);
+  inspect_.assign(inspectable_names().size(), 0.0);
+  inspect_fresh_ = false;
+}
+
+Hook& Experiment::add_hook(std::unique_ptr<Hook> hook) {
+  if (!hook) throw std::invalid_argument("experiment: add_hook(null)");
+  if (this->hook(hook->name()))
+    throw InputError(std::string(hook->name()) + ": the experiment has this hook already");
+  // the hook sees itself among the hooks while it attaches; it is taken back if it throws
+  hooks_.push_back(std::move(hook));
+  try {
+    hooks_.back()->attach(*this);
+  } catch (...) {
+    hooks_.pop_back();
+    throw;
   }
+  return *hooks_.back();
 }
 
-void Experiment::set_teacher(TeacherFunction teacher) {
-  teacher_fn_ = std::move(teacher);
-  teach_gain_ = 0;
+bool Experiment::remove_hook(std::string_view name) {
+  const auto it = std::find_if(hooks_.begin(), hooks_.end(),
+                               [name](const auto& h) { return h->name() == name; });
+  if (it == hooks_.end()) return false;
+  (*it)->detach(*this);
+  hooks_.erase(it);
+  return true;
 }
 
-void Experiment::set_reward(RewardFunction reward) {
-  if (memory_ && !reward)
-    throw InputError("memory.enabled: the behaviour memory needs a reward; it cannot be removed");
-  reward_fn_ = std::move(reward);
-  reward_ = reward_mean_ = 0;
-  factor_ = 1;
-  controller_->set_learning_factor(1);
+Hook* Experiment::hook(std::string_view name) const {
+  for (const auto& h : hooks_)
+    if (h->name() == name) return h.get();
+  return nullptr;
 }
 
 void Experiment::step() {
@@ -102,22 +102,8 @@ void Experiment::step() {
   robot_.sense(x_);
   x_noisy_ = x_;
   noise_.add(x_noisy_);
-  // the teaching target, from the state the last step reached
-  teach_gain_ = 0;
-  if (taught() && steps_ > 0) {
-    if (teacher_fn_) {
-      teach_gain_ = teacher_fn_(*this, teach_);
-    } else if (coupling_) {
-      coupling_->push(y_, teach_);
-      teach_gain_ = cfg_.guide.gain;
-    } else {
-      teach_gain_ = memory_->teach(x_noisy_, teach_);
-    }
-    if (!std::isfinite(teach_gain_) || teach_gain_ < 0)
-      throw NumericalError("teacher: gain " + format_real(teach_gain_) + " at t = " +
-                           format_real(world_.time()) + " s is not a finite number >= 0");
-    if (teach_gain_ > 0) controller_->set_motor_teaching(teach_, teach_gain_);
-  }
+  // the hooks before control (the teachers), from the state the last step reached
+  for (const auto& h : hooks_) h->before_control(*this);
   // control
   if (cfg_.learning)
     controller_->step(x_noisy_, y_);
@@ -128,43 +114,30 @@ void Experiment::step() {
   robot_.act(y_);
   for (int i = 0; i < cfg_.control_interval; ++i) world_.step();
   ++steps_;
-  // the reward of the state reached scales the next learning step
-  if (reward_fn_) {
-    reward_ = reward_fn_(*this);
-    if (!std::isfinite(reward_))
-      throw NumericalError("reward: not finite at t = " + std::to_string(world_.time()) + " s");
-    reward_mean_ += cfg_.reward.average * (reward_ - reward_mean_);
-    factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
-    controller_->set_learning_factor(factor_);
-    // the memory judges the windows by their reward and keeps the brain that earned a high one
-    if (memory_) memory_->add(reward_, brain_->C(), brain_->h(), world_.time());
-  }
+  // the hooks after physics (the reward of the state reached, the memory)
+  for (const auto& h : hooks_) h->after_physics(*this);
   // let the observers look
   for (auto* o : observers_) o->observe(*this);
 }
 
 void Experiment::set_controller(control::Controller& controller) {
   check_controller_sizes(controller, robot_);
-  if (memory_) brain_ = &remembered_brain(controller);
+  control::Controller* before = controller_;
   controller_ = &controller;
-  inspect_.assign(controller.inspectable_names().size(), 0.0);
-  inspect_fresh_ = false;
-  // the new brain learns at the factor the reward has reached
-  if (reward_fn_) controller_->set_learning_factor(factor_);
+  find_capabilities();
+  // every hook finds its capabilities in the new brain; one that cannot work with it undoes all
+  try {
+    for (const auto& h : hooks_) h->controller_changed(*this);
+  } catch (...) {
+    controller_ = before;
+    find_capabilities();
+    for (const auto& h : hooks_) h->controller_changed(*this);
+    throw;
+  }
 }
 
 ExperimentState Experiment::state() const {
-  return {steps_,
-          holding_,
-          noise_.rng_state(),
-          noise_.means(),
-          x_,
-          x_noisy_,
-          y_,
-          reward_,
-          reward_mean_,
-          coupling_ ? coupling_->history() : std::vector<double>{},
-          memory_ ? memory_->state() : control::MemoryState{}};
+  return {steps_, holding_, noise_.rng_state(), noise_.means(), x_, x_noisy_, y_};
 }
 
 void Experiment::restore(const ExperimentState& s) {
@@ -191,38 +164,31 @@ void Experiment::restore(const ExperimentState& s) {
   x_ = s.x;
   x_noisy_ = s.x_noisy;
   y_ = s.y;
-  // the learning factor of the saved mean reward, for the first step after the restore
-  reward_ = s.reward;
-  reward_mean_ = s.reward_mean;
-  if (reward_fn_) {
-    factor_ = sim::learning_factor(cfg_.reward, reward_mean_);
-    controller_->set_learning_factor(factor_);
-  }
-  // the coupling's remembered commands (none in a checkpoint from before the couplings)
-  if (coupling_) {
-    try {
-      coupling_->restore_history(s.coupling_history);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("experiment state: ") + e.what());
-    }
-  }
-  // the memory's windows and snapshots (none in a checkpoint from before the memory)
-  if (memory_ && !s.memory.numbers.empty()) memory_->restore(s.memory);
   // the controller was restored before: read its inspectables again when asked
   inspect_fresh_ = false;
 }
 
+const std::vector<std::string>& Experiment::inspectable_names() const {
+  static const std::vector<std::string> none;
+  return inspectable_ ? inspectable_->inspectable_names() : none;
+}
+
 std::span<const double> Experiment::inspectables() const {
   if (!inspect_fresh_) {
-    controller_->inspectables(inspect_);
+    if (inspectable_) inspectable_->inspectables(inspect_);
     inspect_fresh_ = true;
   }
   return inspect_;
 }
 
 double Experiment::inspectable(std::size_t index) const {
-  return inspect_fresh_ && index < inspect_.size() ? inspect_[index]
-                                                   : controller_->inspectable(index);
+  if (inspect_fresh_ && index < inspect_.size()) return inspect_[index];
+  if (!inspectable_) throw std::out_of_range("experiment: the controller has no inspectables");
+  return inspectable_->inspectable(index);
+}
+
+control::BrainMatrices Experiment::brain_matrices() const {
+  return inspectable_ ? inspectable_->matrices() : control::BrainMatrices{};
 }
 
 }  // namespace playful::sim

@@ -1,8 +1,11 @@
 #include "playful/sim/core/guide.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "playful/errors.hpp"
+#include "playful/sim/core/experiment.hpp"
 
 namespace playful::sim {
 
@@ -55,6 +58,41 @@ std::optional<control::MotorCoupling> GuideConfig::coupling_for(std::size_t m,
     }
   }
   return std::nullopt;
+}
+
+namespace {
+// the coupling of a config, which must have one
+control::MotorCoupling required_coupling(const GuideConfig& c, std::size_t m) {
+  auto coupling = c.coupling_for(m);
+  if (!coupling) throw InputError("guide.coupling: none to teach with");
+  return std::move(*coupling);
+}
+}  // namespace
+
+CouplingHook::CouplingHook(const GuideConfig& config, std::size_t m)
+    : cfg_(config), coupling_(required_coupling(config, m)) {}
+
+double CouplingHook::teach_now(const Experiment& e, std::span<double> target) {
+  coupling_.push(e.motors(), target);
+  return cfg_.gain;
+}
+
+HookState CouplingHook::state() const { return {{{"history", coupling_.history()}}, {}}; }
+
+void CouplingHook::restore(const HookState& s) {
+  try {
+    coupling_.restore_history(s.get_numbers("history", kName));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("coupling state: ") + e.what());
+  }
+}
+
+TeacherHook::TeacherHook(TeacherFunction teacher) : TeachingHook(true), fn_(std::move(teacher)) {
+  if (!fn_) throw std::invalid_argument("teacher hook: no teacher function");
+}
+
+double TeacherHook::teach_now(const Experiment& e, std::span<double> target) {
+  return fn_(e, target);
 }
 
 }  // namespace playful::sim

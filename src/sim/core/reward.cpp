@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <utility>
 
+#include "playful/errors.hpp"
 #include "playful/math.hpp"
 #include "playful/sim/core/experiment.hpp"
 
@@ -85,6 +88,68 @@ RewardFunction make_reward(const RewardConfig& c) {
 
 double learning_factor(const RewardConfig& c, double mean_reward) {
   return 1 - c.gain * std::tanh(mean_reward);
+}
+
+RewardHook::RewardHook(const RewardConfig& config) : RewardHook(config, make_reward(config)) {}
+
+RewardHook::RewardHook(const RewardConfig& config, RewardFunction reward)
+    : cfg_(config), fn_(std::move(reward)) {
+  cfg_.validate();
+  if (!fn_) throw std::invalid_argument("reward hook: no reward function");
+}
+
+void RewardHook::attach(Experiment& e) {
+  brain_ = control::capability<control::LearningModulated>(e.controller());
+}
+
+void RewardHook::controller_changed(Experiment& e) {
+  brain_ = control::capability<control::LearningModulated>(e.controller());
+  if (brain_) brain_->set_learning_factor(factor_);
+}
+
+void RewardHook::detach(Experiment&) {
+  if (brain_) brain_->set_learning_factor(1);
+}
+
+void RewardHook::set_function(RewardFunction reward) {
+  if (!reward) throw std::invalid_argument("reward hook: no reward function");
+  fn_ = std::move(reward);
+  reward_ = mean_ = 0;
+  factor_ = 1;
+  if (brain_) brain_->set_learning_factor(1);
+}
+
+void RewardHook::after_physics(Experiment& e) {
+  // the reward of the state reached scales the next learning step
+  reward_ = fn_(e);
+  if (!std::isfinite(reward_))
+    throw NumericalError("reward: not finite at t = " + std::to_string(e.time()) + " s");
+  mean_ += cfg_.average * (reward_ - mean_);
+  factor_ = learning_factor(cfg_, mean_);
+  if (brain_) brain_->set_learning_factor(factor_);
+}
+
+std::span<const std::string> RewardHook::series_names() const {
+  static const std::string names[] = {"reward", "learning_factor"};
+  return names;
+}
+
+void RewardHook::series_values(std::span<double> out) const {
+  out[0] = reward_;
+  out[1] = factor_;
+}
+
+HookState RewardHook::state() const { return {{{"reward", {reward_}}, {"mean", {mean_}}}, {}}; }
+
+void RewardHook::restore(const HookState& s) {
+  const double r = s.get_number("reward", kName), m = s.get_number("mean", kName);
+  if (!std::isfinite(r) || !std::isfinite(m))
+    throw InputError("reward state: a value that is not finite");
+  // the learning factor of the saved mean, for the first step after the restore
+  reward_ = r;
+  mean_ = m;
+  factor_ = learning_factor(cfg_, mean_);
+  if (brain_) brain_->set_learning_factor(factor_);
 }
 
 }  // namespace playful::sim

@@ -7,8 +7,6 @@
 #include <limits>
 #include <string_view>
 
-#include "sim/output/brain_matrices.hpp"
-
 namespace playful::sim {
 
 namespace {
@@ -33,7 +31,7 @@ BrainPanel::BrainPanel(const Experiment& e, const render::OverlayConfig& config,
   // the sampling: kSamples over the history, never more often than the control period
   interval_ = std::max(e.control_period(), history_s_ / kSamples);
   const int capacity = static_cast<int>(std::ceil(history_s_ / interval_ - 1e-9)) + 1;
-  const auto& names = e.controller().inspectable_names();
+  const auto& names = e.inspectable_names();
   for (std::string_view want : kScalars)
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == want) scalar_index_.push_back(i);
@@ -60,7 +58,7 @@ BrainPanel::BrainPanel(const Experiment& e, const render::OverlayConfig& config,
       if (name == known) plots_[2 + k].name = known == "feedback" ? "feedback strength" : known;
     plots_[2 + k].autoscale = true;
   }
-  if (const auto* c = brain_matrices(e.controller()).m[0])
+  if (const auto* c = e.brain_matrices().m[0])
     matrix_.assign(static_cast<std::size_t>(c->size()), 0);
   next_ = e.time();
 }
@@ -72,7 +70,7 @@ void BrainPanel::sample(const Experiment& e) {
   rings_[0].push(e.sensors());
   rings_[1].push(e.motors());
   // a scalar the controller no longer has (one swapped in) is a gap in its plot
-  const std::size_t known = e.controller().inspectable_names().size();
+  const std::size_t known = e.inspectable_names().size();
   for (std::size_t k = 0; k < scalar_index_.size(); ++k) {
     scalar_values_[k] = scalar_index_[k] < known ? e.inspectable(scalar_index_[k])
                                                  : std::numeric_limits<double>::quiet_NaN();
@@ -93,7 +91,7 @@ const render::OverlayData& BrainPanel::data(const Experiment& e) {
   // C as it is now, row-major (a brain swapped for one without C shows none)
   data_.matrix = {};
   data_.matrix.name = "C";
-  const auto* c = brain_matrices(e.controller()).m[0];
+  const auto* c = e.brain_matrices().m[0];
   if (c && static_cast<std::size_t>(c->size()) == matrix_.size()) {
     for (Eigen::Index r = 0; r < c->rows(); ++r)
       for (Eigen::Index k = 0; k < c->cols(); ++k)

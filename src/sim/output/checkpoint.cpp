@@ -13,7 +13,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "playful.checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 std::string prefix(const std::string& source) { return "--resume '" + source + "': "; }
 
@@ -40,7 +40,9 @@ Checkpoint capture_checkpoint(const Experiment& e, const std::string& program, s
   c.motors = e.robot().motor_names();
   c.world = e.world().state();
   c.experiment = e.state();
-  c.controller = e.controller().state_json();
+  for (const auto& h : e.hooks()) c.hooks.emplace_back(std::string(h->name()), h->state());
+  const auto* savable = control::capability<const control::Savable>(e.controller());
+  c.controller = savable ? savable->state_json() : "{}";
   c.next_record = next_record;
   c.row_at_checkpoint = row_at_checkpoint;
   return c;
@@ -72,16 +74,16 @@ std::string checkpoint_json(const Checkpoint& c) {
                      {"noise_means", c.experiment.noise_means},
                      {"x", c.experiment.x},
                      {"x_noisy", c.experiment.x_noisy},
-                     {"y", c.experiment.y},
-                     {"reward", c.experiment.reward},
-                     {"reward_mean", c.experiment.reward_mean}};
-  // a cross-motor coupling's remembered commands, when there is one
-  if (!c.experiment.coupling_history.empty())
-    j["experiment"]["coupling_history"] = c.experiment.coupling_history;
-  // the behaviour memory's windows and snapshots, when there is one
-  if (!c.experiment.memory.numbers.empty())
-    j["experiment"]["memory"] = {{"numbers", c.experiment.memory.numbers},
-                                 {"rng", c.experiment.memory.rng}};
+                     {"y", c.experiment.y}};
+  // each hook's section: its arrays of numbers and its texts by name
+  json hooks = json::object();
+  for (const auto& [name, state] : c.hooks) {
+    json section = json::object();
+    for (const auto& [key, values] : state.numbers) section[key] = values;
+    for (const auto& [key, text] : state.texts) section[key] = text;
+    hooks[name] = section;
+  }
+  j["hooks"] = hooks;
   j["controller"] = json::parse(c.controller);
   j["recorder"] = {{"next_time", c.next_record}, {"row_at_checkpoint", c.row_at_checkpoint}};
   return j.dump(1) + "\n";
@@ -90,10 +92,12 @@ std::string checkpoint_json(const Checkpoint& c) {
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
   const json root = base::JsonReader::parse(text, prefix(source));
   const base::JsonReader r(root, prefix(source));
-  r.check_header(kFormat, kVersion, "playful checkpoint");
+  // version 1 (before the hooks) is read too
+  Checkpoint c;
+  c.version = r.value().contains("version") && r.value()["version"] == 1 ? 1 : kVersion;
+  r.check_header(kFormat, c.version, "playful checkpoint");
 
   // the run
-  Checkpoint c;
   c.program = r.text("program");
   c.seed = r.count("seed");
   c.parameters = r.text_pairs("parameters");
@@ -130,15 +134,35 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.experiment.x = ex.reals("x");
   c.experiment.x_noisy = ex.reals("x_noisy");
   c.experiment.y = ex.reals("y");
-  // a checkpoint from before the rewards has none
-  if (ex.value().contains("reward")) c.experiment.reward = ex.real("reward");
-  if (ex.value().contains("reward_mean")) c.experiment.reward_mean = ex.real("reward_mean");
-  if (ex.value().contains("coupling_history"))
-    c.experiment.coupling_history = ex.reals("coupling_history");
-  if (ex.value().contains("memory")) {
-    const base::JsonReader memory = ex.object("memory");
-    c.experiment.memory.numbers = memory.reals("numbers");
-    c.experiment.memory.rng = memory.text("rng");
+  if (c.version == 1) {
+    // version 1 kept the reward, the coupling and the memory in the loop's state (a checkpoint
+    // from before the rewards has none)
+    if (ex.value().contains("reward_mean"))
+      c.hooks.push_back({"reward",
+                         {{{"reward", {ex.value().contains("reward") ? ex.real("reward") : 0.0}},
+                           {"mean", {ex.real("reward_mean")}}},
+                          {}}});
+    if (ex.value().contains("coupling_history"))
+      c.hooks.push_back({"coupling", {{{"history", ex.reals("coupling_history")}}, {}}});
+    if (ex.value().contains("memory")) {
+      const base::JsonReader memory = ex.object("memory");
+      c.hooks.push_back(
+          {"memory", {{{"numbers", memory.reals("numbers")}}, {{"rng", memory.text("rng")}}}});
+    }
+  } else {
+    // each hook's section: arrays of finite numbers and texts
+    const base::JsonReader hooks = r.object("hooks");
+    for (const auto& [name, section] : hooks.value().items()) {
+      const base::JsonReader h = hooks.object(name);
+      HookState state;
+      for (const auto& [key, v] : section.items()) {
+        if (v.is_string())
+          state.texts.emplace_back(key, h.text(key));
+        else
+          state.numbers.emplace_back(key, h.reals(key));
+      }
+      c.hooks.emplace_back(name, std::move(state));
+    }
   }
   c.controller = r.object("controller").value().dump();
   const base::JsonReader recorder = r.object("recorder");
@@ -194,11 +218,28 @@ void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& s
     throw InputError(head + "the robot's sensors differ from this run's");
   if (c.motors != robot.motor_names())
     throw InputError(head + "the robot's motors differ from this run's");
+  // the hooks: a section for each of this run's, none for another
+  auto section = [&c](std::string_view name) -> const HookState* {
+    for (const auto& [n, s] : c.hooks)
+      if (n == name) return &s;
+    return nullptr;
+  };
+  for (const auto& h : e.hooks())
+    if (!section(h->name()))
+      throw InputError(head + "lacks the state of the " + std::string(h->name()) + " hook");
+  if (c.version != 1)
+    for (const auto& [name, s] : c.hooks)
+      if (!e.hook(name))
+        throw InputError(head + "has the state of a " + name + " hook, which this run has not");
   // each part checks its own sizes and values
   try {
     e.world().restore(c.world);
-    e.controller().restore_state_json(c.controller);
+    if (auto* savable = control::capability<control::Savable>(e.controller()))
+      savable->restore_state_json(c.controller);
+    else if (c.controller != "{}")
+      throw InputError("controller state: expected {} for a controller without state");
     e.restore(c.experiment);
+    for (const auto& h : e.hooks()) h->restore(*section(h->name()));
   } catch (const InputError& err) {
     throw InputError(head + err.what());
   }

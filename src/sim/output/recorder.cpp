@@ -139,21 +139,17 @@ std::vector<std::string> series_columns(const Experiment& e) {
   std::vector<std::string> columns{"t"};
   for (const auto& n : e.robot().sensor_names()) columns.push_back("x_" + n);
   for (const auto& n : e.robot().motor_names()) columns.push_back("y_" + n);
-  for (const auto& n : e.controller().inspectable_names()) columns.push_back(n);
-  // a rewarded run's reward and learning factor (docs/guided.md)
-  if (e.rewarded())
-    for (const char* n : {"reward", "learning_factor"}) columns.push_back(n);
-  // the behaviour memory's replay: the snapshot replayed (-1: none) and its teaching gain
-  if (e.memory())
-    for (const char* n : {"memory_replay", "memory_gain"}) columns.push_back(n);
+  for (const auto& n : e.inspectable_names()) columns.push_back(n);
+  // the hooks' columns: the reward and the learning factor, the memory's replay and gain
+  for (const auto& h : e.hooks())
+    for (const auto& n : h->series_names()) columns.push_back(n);
   for (const char* n : {"body_x", "body_y", "body_z", "body_up_z", "ring"}) columns.push_back(n);
   return columns;
 }
 
 void series_row(const Experiment& e, std::span<double> row) {
-  const std::size_t size = 1 + e.sensors().size() + e.motors().size() +
-                           e.controller().inspectable_names().size() + (e.rewarded() ? 2 : 0) +
-                           (e.memory() ? 2 : 0) + 5;
+  std::size_t size = 1 + e.sensors().size() + e.motors().size() + e.inspectable_names().size() + 5;
+  for (const auto& h : e.hooks()) size += h->series_names().size();
   if (row.size() != size)
     throw std::invalid_argument("series_row: " + std::to_string(row.size()) +
                                 " entries for a row of " + std::to_string(size));
@@ -162,13 +158,10 @@ void series_row(const Experiment& e, std::span<double> row) {
   for (double x : e.sensors()) *v++ = x;
   for (double y : e.motors()) *v++ = y;
   for (double i : e.inspectables()) *v++ = i;
-  if (e.rewarded()) {
-    *v++ = e.reward();
-    *v++ = e.learning_factor();
-  }
-  if (const auto* m = e.memory()) {
-    *v++ = m->active();
-    *v++ = m->gain();
+  for (const auto& h : e.hooks()) {
+    const std::size_t k = h->series_names().size();
+    h->series_values(std::span<double>(v, k));
+    v += k;
   }
   const auto pose = e.robot().main_body().pose();
   *v++ = pose.position[0];

@@ -30,7 +30,6 @@
 #include "playful/base/files.hpp"
 #include "playful/errors.hpp"
 #include "playful/sim/output/recorder.hpp"
-#include "sim/output/brain_matrices.hpp"
 #include "sim/output/replay_writer.hpp"
 
 #ifndef PLAYFUL_THREE_JS
@@ -224,7 +223,7 @@ ReplayWriter::ReplayWriter(const Experiment& e, std::filesystem::path folder, do
     if (scene_.shapes[i].group > 0) moving_.push_back(i);
   scene_.shapes.reserve(scene_.shapes.size() + 16);
   // the series row without the entries of the matrices stored whole
-  const auto brain = brain_matrices(e.controller());
+  const auto brain = e.brain_matrices();
   for (int k = 0; k < 2 && brain.m[0]; ++k)
     matrices_.push_back({brain.names[k], static_cast<int>(brain.m[k]->rows()),
                          static_cast<int>(brain.m[k]->cols())});
@@ -301,7 +300,7 @@ void ReplayWriter::record(const Experiment& e) {
   // the matrices every matrix_every_ frames, held in between (a brain swapped for one without
   // them, by set_controller, gives zeros)
   if (frames_ % matrix_every_ == 0) {
-    const auto brain = brain_matrices(e.controller());
+    const auto brain = e.brain_matrices();
     bool same = (brain.m[0] ? 2u : 0u) == matrices_.size();
     for (std::size_t k = 0; same && k < matrices_.size(); ++k)
       same = brain.m[k]->rows() == matrices_[k].rows && brain.m[k]->cols() == matrices_[k].cols;

@@ -13,17 +13,6 @@
 
 namespace playful::sim {
 
-/// Receives named metric values (the summary writer implements it; a dotted name such as
-/// "modes.fractions.walk" is an entry of nested objects).
-class MetricsSink {
- public:
-  virtual ~MetricsSink() = default;
-  /// a number, or null when `value` is empty
-  virtual void number(const std::string& name, std::optional<double> value) = 0;
-  /// an array of numbers, each null when empty
-  virtual void numbers(const std::string& name, std::span<const std::optional<double>> values) = 0;
-};
-
 class StandardMetrics;
 
 /// A metric: observes every control step and reports at the end.

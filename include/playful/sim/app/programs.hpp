@@ -27,6 +27,7 @@
 #include "playful/sim/analysis/metrics.hpp"
 #include "playful/sim/app/program.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/mechanisms.hpp"
 
 namespace playful::sim {
 
@@ -38,7 +39,8 @@ struct Assembly {
   std::unique_ptr<physics::Robot> robot;            ///< the body
   std::unique_ptr<control::Controller> controller;  ///< the brain (make_brain's choice)
   std::unique_ptr<Experiment> experiment;           ///< the loop over the parts above
-  std::vector<std::unique_ptr<Metric>> metrics;     ///< the program's own metrics, in order
+  MechanismsConfig mechanisms;  ///< the mechanisms' settings the experiment's hooks came from
+  std::vector<std::unique_ptr<Metric>> metrics;  ///< the program's own metrics, in order
 };
 
 /// A bundled program's configs and how it builds its parts. Made by ProgramInfo::make; bind()

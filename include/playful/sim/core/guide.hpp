@@ -1,8 +1,8 @@
-// guide.hpp: guided self-organisation by teaching (docs/guided.md). A cross-motor coupling gives
-// the brain, before each control step, a motor target built from its own last commands, and the
-// brain adds a step towards it to its own learning (control::Controller::set_motor_teaching): a
-// soft symmetry constraint, such as a travelling wave along a snake. A teacher written in C++
-// (Experiment::set_teacher) gives any motor target instead.
+// guide.hpp: guided self-organisation by teaching (docs/guided.md), as hooks. A cross-motor
+// coupling (CouplingHook) gives the brain, before each control step, a motor target built from
+// its own last commands, and the brain adds a step towards it to its own learning
+// (control::Teachable): a soft symmetry constraint, such as a travelling wave along a snake. A
+// teacher written in C++ or Python (TeacherHook) gives any motor target instead.
 #pragma once
 
 #include <cstddef>
@@ -10,10 +10,12 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "playful/control/coupling.hpp"
 #include "playful/params.hpp"
+#include "playful/sim/core/hook.hpp"
 
 namespace playful::sim {
 
@@ -47,6 +49,50 @@ struct GuideConfig {
   /// the coupling of m motors, or none; throws InputError when guide.perm does not fit m
   std::optional<control::MotorCoupling> coupling_for(std::size_t m,
                                                      const std::string& prefix = "guide") const;
+};
+
+/// The cross-motor coupling of GuideConfig as a hook: before every control step but the first it
+/// remembers the last motor commands and teaches the brain the coupling's targets at the
+/// config's gain. Saves the remembered commands.
+class CouplingHook final : public TeachingHook {
+ public:
+  /// the hook's name
+  static constexpr std::string_view kName = "coupling";
+  /// the coupling of `config` for m motors; throws InputError when it has none or it does not
+  /// fit m
+  CouplingHook(const GuideConfig& config, std::size_t m);
+  std::string_view name() const override { return kName; }
+  HookState state() const override;
+  void restore(const HookState& state) override;
+  /// the coupling
+  const control::MotorCoupling& coupling() const { return coupling_; }
+
+ protected:
+  double teach_now(const Experiment& experiment, std::span<double> target) override;
+  std::string needs() const override { return "guide.coupling: the teaching needs"; }
+
+ private:
+  GuideConfig cfg_;
+  control::MotorCoupling coupling_;
+};
+
+/// A teacher function as a hook, for a program's own teaching (C++ or Python). Added after the
+/// other hooks, it runs after them before control and its target and gain replace theirs, a
+/// gain of 0 included (no teaching that step).
+class TeacherHook final : public TeachingHook {
+ public:
+  /// the hook's name
+  static constexpr std::string_view kName = "teacher";
+  /// teaches with `teacher` (not empty)
+  explicit TeacherHook(TeacherFunction teacher);
+  std::string_view name() const override { return kName; }
+
+ protected:
+  double teach_now(const Experiment& experiment, std::span<double> target) override;
+  std::string needs() const override { return "teacher: the teaching needs"; }
+
+ private:
+  TeacherFunction fn_;
 };
 
 }  // namespace playful::sim

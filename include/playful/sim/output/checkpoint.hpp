@@ -1,8 +1,9 @@
 // checkpoint.hpp: a run's complete state at one control step, written by --checkpoint-every as
 // checkpoint.json and read by --resume. A resumed run continues bit for bit: the world (bodies,
 // servo targets, ODE's random state, the collision order), the loop (step count, hold, noise
-// generator and means), the controller (its state_json) and the recorder's row schedule are all
-// saved exactly. The metrics are not saved: a resumed run's metrics describe the resumed part.
+// generator and means), the controller (its state_json), each hook's own section and the
+// recorder's row schedule are all saved exactly. The metrics are not saved: a resumed run's
+// metrics describe the resumed part.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@ namespace playful::sim {
 
 /// What checkpoint.json holds.
 struct Checkpoint {
+  int version = 2;         ///< the format's version: 2, or 1 read from an older file
   std::string program;     ///< the program that wrote it
   std::uint64_t seed = 0;  ///< its --seed
   std::vector<std::pair<std::string, std::string>>
@@ -28,9 +30,12 @@ struct Checkpoint {
   std::vector<std::string> motors;   ///< the robot's motor names
   physics::WorldState world;         ///< the world's state
   ExperimentState experiment;        ///< the loop's state
-  std::string controller;            ///< the controller's state_json() text
-  double next_record = 0;            ///< simulated time of the recorder's next row, s
-  bool row_at_checkpoint = false;    ///< the recorder wrote a row at the checkpoint's step
+  /// each hook's state by its name, in the experiment's order (a version 1 checkpoint's reward,
+  /// coupling and memory members become sections "reward", "coupling" and "memory")
+  std::vector<std::pair<std::string, HookState>> hooks;
+  std::string controller;  ///< the controller's state_json() text ("{}" for a brain without)
+  double next_record = 0;  ///< simulated time of the recorder's next row, s
+  bool row_at_checkpoint = false;  ///< the recorder wrote a row at the checkpoint's step
 };
 
 /// The current state of a run.
@@ -54,8 +59,9 @@ void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& progr
                           std::uint64_t seed, const ParamTable& params, const std::string& source);
 
 /// Checks the robot's name, sensors and motors against the checkpoint, then restores the world,
-/// the controller and the loop. Throws InputError on a mismatch (before changing anything when
-/// the robot differs).
+/// the controller, the loop and each hook. Throws InputError on a mismatch (before changing
+/// anything when the robot differs), and when the checkpoint has a hook this run has not or lacks
+/// one it has (a version 1 checkpoint's sections of absent hooks are passed over).
 void restore_checkpoint(const Checkpoint& checkpoint, Experiment& experiment,
                         const std::string& source);
 

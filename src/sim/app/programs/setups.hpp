@@ -9,6 +9,7 @@
 
 #include "playful/sim/app/programs.hpp"
 #include "playful/sim/core/brains.hpp"
+#include "playful/sim/core/mechanisms.hpp"
 
 namespace playful::sim::programs {
 
@@ -23,6 +24,7 @@ class BodyOnArena final : public ProgramSetup {
   ArenaConfig arena;             ///< "arena.*"
   BrainConfig brain;             ///< "controller.*" and the other brains'
   ExperimentConfig experiment;   ///< "experiment.*", "noise.*"
+  MechanismsConfig mechanisms;   ///< "reward.*", "guide.*", "memory.*"
   std::string body_prefix;       ///< the body's parameter prefix, e.g. "dog"
   bool barrier_metrics = false;  ///< report the barrier crossings (BarrierMetrics)
   bool fall_metrics = false;     ///< report falls and recoveries (FallMetrics)
@@ -42,6 +44,7 @@ class BodyOnArena final : public ProgramSetup {
     arena.bind(program.params(), "arena");
     brain.bind(program.params());
     experiment.bind(program.params());
+    mechanisms.bind(program.params());
   }
 
   Assembly build(std::uint64_t seed) const override {
@@ -53,6 +56,8 @@ class BodyOnArena final : public ProgramSetup {
     a.controller = make_brain(a.robot->sensor_count(), a.robot->motor_count(), brain);
     a.experiment = std::make_unique<Experiment>(*a.world, *a.robot, *a.controller, a.arena.get(),
                                                 experiment, seed);
+    mechanisms.add_hooks(*a.experiment, seed);
+    a.mechanisms = mechanisms;
     if (barrier_metrics) a.metrics.push_back(std::make_unique<BarrierMetrics>(*a.arena));
     if (fall_metrics) a.metrics.push_back(std::make_unique<FallMetrics>(0.3, 0.7, recovery_median));
     if (head_metrics && head_metrics(body))
