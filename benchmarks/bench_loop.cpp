@@ -1,12 +1,12 @@
 // bench_loop.cpp: the dog_barriers loop, one control step (2 physics steps of 0.01 s) at a time,
-// in the published setup (sim::dog_reference_setup: gravity 3, control interval 2, noise 0.1,
+// in the published setup (sim::dog_barriers_setup: gravity 3, control interval 2, noise 0.1,
 // epsC = epsA = 0.1, delay 2, averaging 2, root normalisation):
 // - BM_BareDogArena: the floor of the cost: the same dog and arena stepped with constant motor
 //   targets and nothing else (no controller, no noise, no recording, no metrics);
 // - BM_FullControlStep: the whole control step as the program runs it: sense, noise, controller,
 //   act, physics x 2, series.csv through SeriesRecorder (to a temporary file), the metrics.
 // - BM_DogTracking: how well the servos follow sine targets, and the standing height, per stepper.
-// - BM_LongSnake*: the long_snake program's setup (sim::long_snake_setup, n = m = 25, one physics
+// - BM_LongSnake*: the long_snake program's set-up (sim::long_snake_setup, n = m = 25, one physics
 //   step per control step): its bare physics, its whole control step and its brain step alone,
 //   fed the noisy sensor values of the running snake; the brain's share of the control step is
 //   BM_LongSnakeBrain / BM_LongSnakeControlStep; BM_LongSnakeControlStep/1 is the same step taught
@@ -28,9 +28,11 @@
 
 #include "playful/physics/arena.hpp"
 #include "playful/robots/dog/dog.hpp"
+#include "playful/robots/dog/program.hpp"
+#include "playful/robots/snake/program.hpp"
 #include "playful/robots/snake/snake.hpp"
+#include "playful/sim/analysis/barrier_metrics.hpp"
 #include "playful/sim/analysis/metrics.hpp"
-#include "playful/sim/app/presets.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
 #include "playful/sim/core/mechanisms.hpp"
@@ -51,8 +53,9 @@ struct Setup {
 };
 
 Setup published(const benchmark::State& state) {
-  Setup s;
-  sim::dog_reference_setup(s.world, s.brain, s.experiment);
+  // the dog_barriers program's own set-up
+  const auto program = sim::dog_barriers_setup();
+  Setup s{program->world, program->body, program->brain, program->experiment};
   s.world.stepper = state.range(0) == 0 ? ph::Stepper::step : ph::Stepper::quick;
   s.world.quick_iterations = static_cast<int>(state.range(1));
   s.world.quick_relaxation = static_cast<double>(state.range(3)) / 10.0;
@@ -198,7 +201,12 @@ struct LongSnake {
   // guide 0: plain; 1: taught by the shift coupling of docs/guided.md (shift 1, delay 25, gain
   // 5); 2: rewarded for speed; 3: rewarded for speed with the behaviour memory (gain 1)
   explicit LongSnake(int guide = 0) {
-    sim::long_snake_setup(world_config, snake_config, brain_config, experiment_config);
+    // the long_snake program's own set-up
+    const auto program = sim::long_snake_setup();
+    world_config = program->world;
+    snake_config = program->body;
+    brain_config = program->brain;
+    experiment_config = program->experiment;
     if (guide == 1) {
       mechanisms.guide.coupling = sim::CouplingKind::shift;
       mechanisms.guide.delay = 25;

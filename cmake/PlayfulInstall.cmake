@@ -7,7 +7,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/playful DESTINATION ${CMAKE_INST
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/playful/robots
         FILES_MATCHING PATTERN "*.hpp")
 install(TARGETS playful_base playful_control playful_physics playful_render playful_bodies
-                playful_core playful_analysis playful_output playful_app playful
+                playful_core playful_analysis playful_output playful_app playful_programs playful
         EXPORT playfulTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -20,11 +20,13 @@ add_subdirectory(base)
 add_subdirectory(control)
 add_subdirectory(physics)
 add_subdirectory(render)
-add_subdirectory(${PROJECT_SOURCE_DIR}/robots ${PROJECT_BINARY_DIR}/robots)
 add_subdirectory(sim)
+add_subdirectory(${PROJECT_SOURCE_DIR}/robots ${PROJECT_BINARY_DIR}/robots)
+set(PLAYFUL_PROGRAMS ${PLAYFUL_PROGRAMS} PARENT_SCOPE)
 
 add_library(playful INTERFACE)
 add_library(playful::playful ALIAS playful)
 set_target_properties(playful PROPERTIES EXPORT_NAME playful)
 target_link_libraries(playful INTERFACE playful_base playful_control playful_physics playful_render
-                      playful_bodies playful_core playful_analysis playful_output playful_app)
+                      playful_bodies playful_core playful_analysis playful_output playful_app
+                      playful_programs)

@@ -1,8 +1,7 @@
 // my_robot: a new experiment outside the library. An "inchworm" that the library does not have,
 // built from boxes, capsules, hinges and servos, lies on a flat floor, wired to the homeokinetic
 // brain. The program gets playful's whole command line (--simtime, --frames, --set, ...), writes
-// series.csv, summary.json and the plots, a picture of the start pose, and a metric of its own.
-#include <filesystem>
+// series.csv, summary.json, modes.csv and the plots, and a metric of its own.
 #include <playful/playful.hpp>
 
 using namespace playful;
@@ -27,6 +26,7 @@ struct InchwormConfig {
 /// 2 motors (the servo targets), 2 sensors (the measured leg angles); the main body is the box.
 class Inchworm : public physics::ServoRobot {
  public:
+  using Config = InchwormConfig;  ///< what sim::BodySetup binds and builds it from
   Inchworm(physics::World& world, const InchwormConfig& c) : ServoRobot(world, "inchworm") {
     validate_bound(c, "inchworm");         // each member against its declared range (InputError)
     const double z = c.leg_length + 0.05;  // height of the box's centre above the floor
@@ -70,46 +70,18 @@ class ForwardMetric : public sim::Metric {
 };
 
 int main(int argc, char** argv) {
-  sim::Program program("my_robot",
-                       "an inchworm from playful's parts, driven by the homeokinetic brain", "60s");
-
-  // every part is described by a plain config struct; change the defaults here ...
-  physics::WorldConfig world;
-  InchwormConfig body;
-  physics::FloorConfig floor;
-  sim::BrainConfig brain;
-  brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  brain.homeokinesis.model_norm = control::ErrorNorm::root;
-  sim::ExperimentConfig experiment;
-  experiment.noise.strength = 0.05;
-  program.camera().distance = 2.0;  // the follow camera, closer than for the dog
-  program.camera().height = 1.0;
-
-  // ... and bind them, so that --params lists them and --set changes them
-  world.bind(program.params());
-  body.bind(program.params());
-  floor.bind(program.params(), "arena");
-  brain.bind(program.params());
-  experiment.bind(program.params());
-
-  // the body of the run: called once the command line is parsed
-  return program.main(argc, argv, [&](sim::Run& run) {
-    physics::World w(world, run.seed());
-    physics::FlatFloor arena(w, floor);
-    Inchworm robot(w, body);
-    auto controller = sim::make_brain(robot.sensor_count(), robot.motor_count(), brain);
-    sim::Experiment e(w, robot, *controller, &arena, experiment, run.seed());
-
-    // a picture of the start pose, to check the body before a long run
-    Scene scene;
-    w.export_scene(scene);
-    scene.focus = robot.main_body().position();
-    std::filesystem::create_directories(run.out());
-    render::write_png(run.out() / "start.png",
-                      render::snapshot(scene, program.camera(), program.render()));
-
-    ForwardMetric forward;
-    run.add_metric(forward);
-    return run.execute(e);  // runs --simtime; writes series.csv, summary.json, plots, frames, video
-  });
+  // the inchworm on a flat floor: world.*, inchworm.*, arena.*, brain.*, experiment.*, ... are
+  // bound from these configs, so --params lists them and --set changes them
+  sim::BodySetup<Inchworm, physics::FlatFloor> setup("inchworm");
+  // the program's own defaults
+  setup.brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
+  setup.brain.homeokinesis.model_norm = control::ErrorNorm::root;
+  setup.experiment.noise.strength = 0.05;
+  setup.camera_distance = 2.0;  // the follow camera, closer than for the dog
+  setup.camera_height = 1.0;
+  setup.metrics.push_back([](const sim::Assembly&) { return std::make_unique<ForwardMetric>(); });
+  // runs --simtime; writes series.csv, summary.json, modes.csv, plots, frames, video
+  return sim::program_main(
+      {"my_robot", "an inchworm from playful's parts, driven by the homeokinetic brain", "60s"},
+      setup, argc, argv);
 }

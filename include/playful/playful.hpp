@@ -1,4 +1,6 @@
-// playful.hpp: the umbrella header: everything a user's simulation main needs.
+// playful.hpp: the umbrella header: everything a user's simulation main needs. The bundled
+// bodies and programs are in playful/robots/ (e.g. playful/robots/dog/dog.hpp,
+// playful/robots/programs.hpp).
 #pragma once
 
 #include "playful/base/files.hpp"
@@ -17,14 +19,18 @@
 #include "playful/render/image.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/render/video.hpp"
-#include "playful/robots/crawler/crawler.hpp"
 #include "playful/scene.hpp"
+#include "playful/sim/analysis/barrier_metrics.hpp"
+#include "playful/sim/analysis/legged.hpp"
 #include "playful/sim/analysis/metrics.hpp"
 #include "playful/sim/analysis/modes.hpp"
-#include "playful/sim/app/presets.hpp"
 #include "playful/sim/app/program.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/sim/app/setup.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
 #include "playful/sim/core/guide.hpp"
+#include "playful/sim/core/hook.hpp"
+#include "playful/sim/core/mechanisms.hpp"
+#include "playful/sim/core/memory.hpp"
+#include "playful/sim/core/reward.hpp"
 #include "playful/sim/output/recorder.hpp"

@@ -24,7 +24,7 @@
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 #include "playful/render/renderer.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/robots/programs.hpp"
 #include "playful/sim/core/guide.hpp"
 #include "playful/sim/core/memory.hpp"
 #include "playful/sim/core/reward.hpp"

@@ -11,8 +11,8 @@ import playful
 from conftest import brain_kind_key, cli_error, run_program, state
 
 PROGRAMS = [
-    "dog_barriers", "hippodog", "snake", "sphere", "wheeled", "stamper",
-    "long_snake", "hexapod", "one_dim", "crawler",
+    "crawler", "dog_barriers", "hexapod", "hippodog", "long_snake", "one_dim", "snake",
+    "sphere", "stamper", "wheeled",
 ]
 WORLD_PROGRAMS = [p for p in PROGRAMS if p != "one_dim"]
 

@@ -38,6 +38,8 @@ struct CrawlerConfig {
 /// first segment (at -x).
 class Crawler : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = CrawlerConfig;
   /// builds the crawler lying on the ground along +x, its first segment's centre at
   /// (position.x, position.y) and its lowest point position.z above the ground (0: lying on it);
   /// validates `config` first (throws InputError)

@@ -170,8 +170,9 @@ DogConfig hippodog_config();
 /// abduct_hind_left, abduct_hind_right. Motor 0 holds the initial pose. Main body: the trunk.
 class Dog : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = DogConfig;
   /// legged
-  BodyFamily family() const override { return BodyFamily::legged; }
   /// builds the dog standing on the ground at (position.x, position.y), its lowest point
   /// position.z above the ground (0: standing); validates `config` first (throws InputError)
   Dog(World& world, const DogConfig& config, Vec3 position = {0, 0, 0}, int group = 1);

@@ -74,8 +74,9 @@ struct HexapodConfig {
 /// body: the trunk.
 class Hexapod : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = HexapodConfig;
   /// legged
-  BodyFamily family() const override { return BodyFamily::legged; }
   /// builds the hexapod standing on its six feet at (position.x, position.y), its feet
   /// position.z above the ground (0: standing); validates `config` first (throws InputError)
   Hexapod(World& world, const HexapodConfig& config, Vec3 position = {0, 0, 0}, int group = 1);

@@ -96,8 +96,9 @@ struct SnakeConfig {
 /// segment.
 class Snake : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = SnakeConfig;
   /// snake
-  BodyFamily family() const override { return BodyFamily::snake; }
   /// builds the snake resting on the ground, centred at (position.x, position.y) and
   /// position.z above the ground; validates `config` first (throws InputError). The hurling
   /// snake's push is applied on every physics step by a World step hook.

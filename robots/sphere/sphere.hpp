@@ -44,8 +44,9 @@ struct SphereConfig {
 /// Main body: the shell.
 class Sphere : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = SphereConfig;
   /// sphere
-  BodyFamily family() const override { return BodyFamily::sphere; }
   /// builds the sphere resting on the ground at (position.x, position.y), position.z above it;
   /// validates `config` first (throws InputError). The spin friction is applied on every physics
   /// step by a World step hook.

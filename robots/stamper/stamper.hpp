@@ -63,8 +63,9 @@ struct StamperConfig {
 /// contact can be read.
 class Stamper : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = StamperConfig;
   /// stamper
-  BodyFamily family() const override { return BodyFamily::stamper; }
   /// builds the stamper standing on its feet at (position.x, position.y), position.z above the
   /// ground; validates `config` first (throws InputError)
   Stamper(World& world, const StamperConfig& config, Vec3 position = {0, 0, 0}, int group = 1);

@@ -47,8 +47,9 @@ struct WheeledConfig {
 /// wheel rates / max_speed (positive rolls forward). 2 DOF. Main body: the chassis.
 class Wheeled : public ServoRobot {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = WheeledConfig;
   /// wheeled
-  BodyFamily family() const override { return BodyFamily::wheeled; }
   /// builds the robot on the ground at (position.x, position.y), position.z above it, facing
   /// +x; validates `config` first (throws InputError)
   Wheeled(World& world, const WheeledConfig& config, Vec3 position = {0, 0, 0}, int group = 1);

@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "playful/errors.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/robots/programs.hpp"
+#include "playful/robots/snake/head_motion.hpp"
 #include "playful/sim/output/recorder.hpp"
 
 using namespace playful;
@@ -66,9 +67,27 @@ TEST(Programs, EveryProgramIsListedOnceAndFound) {
     sim::bundled_program("nope");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("unknown program 'nope' (one of dog_barriers, ", 0), 0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("unknown program 'nope' (one of crawler, dog_barriers, ", 0),
+        0u)
         << e.what();
   }
+}
+
+TEST(Programs, EachBodysSetUpChoosesItsModeRules) {
+  const std::map<std::string, std::string> rules{
+      {"crawler", "generic"}, {"dog_barriers", "legged"}, {"hexapod", "legged"},
+      {"hippodog", "legged"}, {"long_snake", "snake"},    {"snake", "snake"},
+      {"sphere", "sphere"},   {"stamper", "stamper"},     {"wheeled", "wheeled"}};
+  for (const auto& [name, kind] : rules) {
+    Built b(name);
+    EXPECT_EQ(b.program.mode_rules().name(), kind) << name;
+  }
+  // the rules' own thresholds are bound for their bodies alone
+  EXPECT_TRUE(Built("snake").program.params().has("modes.coil_ratio"));
+  EXPECT_FALSE(Built("sphere").program.params().has("modes.coil_ratio"));
+  EXPECT_TRUE(Built("sphere").program.params().has("modes.purity"));
+  EXPECT_TRUE(Built("dog_barriers").program.params().has("modes.legged.jump_speed"));
 }
 
 TEST(Programs, EverySetupWithAWorldBuildsAnExperimentThatSteps) {

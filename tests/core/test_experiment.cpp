@@ -14,6 +14,8 @@
 #include "playful/physics/arena.hpp"
 #include "playful/robots/crawler/crawler.hpp"
 #include "playful/robots/dog/dog.hpp"
+#include "playful/sim/analysis/barrier_metrics.hpp"
+#include "playful/sim/analysis/legged.hpp"
 #include "playful/sim/analysis/metrics.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"

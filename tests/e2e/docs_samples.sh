@@ -76,7 +76,7 @@ for entry in "${programs[@]}"; do
     [ -n "$(ls "out/$name")" ] || fail "$name: wrote nothing into out/$name"
   fi
 done
-[ -f out/my_robot/start.png ] || fail "my_robot: no start.png"
+[ -f out/my_robot/modes.csv ] || fail "my_robot: no modes.csv"
 grep -q '"forward_m"' out/my_robot/summary.json || fail "my_robot: no forward_m metric"
 [ -f out/by_hand/brain.json ] || fail "by_hand: no brain.json"
 

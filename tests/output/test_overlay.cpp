@@ -12,7 +12,7 @@
 
 #include "playful/errors.hpp"
 #include "playful/render/image.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/robots/programs.hpp"
 #include "sim/output/brain_panel.hpp"
 
 using namespace playful;

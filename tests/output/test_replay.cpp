@@ -18,7 +18,7 @@
 #include "playful/base/files.hpp"
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/robots/programs.hpp"
 #include "playful/sim/output/recorder.hpp"
 #include "playful/sim/output/replay.hpp"
 #include "sim/output/replay_writer.hpp"

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "playful/robots/programs.hpp"
 #include "playful/sim/analysis/modes.hpp"
-#include "playful/sim/app/programs.hpp"
 
 using namespace playful;
 
@@ -45,7 +45,7 @@ std::vector<Window> coupled_snake(std::uint64_t seed, int shift, int sign, doubl
   for (const auto& [k, v] : sets) program.params().set(k, v);
   program.params().validate();
   sim::Assembly parts = setup->build(seed);
-  sim::ModesObserver modes(*parts.experiment, sim::ModesConfig{}, seconds);
+  sim::ModesObserver modes(*parts.experiment, program.modes(), seconds, program.mode_rules());
   parts.experiment->add_observer(modes);
   while (parts.experiment->time() < seconds) parts.experiment->step();
   // the windows as modes.csv has them

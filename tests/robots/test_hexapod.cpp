@@ -57,7 +57,6 @@ TEST(Hexapod, HasTwelveServosAndSixFeetInLegOrder) {
   EXPECT_EQ(h.servos().size(), 12u);
   EXPECT_EQ(h.dof(), 12);
   EXPECT_EQ(h.name(), "hexapod");
-  EXPECT_EQ(h.family(), BodyFamily::legged);
   EXPECT_EQ(&h.main_body(), &h.trunk());
   EXPECT_NEAR(h.mass(), 1.0 + 6 * (0.1 + 0.1), 1e-9);
   std::vector<std::string> feet;

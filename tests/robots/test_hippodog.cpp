@@ -11,7 +11,7 @@
 
 #include "../robots/rig.hpp"
 #include "playful/robots/dog/dog.hpp"
-#include "playful/sim/app/programs.hpp"
+#include "playful/robots/programs.hpp"
 
 using namespace playful;
 

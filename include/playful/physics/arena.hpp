@@ -69,6 +69,8 @@ struct FloorConfig {
 /// A flat, endless floor at z = 0.
 class FlatFloor : public Arena {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = FloorConfig;
   /// adds the ground to `world`
   FlatFloor(World& world, const FloorConfig& config = {});
   std::string name() const override { return "floor"; }
@@ -94,6 +96,8 @@ struct WalledSquareConfig {
 /// (`walls` false) it is an endless floor with no barrier, named "floor".
 class WalledSquare : public Arena {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = WalledSquareConfig;
   /// adds the ground and, unless config.walls is false, the walls to `world`
   WalledSquare(World& world, const WalledSquareConfig& config = {});
   std::string name() const override { return rings().empty() ? "floor" : "walled_square"; }
@@ -127,6 +131,8 @@ struct BarrierArenaConfig {
 /// outside every barrier.
 class BarrierArena : public Arena {
  public:
+  /// the configuration type (sim::BodySetup reads it)
+  using Config = BarrierArenaConfig;
   /// adds the ground, the barriers and the outer wall to `world`
   BarrierArena(World& world, const BarrierArenaConfig& config = {});
   std::string name() const override { return "barriers"; }

@@ -12,17 +12,6 @@
 
 namespace playful::physics {
 
-/// What kind of body a robot is, which decides how its behaviour is labelled (sim::ModesObserver).
-enum class BodyFamily {
-  other,    ///< none of these: only rest and the generic features
-  legged,   ///< legs with feet(): four (front left, front right, hind left, hind right) or six
-            ///< (front, middle, hind, each left then right)
-  snake,    ///< a chain of segments, parts() from head to tail
-  sphere,   ///< a ball rolled from inside; the main body is the shell
-  wheeled,  ///< driven wheels under a chassis (the main body)
-  stamper   ///< a block rocking from foot to foot, feet() left and right
-};
-
 /// A robot: named sensors and motors, sense and act, a main body for pose and cameras.
 class Robot {
  public:
@@ -50,8 +39,6 @@ class Robot {
   /// every body of the robot, the main body among them (a snake's from head to tail); none when
   /// the robot does not list them
   virtual std::span<const Body* const> parts() const { return {}; }
-  /// the kind of body, for labelling its behaviour; other by default
-  virtual BodyFamily family() const { return BodyFamily::other; }
   /// holds the main body fixed to the world (true) or releases it (false)
   virtual void hold(bool held) = 0;
   /// true while held

@@ -151,6 +151,7 @@ void Program::bind_shared() {
   overlay_.bind(params_, "overlay");
   metrics_.bind(params_, "metrics");
   modes_.bind(params_, "modes");
+  mode_rules_->bind(params_, "modes");
   // the jump, rear and hop thresholds and the stamper's rocks moved under modes
   for (const char* k : {"jump_min_air", "jump_speed", "rear_min", "rear_pitch", "hop_period"})
     params_.renamed(std::string("legged.") + k, std::string("modes.legged.") + k);
@@ -256,7 +257,7 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
 
   // the folder, last: bad input found by the body still leaves nothing behind
   const OutputFolder folder(opts.out);
-  Run run(name_, opts, params_, render_, camera_, video_, overlay_, metrics_, modes_);
+  Run run(name_, opts, params_, render_, camera_, video_, overlay_, metrics_, modes_, *mode_rules_);
   run.resume_ = std::move(resume);
   run.started_ = started;
   try {

@@ -63,7 +63,7 @@ int Run::execute(Experiment& e) {
   // the behaviour, window by window (docs/modes.md)
   std::optional<ModesObserver> modes;
   if (modes_config_.enabled) {
-    modes.emplace(e, modes_config_, end_s - e.time());
+    modes.emplace(e, modes_config_, end_s - e.time(), mode_rules_);
     e.add_observer(*modes);
   }
   std::unique_ptr<FrameObserver> frames;

@@ -76,7 +76,7 @@ class Run {
   Run(std::string program, RunOptions opts, const ParamTable& params,
       const render::RenderConfig& render, const render::CameraConfig& camera,
       const render::VideoConfig& video, const render::OverlayConfig& overlay,
-      const MetricsConfig& metrics, const ModesConfig& modes)
+      const MetricsConfig& metrics, const ModesConfig& modes, const ModeRulesKind& rules)
       : program_(std::move(program)),
         opts_(std::move(opts)),
         params_(params),
@@ -85,7 +85,8 @@ class Run {
         video_(video),
         overlay_(overlay),
         metrics_config_(metrics),
-        modes_config_(modes) {}
+        modes_config_(modes),
+        mode_rules_(rules) {}
   std::string program_;
   RunOptions opts_;
   const ParamTable& params_;
@@ -95,6 +96,7 @@ class Run {
   const render::OverlayConfig& overlay_;
   const MetricsConfig& metrics_config_;
   const ModesConfig& modes_config_;
+  const ModeRulesKind& mode_rules_;
   std::vector<Metric*> metrics_;
   std::vector<std::function<void(MetricsSink&)>> metric_functions_;
   std::optional<Checkpoint> resume_;
@@ -122,6 +124,11 @@ class Program {
   MetricsConfig& metrics() { return metrics_; }
   /// the modes observer's settings, bound as "modes.*" (docs/modes.md)
   ModesConfig& modes() { return modes_; }
+  /// labels the body's windows with `rules` (not owned; bound under "modes." with the observer's
+  /// settings by bind_shared(), so call it before); the generic rules by default
+  void set_mode_rules(ModeRulesKind& rules) { mode_rules_ = &rules; }
+  /// the mode rules
+  const ModeRulesKind& mode_rules() const { return *mode_rules_; }
   /// Parses the command line, applies --set, validates every parameter, handles --params and
   /// --help, creates the output folder, then calls `body`. Returns the exit code: 0, 2 for bad
   /// input (one line "error: ..." on stderr, nothing written), 3 diverged, 4 other failures,
@@ -147,6 +154,8 @@ class Program {
   render::OverlayConfig overlay_;
   MetricsConfig metrics_;
   ModesConfig modes_;
+  GenericModes generic_modes_;
+  ModeRulesKind* mode_rules_ = &generic_modes_;
   bool render_bound_ = false;
 };
 
