@@ -1,0 +1,142 @@
+"""playful.runs: run and sweep folders read back (a small sweep written by the test with known
+numbers), and the pure parts imported without the compiled module nor numpy."""
+
+import csv
+import fcntl
+import gzip
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from playful import runs
+
+PACKAGE = Path(runs.__file__).resolve().parent
+
+
+def write_run(folder: Path, summary: dict, modes=None, series=None, gz=False, memory=None):
+    """A run's folder: summary.json, and modes.csv, series.csv[.gz] and memory.csv as given
+    (lists of rows, the header first)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "summary.json").write_text(json.dumps(summary))
+    for name, rows in (("modes.csv", modes), ("memory.csv", memory)):
+        if rows is not None:
+            with open(folder / name, "w", newline="") as f:
+                csv.writer(f).writerows(rows)
+    if series is not None:
+        opener = gzip.open if gz else open
+        with opener(folder / ("series.csv.gz" if gz else "series.csv"), "wt", newline="") as f:
+            csv.writer(f).writerows(series)
+
+
+def write_sweep(folder: Path, grid_key: str, rows: list) -> None:
+    """A runs.tsv of playful-sweep: rows of (id, setting, seed, grid value)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    lines = ["\t".join(["id", "setting", "seed", grid_key, "command", "out"])]
+    for rid, setting, seed, value in rows:
+        lines.append("\t".join([rid, setting, str(seed), value, f"prog --seed {seed}",
+                                str(folder / "runs" / rid)]))
+    (folder / "runs.tsv").write_text("\n".join(lines) + "\n")
+
+
+@pytest.fixture
+def sweep(tmp_path):
+    """Four runs: seeds 1 and 2 of snake.kind planar and servo3d; planar 1 ok, planar 2
+    diverged, servo3d 1 without a summary (failed: it has sweep-run.json), servo3d 2 never
+    started."""
+    folder = tmp_path / "sweep"
+    write_sweep(folder, "snake.kind", [("a-s1", "a", 1, "planar"), ("a-s2", "a", 2, "planar"),
+                                       ("b-s1", "b", 1, "servo3d"), ("b-s2", "b", 2, "servo3d")])
+    write_run(folder / "runs" / "a-s1",
+              {"program": "snake", "status": "ok", "seed": 1, "simulated_s": 10.0,
+               "metrics": {"distance_m": 2.5}, "parameters": {"controller.epsC": 0.1}},
+              modes=[["start_s", "label", "lag_rad"], [0, "rest", ""], [5, "wave", "0.5"]],
+              series=[["t", "x"], [0, 1.5], [0.05, 2.5]], gz=True,
+              memory=[["slot", "window_s", "value"], [0, 5, 0.25]])
+    write_run(folder / "runs" / "a-s2", {"status": "diverged", "seed": 2,
+                                         "parameters": {"brain.homeokinesis.epsC": 0.2}})
+    (folder / "runs" / "b-s1").mkdir(parents=True)
+    (folder / "runs" / "b-s1" / "sweep-run.json").write_text("{}")
+    return folder
+
+
+def test_a_sweep_folder_read_back(sweep):
+    s = runs.load_sweep(sweep)
+    assert s.grid_keys == ["snake.kind"] and len(s.rows) == 4
+    row = s.find(seed=1, kind="servo3d")
+    assert row["id"] == "b-s1" and s.find(seed=1, **{"snake.kind": "servo3d"}) is row
+    assert s.find(seed=3) is None and s.find(seed=1, kind="flatfoot") is None
+    assert s.folder(row) == sweep / "runs" / "b-s1"
+    assert [s.state(r) for r in s.rows] == ["ok", "diverged", "failed", "missing"]
+    assert s.run(row) is None and s.run(None) is None
+    r = s.run(s.find(seed=1, kind="planar"))
+    assert r.status == "ok" and r.metrics["distance_m"] == 2.5
+
+
+def test_a_running_run_is_running(sweep):
+    out = sweep / "runs" / "b-s2"
+    out.mkdir(parents=True)
+    fd = os.open(out / "run.lock", os.O_RDWR | os.O_CREAT)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        assert runs.run_state(out) == "running"
+    finally:
+        os.close(fd)
+    assert runs.run_state(out) == "missing"
+
+
+def test_a_folder_that_is_not_a_sweep(tmp_path):
+    with pytest.raises(runs.UsageError, match="no runs.tsv"):
+        runs.load_sweep(tmp_path)
+    (tmp_path / "runs.tsv").write_text("a\tb\n1\t2\n")
+    with pytest.raises(runs.UsageError, match="not a runs.tsv of playful-sweep"):
+        runs.load_sweep(tmp_path)
+
+
+def test_a_run_folder_read_back_in_plain_python(sweep):
+    r = runs.load_run(sweep / "runs" / "a-s1", pandas=False)
+    assert r.windows == [(0.0, "rest"), (5.0, "wave")]
+    assert r.mode_rows[1]["lag_rad"] == "0.5"
+    assert list(r.series["x"]) == [1.5, 2.5]  # from series.csv.gz
+    assert list(r.memory["value"]) == [0.25]
+    assert runs.load_run(sweep / "runs" / "a-s2").modes is None
+
+
+def test_renamed_parameters_are_found_by_either_name(sweep):
+    old = runs.load_run(sweep / "runs" / "a-s1")
+    new = runs.load_run(sweep / "runs" / "a-s2")
+    for name in ("controller.epsC", "brain.homeokinesis.epsC"):
+        assert old.parameter(name) == 0.1 and new.parameter(name) == 0.2
+    assert old.parameter("world.gravity", 9.81) == 9.81
+    assert runs.parameter_names("dep.kappa") == ["dep.kappa", "brain.dep.kappa"]
+    assert runs.parameter_names("brain.constant.value") == ["brain.constant.value", "constant.value"]
+
+
+def test_the_pure_parts_import_without_the_module_nor_numpy(tmp_path, sweep):
+    # a copy of the package's Python files alone, numpy made unimportable
+    copy = tmp_path / "pkg" / "playful"
+    copy.mkdir(parents=True)
+    for f in PACKAGE.rglob("*.py"):
+        dst = copy / f.relative_to(PACKAGE)
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        dst.write_text(f.read_text())
+    code = f"""
+import sys
+sys.modules["numpy"] = None
+import playful
+s = playful.load_sweep({str(sweep)!r})
+print(s.state(s.rows[0]), playful.load_run(s.folder(s.rows[0])).windows)
+try:
+    playful.Experiment
+except ImportError as e:
+    print("ImportError:", e)
+"""
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=str(copy.parent)), cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert lines[0] == "ok [(0.0, 'rest'), (5.0, 'wave')]"
+    assert lines[1].startswith("ImportError: playful.Experiment is not available")
