@@ -10,17 +10,9 @@ target_compile_definitions(_playful PRIVATE PLAYFUL_VERSION="${PROJECT_VERSION}"
 set_target_properties(_playful PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/playful)
 playful_warnings(_playful)
 
-# the package's Python files beside the module, copied when they change
-file(GLOB PLAYFUL_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/playful/*.py)
-set(copied)
-foreach(src IN LISTS PLAYFUL_PY_FILES)
-  get_filename_component(name ${src} NAME)
-  set(dst ${PROJECT_BINARY_DIR}/python/playful/${name})
-  add_custom_command(OUTPUT ${dst} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${dst}
-                     DEPENDS ${src} COMMENT "playful: python/playful/${name}")
-  list(APPEND copied ${dst})
-endforeach()
-add_custom_target(playful_python_files ALL DEPENDS ${copied})
+# the package's Python files beside the module (cmake/PlayfulPythonFiles.cmake)
+include(PlayfulPythonFiles)
+playful_python_files()
 add_dependencies(_playful playful_python_files)
 
 # cmake --install puts the package, module and Python files, under the prefix's site-packages
@@ -29,7 +21,8 @@ set(PLAYFUL_PYTHON_INSTALL_DIR
     "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
     CACHE STRING "where cmake --install puts the playful Python package, below the prefix")
 install(TARGETS _playful LIBRARY DESTINATION ${PLAYFUL_PYTHON_INSTALL_DIR}/playful)
-install(FILES ${PLAYFUL_PY_FILES} DESTINATION ${PLAYFUL_PYTHON_INSTALL_DIR}/playful)
+install(DIRECTORY playful/ DESTINATION ${PLAYFUL_PYTHON_INSTALL_DIR}/playful
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 
 if(PLAYFUL_BUILD_TESTS)
   find_program(BASH bash REQUIRED)

@@ -1,5 +1,6 @@
-"""playful.runs: run and sweep folders read back (a small sweep written by the test with known
-numbers), and the pure parts imported without the compiled module nor numpy."""
+"""playful.runs, playful.spec and playful.collect: run and sweep folders read back (a small sweep
+written by the test with known numbers), the pure parts imported without the compiled module
+nor numpy, a spec checked and collect's statistics."""
 
 import csv
 import fcntl
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from playful import runs
+from playful import collect, runs, spec
 
 PACKAGE = Path(runs.__file__).resolve().parent
 
@@ -140,3 +141,38 @@ except ImportError as e:
     lines = p.stdout.splitlines()
     assert lines[0] == "ok [(0.0, 'rest'), (5.0, 'wave')]"
     assert lines[1].startswith("ImportError: playful.Experiment is not available")
+
+
+def test_a_spec_checked(tmp_path):
+    program = tmp_path / "prog"
+    program.write_text("#!/bin/sh\nexit 0\n")
+    program.chmod(0o755)
+    path = tmp_path / "s.toml"
+    path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "3-4"\n'
+                    '[grid]\n"brain.dep.kappa" = [1.1, 2]\n')
+    s = spec.Spec(str(path), [str(tmp_path)])
+    assert s.seeds == [3, 4] and s.program_path == str(program)
+    assert s.settings() == [{"brain.dep.kappa": "1.1"}, {"brain.dep.kappa": "2"}]
+    assert s.command(s.settings()[1], 4, "o")[-2:] == ["--set", "brain.dep.kappa=2"]
+    path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "4-3"\n')
+    with pytest.raises(spec.SpecError, match=r"s.toml:3: seeds '4-3' is an empty range"):
+        spec.Spec(str(path), [str(tmp_path)])
+
+
+def test_collect_writes_the_statistics(tmp_path):
+    folder = tmp_path / "sweep"
+    write_sweep(folder, "dog.x", [(f"a-s{i}", "a", i, "1") for i in range(1, 5)])
+    for i, (crossed, speed) in enumerate([(120.0, 1.0), (60.0, 2.0), (None, 4.0), (240.0, 3.0)], 1):
+        write_run(folder / "runs" / f"a-s{i}", {"status": "ok", "simulated_s": 600.0, "metrics": {
+            "mean_speed_mps": speed, "barrier_crossed_s": [crossed]}})
+    assert collect.collect(folder) == 4
+    rows = list(csv.DictReader(open(folder / "sweep.csv")))
+    assert [r["metrics.mean_speed_mps"] for r in rows] == ["1.0", "2.0", "4.0", "3.0"]
+    assert rows[2]["metrics.barrier_crossed_s.0"] == ""
+    md = (folder / "sweep.md").read_text()
+    # median 2.5, quartiles 1.75 and 3.25 (inclusive); Kaplan-Meier: 3 of 4 crossed, S falls
+    # to 0.5 at 120 s (1 - 1/4, then 2/3 of it) = 2 min
+    assert "| mean_speed_mps | 4 | 2.5 | 1.75 | 3.25 | 1 | 4 |" in md
+    assert "| a | dog.x=1 | 1 | 3/4 | 2 |" in md
+    curve = collect.kaplan_meier([(1.0, True), (2.0, False), (3.0, True)])
+    assert curve == [(0.0, 1.0), (1.0, pytest.approx(2 / 3)), (3.0, 0.0)]

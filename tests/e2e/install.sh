@@ -8,8 +8,18 @@ build=$1 source=$2 scratch=$3
 rm -rf "$scratch"
 mkdir -p "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
-# the sweep tool is installed beside the programs
+# the sweep tool is installed beside the programs, and imports the package's pure modules from
+# the prefix with a bare python3 (no PYTHONPATH, whether or not the build has the Python module)
 test -x "$scratch/prefix/bin/playful-sweep"
+if command -v python3 >/dev/null && python3 -c "import tomllib" 2>/dev/null; then
+  mkdir -p "$scratch/sweep"
+  printf 'program = "crawler"\nsimtime = "1s"\nseeds = "1-2"\n' >"$scratch/sweep/spec.toml"
+  (cd "$scratch" && env -u PYTHONPATH python3 prefix/bin/playful-sweep plan sweep/spec.toml --out sweep/out) |
+    grep -q "^plan: 2 runs"
+  (cd "$scratch" && env -u PYTHONPATH python3 prefix/bin/playful-sweep status sweep/out) |
+    grep -q "^2 runs: 0 done, 0 running, 0 failed, 2 missing$"
+  echo "install: playful-sweep planned and counted a sweep with the installed package"
+fi
 cmake -S "$source/examples/my_robot" -B "$scratch/build" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/build" -j 2 >/dev/null
