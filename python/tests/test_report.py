@@ -1,8 +1,10 @@
 """playful.report: the tables of docs/results.md made from a small fixture sweep that the test
 writes (known numbers, checked cell by cell), the document's blocks rewritten and the text
-around them kept, --only, the checks of the definitions, the statistics."""
+around them kept, --only, the checks of the definitions, the statistics; and the real
+definitions against the real document."""
 
 import datetime
+import re
 import json
 import os
 import subprocess
@@ -16,6 +18,8 @@ from playful.report import stats
 from playful.report.document import Context, blocks_of, render
 from playful.report.data import Data, load_definitions
 from playful.runs import UsageError
+
+SOURCE = Path(os.environ.get("PLAYFUL_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 
 DEFINITIONS = """
 [[block]]
@@ -227,3 +231,51 @@ def test_the_statistics():
     assert stats.wilcoxon_p([0, 0]) == 1.0
     assert stats.fmt(None) == "never" and stats.fmt(968.4, "min") == "968 s (16.1 min)"
     assert stats.fmt(0.49312) == "0.493" and stats.fmt(3.0) == "3" and stats.fmt(3) == "3"
+
+
+def test_the_real_definitions_match_the_document():
+    definitions = load_definitions(SOURCE / "scripts" / "results" / "tables")
+    report.check(definitions, (SOURCE / "docs" / "results.md").read_text(), SOURCE / "scripts" / "results")
+    assert len(definitions) > 50
+
+
+def sentences(paragraph: str) -> list:
+    """A paragraph's sentences: split after . ? or ! where a capital letter follows."""
+    return [s for s in re.split(r"(?<=[.?!])\s+(?=[A-Z])", paragraph.strip()) if s]
+
+
+def test_every_experiment_section_has_its_claim_set_up_tables_and_reading():
+    text = (SOURCE / "docs" / "results.md").read_text()
+    definitions = load_definitions(SOURCE / "scripts" / "results" / "tables")
+    sections = re.split(r"^## ", text, flags=re.M)[1:]
+    checked = 0
+    for section in sections:
+        title = section.splitlines()[0]
+        tables = [n for n in re.findall(r"^<!-- report: (\S+) -->$", section, re.M)
+                  if definitions[n]["kind"] not in ("mode_pictures", "plots", "steps", "footer")]
+        if not tables:
+            continue
+        paragraphs = [p.replace("\n", " ") for p in re.split(r"\n\s*\n", section)]
+        parts = {}
+        for key in ("Claim", "Set-up", "Reading"):
+            found = [i for i, p in enumerate(paragraphs) if p.startswith(f"**{key}.** ")]
+            assert len(found) == 1, f"{title}: {len(found)} paragraphs **{key}.**"
+            parts[key] = found[0]
+        first_table = next(i for i, p in enumerate(paragraphs) if p.startswith("<!-- report: "))
+        assert parts["Claim"] < parts["Set-up"] < first_table < parts["Reading"], title
+        specs = re.findall(r"\]\(\.\./(scripts/results/[\w/]+\.toml)\)", paragraphs[parts["Set-up"]])
+        assert specs and all((SOURCE / s).is_file() for s in specs), f"{title}: set-up links {specs}"
+        reading = paragraphs[parts["Reading"]][len("**Reading.** "):]
+        assert len(sentences(reading)) <= 3, f"{title}: the reading has {len(sentences(reading))} sentences"
+        checked += 1
+    assert checked >= 15
+
+
+def test_the_documents_links_and_anchors_hold():
+    text = (SOURCE / "docs" / "results.md").read_text()
+    slugs = {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-")
+             for h in re.findall(r"^#+ (.+)$", text, re.M)}
+    for anchor in re.findall(r"\]\(#([^)]+)\)", text):
+        assert anchor in slugs, anchor
+    for target in re.findall(r"\]\((?!#|https?:)([^)#]+)", text):
+        assert (SOURCE / "docs" / target).exists(), target
