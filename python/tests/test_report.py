@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+import playful
 from playful import report
 from playful.report import stats
 from playful.report.document import Context, blocks_of, render
@@ -279,3 +280,37 @@ def test_the_documents_links_and_anchors_hold():
         assert anchor in slugs, anchor
     for target in re.findall(r"\]\((?!#|https?:)([^)#]+)", text):
         assert (SOURCE / "docs" / target).exists(), target
+
+
+def test_the_report_on_a_sweep_that_a_program_ran(bin_dir, tmp_path):
+    # two runs of 12 simulated seconds, planned and run by the build's playful-sweep
+    specs = tmp_path / "specs"
+    (specs / "tables").mkdir(parents=True)
+    (specs / "sphere.toml").write_text('program = "sphere"\nsimtime = "12s"\nseeds = "1-2"\n'
+                                       'args = ["--no-plots"]\ncheckpoint_every = false\n'
+                                       '[grid]\n"reward.kind" = ["none"]\n')
+    (specs / "tables" / "t.toml").write_text(
+        '[[block]]\nname = "motion"\nkind = "motion"\ntitle = "Sphere"\n'
+        'runs = { group = "sphere", seeds = "1-2", grid = { kind = "none" } }\n'
+        '[[block]]\nname = "modes"\nkind = "modes"\ntitle = "Modes"\n'
+        'runs = { group = "sphere", seeds = "1-2", grid = { kind = "none" } }\n')
+    out = tmp_path / "out"
+    sweep = [sys.executable, str(bin_dir / "playful-sweep")]
+    subprocess.run(sweep + ["plan", str(specs / "sphere.toml"), "--out", str(out / "sphere")], check=True,
+                   capture_output=True)
+    for row in ("1", "2"):
+        subprocess.run(sweep + ["exec", str(out / "sphere"), row], check=True, capture_output=True)
+    doc = tmp_path / "results.md"
+    doc.write_text("<!-- report: motion -->\n<!-- /report -->\n<!-- report: modes -->\n<!-- /report -->\n")
+    ctx = Context(bin=bin_dir, doc=doc, scratch=out / "pictures")
+    text, made = render(load_definitions(specs / "tables"), doc.read_text(), Data(out), ctx)
+    table = rows(blocks_of(text)["motion"])
+    s = playful.load_sweep(out / "sphere")
+    for line, row in zip(table[1:], s.rows):
+        m = s.run(row).metrics
+        assert line[:3] == ["sphere_none", row["seed"], "ok (0 min)"]
+        assert line[4:6] == [f"{stats.fmt(m['distance_m'])} m", f"{stats.fmt(m['mean_speed_mps'])} m/s"]
+    assert len(table) == 3
+    # windows of 5 s: two in 12 s, each a label of the sphere's
+    modes = rows(blocks_of(text)["modes"])
+    assert {r[0] for r in modes[1:]} >= {"rest", "curve"} and modes[1][1].endswith(" of 2")
