@@ -22,7 +22,8 @@ from .runs import UsageError
 
 TOP_KEYS = ("program", "simtime", "seeds", "args", "checkpoint_every", "set", "grid")
 # options the sweep sets itself on every run's command line
-OWN_OPTIONS = ("--seed", "--out", "--simtime", "--resume", "--checkpoint-every", "--params", "--help")
+OWN_OPTIONS = ("--seed", "--out", "--simtime", "--resume", "--checkpoint-every", "--params",
+               "--help")
 # a run in one of these states is final and never run again
 SEED_MAX = 2**64 - 1
 DEFAULT_CHECKPOINT = "10m"

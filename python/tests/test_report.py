@@ -85,7 +85,8 @@ def write_group(out: Path, group: str, runs: list, grid_key=None):
         (run / "summary.json").write_text(json.dumps(
             {"seed": seed, "status": "ok", "simulated_s": 7200.0, "metrics": metrics}))
         if modes:
-            (run / "modes.csv").write_text("start_s,label\n" + "".join(f"{t},{lab}\n" for t, lab in modes))
+            windows = "".join(f"{t},{lab}\n" for t, lab in modes)
+            (run / "modes.csv").write_text("start_s,label\n" + windows)
     (folder / "runs.tsv").write_text("\n".join(lines) + "\n")
 
 
@@ -98,10 +99,12 @@ def setup(tmp_path):
     (specs / "tables" / "t.toml").write_text(DEFINITIONS)
     for g in ("dog", "sphere", "sphere_speed", "snake"):
         (specs / f"{g}.toml").write_text("")
-    barrier = dict(left_rest_s=10.3, falls=1, recoveries=1, longest_fall_s=40.7, fallen_fraction=0.006,
-                   final_ring=3, max_ring=3, mean_tle_last_min=0.721, mean_model_error_last_min=0.493)
+    barrier = dict(left_rest_s=10.3, falls=1, recoveries=1, longest_fall_s=40.7,
+                   fallen_fraction=0.006, final_ring=3, max_ring=3, mean_tle_last_min=0.721,
+                   mean_model_error_last_min=0.493)
     write_group(out, "dog", [
-        (11, None, dict(barrier, barrier_crossed_s=[200.0, 700.0, 1500.0], mean_activity=0.4), None),
+        (11, None, dict(barrier, barrier_crossed_s=[200.0, 700.0, 1500.0], mean_activity=0.4),
+         None),
         (12, None, dict(barrier, barrier_crossed_s=[100.0, 968.0, None], mean_activity=0.5), None)])
     write_group(out, "sphere", [(s, None, {"mean_speed_mps": float(s)}, None) for s in range(1, 7)])
     write_group(out, "sphere_speed", [(s, None, {"mean_speed_mps": float(s + 1 + (s == 6))}, None)
@@ -139,7 +142,8 @@ def make(setup, only=()):
     out, specs, doc = setup
     definitions = load_definitions(specs / "tables")
     ctx = Context(bin=Path("/nonexistent"), doc=doc, scratch=out / "pictures", only=set(only))
-    text, made = render(definitions, doc.read_text(), Data(out), ctx, date=datetime.date(2026, 1, 2))
+    text, made = render(definitions, doc.read_text(), Data(out), ctx,
+                        date=datetime.date(2026, 1, 2))
     return text, made, blocks_of(text)
 
 
@@ -155,7 +159,8 @@ def test_the_barrier_table_cell_by_cell(setup):
     # seed 11 within both windows, seed 12's first crossing too early; seed 12 never third
     assert blocks["dog"].endswith(
         "First two barriers within the original's windows (3-14 min, 10-80 min): 1 of 2 seeds. "
-        "Third barrier crossed: 1 of 2 (1 within the first hour). Mean activity 0.450 (0.400-0.500).\n")
+        "Third barrier crossed: 1 of 2 (1 within the first hour). "
+        "Mean activity 0.450 (0.400-0.500).\n")
 
 
 def test_the_paired_speeds_and_their_test(setup):
@@ -179,7 +184,8 @@ def test_the_modes_table(setup):
 def test_the_text_around_the_blocks_is_kept_and_the_footer_made(setup):
     text, made, blocks = make(setup)
     assert made == ["dog", "speed", "modes"]
-    assert "Claim and reading, kept as they are.\n\n<!-- report: dog -->\n### Dog, seeds 11-13\n" in text
+    assert ("Claim and reading, kept as they are.\n\n<!-- report: dog -->\n"
+            "### Dog, seeds 11-13\n") in text
     assert "<!-- /report -->\n\nBetween the blocks.\n" in text
     assert blocks["footer"] == "Generated on 2026-01-02 by `scripts/results.sh`.\n"
 
@@ -197,8 +203,9 @@ def test_the_checks_of_definitions_and_document(setup):
     out, specs, doc = setup
     definitions = load_definitions(specs / "tables")
     report.check(definitions, doc.read_text(), specs)
+    extra = "<!-- report: extra -->\n<!-- /report -->\n"
     with pytest.raises(UsageError, match="block 'extra' has no definition"):
-        report.check(definitions, doc.read_text() + "<!-- report: extra -->\n<!-- /report -->\n", specs)
+        report.check(definitions, doc.read_text() + extra, specs)
     with pytest.raises(UsageError, match="block 'speed' is not in the document"):
         report.check(definitions, doc.read_text().replace("report: speed", "nothing"), specs)
     (specs / "sphere_speed.toml").unlink()
@@ -213,9 +220,11 @@ def test_the_command_line(setup):
     p = subprocess.run(command + ["write", str(out), str(doc), "--tables", str(specs / "tables"),
                                   "--bin", "/nonexistent", "--only", "nope"],
                        capture_output=True, text=True, env=env)
-    assert p.returncode == 2 and p.stderr == "error: --only: no group 'nope' (scripts/results/nope.toml)\n"
+    assert p.returncode == 2
+    assert p.stderr == "error: --only: no group 'nope' (scripts/results/nope.toml)\n"
     p = subprocess.run(command + ["write", str(out), str(doc), "--tables", str(specs / "tables"),
-                                  "--bin", "/nonexistent", "--quick"], capture_output=True, text=True, env=env)
+                                  "--bin", "/nonexistent", "--quick"],
+                                                     capture_output=True, text=True, env=env)
     assert p.returncode == 0, p.stderr
     assert "| 12 | ok (120 min) | 10.3 s | 100 s (1.7 min)" in doc.read_text()
     assert "by `scripts/results.sh --quick`. Every run was 30 times shorter" in doc.read_text()
@@ -236,7 +245,8 @@ def test_the_statistics():
 
 def test_the_real_definitions_match_the_document():
     definitions = load_definitions(SOURCE / "scripts" / "results" / "tables")
-    report.check(definitions, (SOURCE / "docs" / "results.md").read_text(), SOURCE / "scripts" / "results")
+    report.check(definitions, (SOURCE / "docs" / "results.md").read_text(),
+                 SOURCE / "scripts" / "results")
     assert len(definitions) > 50
 
 
@@ -264,10 +274,11 @@ def test_every_experiment_section_has_its_claim_set_up_tables_and_reading():
             parts[key] = found[0]
         first_table = next(i for i, p in enumerate(paragraphs) if p.startswith("<!-- report: "))
         assert parts["Claim"] < parts["Set-up"] < first_table < parts["Reading"], title
-        specs = re.findall(r"\]\(\.\./(scripts/results/[\w/]+\.toml)\)", paragraphs[parts["Set-up"]])
-        assert specs and all((SOURCE / s).is_file() for s in specs), f"{title}: set-up links {specs}"
+        set_up = paragraphs[parts["Set-up"]]
+        specs = re.findall(r"\]\(\.\./(scripts/results/[\w/]+\.toml)\)", set_up)
+        assert specs and all((SOURCE / s).is_file() for s in specs), f"{title}: {specs}"
         reading = paragraphs[parts["Reading"]][len("**Reading.** "):]
-        assert len(sentences(reading)) <= 3, f"{title}: the reading has {len(sentences(reading))} sentences"
+        assert len(sentences(reading)) <= 3, f"{title}: {len(sentences(reading))} sentences"
         checked += 1
     assert checked >= 15
 
@@ -296,12 +307,13 @@ def test_the_report_on_a_sweep_that_a_program_ran(bin_dir, tmp_path):
         'runs = { group = "sphere", seeds = "1-2", grid = { kind = "none" } }\n')
     out = tmp_path / "out"
     sweep = [sys.executable, str(bin_dir / "playful-sweep")]
-    subprocess.run(sweep + ["plan", str(specs / "sphere.toml"), "--out", str(out / "sphere")], check=True,
-                   capture_output=True)
+    subprocess.run(sweep + ["plan", str(specs / "sphere.toml"), "--out", str(out / "sphere")],
+                   check=True, capture_output=True)
     for row in ("1", "2"):
         subprocess.run(sweep + ["exec", str(out / "sphere"), row], check=True, capture_output=True)
     doc = tmp_path / "results.md"
-    doc.write_text("<!-- report: motion -->\n<!-- /report -->\n<!-- report: modes -->\n<!-- /report -->\n")
+    doc.write_text("<!-- report: motion -->\n<!-- /report -->\n"
+                   "<!-- report: modes -->\n<!-- /report -->\n")
     ctx = Context(bin=bin_dir, doc=doc, scratch=out / "pictures")
     text, made = render(load_definitions(specs / "tables"), doc.read_text(), Data(out), ctx)
     table = rows(blocks_of(text)["motion"])
@@ -309,7 +321,8 @@ def test_the_report_on_a_sweep_that_a_program_ran(bin_dir, tmp_path):
     for line, row in zip(table[1:], s.rows):
         m = s.run(row).metrics
         assert line[:3] == ["sphere_none", row["seed"], "ok (0 min)"]
-        assert line[4:6] == [f"{stats.fmt(m['distance_m'])} m", f"{stats.fmt(m['mean_speed_mps'])} m/s"]
+        assert line[4:6] == [f"{stats.fmt(m['distance_m'])} m",
+                             f"{stats.fmt(m['mean_speed_mps'])} m/s"]
     assert len(table) == 3
     # windows of 5 s: two in 12 s, each a label of the sphere's
     modes = rows(blocks_of(text)["modes"])

@@ -22,7 +22,9 @@ from .stats import longest_run, median
 
 def _mins(v):
     """first times in s as "median 15 min (10-21)", or "never" """
-    return "never" if not v else f"median {median(v) / 60:.0f} min ({min(v) / 60:.0f}-{max(v) / 60:.0f})"
+    if not v:
+        return "never"
+    return f"median {median(v) / 60:.0f} min ({min(v) / 60:.0f}-{max(v) / 60:.0f})"
 
 
 def _seeds_with(runs, labels, min_windows=1):
@@ -46,7 +48,8 @@ def late_label(data, c):
     """(runs, count, numbers) of a late_label claim"""
     runs = data.runs(c["runs"])
     label, after, digits = c["label"], c["after"], c.get("digits", 1)
-    count = sum(1 for r in runs if r.summary and any(t >= after and x == label for t, x in r.windows))
+    count = sum(1 for r in runs
+                if r.summary and any(t >= after and x == label for t, x in r.windows))
 
     def numbers():
         first = [v for v in _first_times(runs, label) if v is not None]
@@ -66,7 +69,8 @@ def best_of(data, c):
     best = max(groups, key=lambda k: _seeds_with(groups[k], [label]))
     counts = ", ".join(f"{k} {_seeds_with(groups[k], [label])}" for k in groups)
     runs = [r for k in groups for r in groups[k]]
-    return (runs, _seeds_with(groups[best], [label]), lambda: f"seeds with one, per snake: {counts}",
+    return (runs, _seeds_with(groups[best], [label]),
+            lambda: f"seeds with one, per snake: {counts}",
             c["shown"].format(best=best))
 
 
@@ -83,7 +87,8 @@ def rolling(data, c):
         got = [r for r in runs if r.summary]
         text = (f"longest rolling run {median(longest) * window:.0f} s median "
                 f"({min(longest) * window:.0f}-{max(longest) * window:.0f}); "
-                f"`{c['labels_name']}` {100 * median([fraction(r, labels) for r in got]):.0f} % of the windows")
+                f"`{c['labels_name']}` {100 * median([fraction(r, labels) for r in got]):.0f} % "
+                "of the windows")
         for other in c.get("also", []):
             text += f", `{other}` {100 * median([fraction(r, [other]) for r in got]):.0f} %"
         return text
@@ -95,18 +100,23 @@ def first_label(data, c):
     """(runs, count, numbers, shown) of a first_label claim"""
     runs = data.runs(c["runs"])
     label = c["label"]
-    return (runs, _seeds_with(runs, [label]),
-            lambda: f"first `{label}` window {_mins([v for v in _first_times(runs, label) if v is not None])}",
-            c["shown"])
+
+    def numbers():
+        first = [v for v in _first_times(runs, label) if v is not None]
+        return f"first `{label}` window {_mins(first)}"
+
+    return runs, _seeds_with(runs, [label]), numbers, c["shown"]
 
 
-TESTS = {"late_label": late_label, "best_of": best_of, "rolling": rolling, "first_label": first_label}
+TESTS = {"late_label": late_label, "best_of": best_of, "rolling": rolling,
+         "first_label": first_label}
 
 
 def claims(data, d):
     """The claims table: a row per claim of ``claims`` (missing when none of its runs ran)."""
     lines = [f"### {d['title']}", "",
-             "Held: shown in at least 80 % of the seeds. Partly held: in at least 30 %. Failed: fewer.", "",
+             "Held: shown in at least 80 % of the seeds. Partly held: in at least 30 %. "
+             "Failed: fewer.", "",
              "| claim | shown by | seeds | numbers | verdict |", "|---|---|---|---|---|"]
     for c in d["claims"]:
         runs, count, numbers, shown = TESTS[c["test"]](data, c)
@@ -114,7 +124,8 @@ def claims(data, d):
             lines.append(f"| {c['text']} | {shown} | missing | | |")
             continue
         total = c["total"]
-        verdict = "held" if count >= 0.8 * total else "partly held" if count >= 0.3 * total else "failed"
+        verdict = ("held" if count >= 0.8 * total else "partly held" if count >= 0.3 * total
+                   else "failed")
         lines.append(f"| {c['text']} | {shown} | {count} of {total} | {numbers()} | {verdict} |")
     return lines
 

@@ -64,17 +64,19 @@ def check(definitions: dict, text: str, specs: Path) -> None:
     names = list(blocks_of(text))
     for name in names:
         if name not in definitions:
-            raise UsageError(f"docs: block '{name}' has no definition (scripts/results/tables/*.toml)")
+            raise UsageError(f"docs: block '{name}' has no definition "
+                             "(scripts/results/tables/*.toml)")
     for name, d in definitions.items():
         where = f"scripts/results/tables/{d['file']}: block '{name}'"
         if name not in names:
             raise UsageError(f"{where} is not in the document (<!-- report: {name} -->)")
-        if d["kind"] not in TABLE_KINDS and d["kind"] not in PICTURE_KINDS and d["kind"] != "footer":
+        if d["kind"] not in {**TABLE_KINDS, **PICTURE_KINDS, "footer": None}:
             raise UsageError(f"{where}: unknown kind '{d['kind']}'")
         check_selections(d, where, specs)
 
 
-def footer(definitions: dict, made: list[str], ctx: Context, quick: bool, date: datetime.date) -> list[str]:
+def footer(definitions: dict, made: list[str], ctx: Context, quick: bool,
+           date: datetime.date) -> list[str]:
     """The generated footer: when the tables were made, by which command, which of them."""
     command = "scripts/results.sh" + (" --quick" if quick else "")
     if ctx.partial:
@@ -83,11 +85,13 @@ def footer(definitions: dict, made: list[str], ctx: Context, quick: bool, date: 
     new = [n for n in made if n in counted]
     lines = [f"Generated on {date.isoformat()} by `{command}`."]
     if ctx.partial:
-        lines[0] += (f" New: {len(new)} of the {len(counted)} tables (those that read only these groups) "
+        lines[0] += (f" New: {len(new)} of the {len(counted)} tables "
+                     "(those that read only these groups) "
                      "and the mode pictures of their bodies. The others are from earlier runs "
                      "(`git log -p docs/results.md`).")
     if quick:
-        lines[0] += " Every run was 30 times shorter than its spec: the numbers try the script, they are not results."
+        lines[0] += (" Every run was 30 times shorter than its spec: the numbers try the script, "
+                     "they are not results.")
     return lines
 
 
@@ -119,7 +123,8 @@ def render(definitions: dict, text: str, data: Data, ctx: Context, quick: bool =
         made.append(name)
     for name in old:
         if definitions[name]["kind"] == "footer":
-            new[name] = "\n".join(footer(definitions, made, ctx, quick, date or datetime.date.today()))
+            lines = footer(definitions, made, ctx, quick, date or datetime.date.today())
+            new[name] = "\n".join(lines)
 
     def replace(m):
         name = m.group(1)
@@ -129,7 +134,8 @@ def render(definitions: dict, text: str, data: Data, ctx: Context, quick: bool =
     return BLOCK.sub(replace, text), made
 
 
-def write(out: Path, doc: Path, tables_dir: Path, bin_dir: Path, only=(), quick=False, date=None) -> list[str]:
+def write(out: Path, doc: Path, tables_dir: Path, bin_dir: Path, only=(), quick=False,
+          date=None) -> list[str]:
     """Makes the document's blocks anew from the runs under `out` (see render) and writes it;
     returns the names of the blocks made."""
     definitions = load_definitions(tables_dir)

@@ -55,7 +55,8 @@ def points(folder, names):
                 dog = standing
                 continue
             longest = [m["longest_fall_s"] for m in runs]
-            recovery = [m["median_recovery_s"] for m in runs if m.get("median_recovery_s") is not None]
+            recovery = [m["median_recovery_s"] for m in runs
+                        if m.get("median_recovery_s") is not None]
             goal = (sum(f < 30 for f in fallen) >= 8 and sum(t < 300 for t in longest) >= 8
                     and statistics.median(recovery or [0]) < 60)
             out.append((cls, standing, statistics.median(fallen), label, goal))
@@ -97,7 +98,8 @@ def main(argv=None) -> int:
     picture; exit status 2 for bad input."""
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) < 3:
-        print("error: usage: python3 -m playful.report.frontier TUNING PNG NAME...", file=sys.stderr)
+        print("error: usage: python3 -m playful.report.frontier TUNING PNG NAME...",
+              file=sys.stderr)
         return 2
     folder, png, names = argv[0], argv[1], argv[2:]
     try:
@@ -108,7 +110,8 @@ def main(argv=None) -> int:
     # the fall goal on the tuning seeds, whatever the activity
     for cls, standing, fallen, label, goal in sorted(found, key=lambda p: p[2]):
         if goal:
-            print(f"meets the fall goal: {label}: fallen {fallen:.0f} %, activity standing {standing:.2f}")
+            print(f"meets the fall goal: {label}: fallen {fallen:.0f} %, "
+                  f"activity standing {standing:.2f}")
     draw(found, dog, png)
     print(f"wrote {png}")
     return 0

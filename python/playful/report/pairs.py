@@ -12,6 +12,16 @@ from __future__ import annotations
 from .stats import median, p_text, wilcoxon_p
 
 
+def _range(values, digits=2):
+    """the range of some numbers: "0.13-0.85" """
+    return f"{min(values):.{digits}f}-{max(values):.{digits}f}"
+
+
+def _signs(diff):
+    """the counts of the positive and the negative differences: "8 / 2" """
+    return f"{sum(1 for x in diff if x > 0)} / {sum(1 for x in diff if x < 0)}"
+
+
 def speed_pair(data, d):
     """The mean speed of the unrewarded runs ``base`` and of each rewarded group of ``rows``
     (name, runs on the same seeds): medians, the seeds faster than their twin, p."""
@@ -23,9 +33,10 @@ def speed_pair(data, d):
         return None
     m0 = median(list(v0.values()))
     lines = [f"### {d['title']}", "",
-             "| reward | seeds | mean speed (median, range) | ratio of medians | faster / slower than unrewarded | p |",
+             "| reward | seeds | mean speed (median, range) | ratio of medians "
+             "| faster / slower than unrewarded | p |",
              "|---|---|---|---|---|---|",
-             f"| none | {len(v0)} | {m0:.2f} m/s ({min(v0.values()):.2f}-{max(v0.values()):.2f}) | 1 | | |"]
+             f"| none | {len(v0)} | {m0:.2f} m/s ({_range(v0.values())}) | 1 | | |"]
     for row in d["rows"]:
         v1 = speeds(data.runs(row["runs"]))
         seeds = [k for k in v1 if k in v0]
@@ -33,11 +44,10 @@ def speed_pair(data, d):
             continue
         diff = [v1[k] - v0[k] for k in seeds]
         m1 = median([v1[k] for k in seeds])
-        lines.append(f"| {row['name']} | {len(seeds)} | {m1:.2f} m/s ({min(v1.values()):.2f}-{max(v1.values()):.2f}) "
-                     f"| {m1 / m0:.2f} | {sum(1 for x in diff if x > 0)} / {sum(1 for x in diff if x < 0)} "
-                     f"| {wilcoxon_p(diff):.3f} |")
-    lines += ["", "Column p: the exact two-sided Wilcoxon signed-rank test of the paired mean speeds "
-              "(same seed)."]
+        lines.append(f"| {row['name']} | {len(seeds)} | {m1:.2f} m/s ({_range(v1.values())}) "
+                     f"| {m1 / m0:.2f} | {_signs(diff)} | {wilcoxon_p(diff):.3f} |")
+    lines += ["", "Column p: the exact two-sided Wilcoxon signed-rank test of the paired mean "
+              "speeds (same seed)."]
     return lines
 
 
@@ -74,8 +84,9 @@ def reward(data, d):
         return out
 
     lines = [f"### {d['title']}", "",
-             "| reward | seeds | " + " | ".join(f"barrier {i + 1}: crossed, median" for i in range(3))
-             + " | " + " | ".join(f"barrier {i + 1}: earlier / later, p" for i in range(3)) + " |",
+             "| reward | seeds | "
+             + " | ".join(f"barrier {i + 1}: crossed, median" for i in range(3)) + " | "
+             + " | ".join(f"barrier {i + 1}: earlier / later, p" for i in range(3)) + " |",
              "|---" * 8 + "|",
              f"| {base_name} | {sum(1 for t in t0 if t)} | " + " | ".join(cells(t0)) + " | | | |"]
     for row in d["rows"]:
@@ -85,14 +96,17 @@ def reward(data, d):
             continue
         tests = []
         for i in range(3):
-            diff = [(b[i] if b[i] is not None else b[3]) - (a[i] if a[i] is not None else a[3]) for a, b in pairs]
+            # a barrier not crossed counts at the run's end
+            diff = [(b[i] if b[i] is not None else b[3]) - (a[i] if a[i] is not None else a[3])
+                    for a, b in pairs]
             tests.append(f"{sum(1 for x in diff if x < 0)} / {sum(1 for x in diff if x > 0)}, "
                          + p_text(wilcoxon_p(diff)))
-        lines.append(f"| {row['name']} | {len(pairs)} | " + " | ".join(cells(t1)) + " | " + " | ".join(tests) + " |")
-    lines += ["", "Medians over the seeds that crossed. Earlier / later: the seeds whose run crossed "
-              f"before / after its twin of the first row ({base_name}, same seed). Column p: the exact "
-              "two-sided Wilcoxon signed-rank test of the paired times. A barrier not crossed counts at "
-              "the run's end."]
+        lines.append(f"| {row['name']} | {len(pairs)} | " + " | ".join(cells(t1)) + " | "
+                     + " | ".join(tests) + " |")
+    lines += ["", "Medians over the seeds that crossed. Earlier / later: the seeds whose run "
+              f"crossed before / after its twin of the first row ({base_name}, same seed). Column "
+              "p: the exact two-sided Wilcoxon signed-rank test of the paired times. A barrier "
+              "not crossed counts at the run's end."]
     return lines
 
 
@@ -116,9 +130,11 @@ def label_pair(data, d):
         return None
     header = "| reward | seeds |"
     for span in spans:
-        header += f" `{label}`, first {span / 60:.0f} min: mean (seeds with it) | ratio | more / fewer, p |"
+        header += (f" `{label}`, first {span / 60:.0f} min: mean (seeds with it) | ratio "
+                   "| more / fewer, p |")
     lines = [f"### {d['title']}", "", header, "|---" * (2 + 3 * len(spans)) + "|"]
-    for name, runs in [("none", base)] + [(row["name"], data.runs(row["runs"])) for row in d["rows"]]:
+    groups = [("none", base)] + [(row["name"], data.runs(row["runs"])) for row in d["rows"]]
+    for name, runs in groups:
         is_base = runs is base
         row = f"| {name} |"
         for i, span in enumerate(spans):
@@ -133,17 +149,16 @@ def label_pair(data, d):
             m1 = sum(v1[k] for k in seeds) / len(seeds)
             diff = [v1[k] - v0[k] for k in seeds]
             ratio = f"{m1 / m0:.2f}" if m0 > 0 else ("1" if m1 == 0 else "inf")
-            test = "" if is_base else (f"{sum(1 for x in diff if x > 0)} / {sum(1 for x in diff if x < 0)}, "
-                                       + p_text(wilcoxon_p(diff)))
-            row += (f" {100 * m1:.2f} % ({sum(1 for k in seeds if v1[k] > 0)}) | {'1' if is_base else ratio} "
-                    f"| {test} |")
+            test = "" if is_base else f"{_signs(diff)}, " + p_text(wilcoxon_p(diff))
+            with_it = sum(1 for k in seeds if v1[k] > 0)
+            row += f" {100 * m1:.2f} % ({with_it}) | {'1' if is_base else ratio} | {test} |"
         lines.append(row)
-    lines += ["", f"Windows of 5 s. More / fewer: the seeds with a larger / smaller share of `{label}` than "
-              "their unrewarded twin (same seed). Column p: the exact two-sided Wilcoxon signed-rank test of "
-              "the paired shares. "
-              + " ".join(f"The first {span / 60:.0f} minutes of a run are the {span / 60:.0f}-minute run itself."
-                         for span in spans[:-1])
-              + " (The simulation is deterministic.)"]
+    spans_text = " ".join(f"The first {span / 60:.0f} minutes of a run are the "
+                          f"{span / 60:.0f}-minute run itself." for span in spans[:-1])
+    lines += ["", f"Windows of 5 s. More / fewer: the seeds with a larger / smaller share of "
+              f"`{label}` than their unrewarded twin (same seed). Column p: the exact two-sided "
+              f"Wilcoxon signed-rank test of the paired shares. {spans_text} (The simulation is "
+              "deterministic.)"]
     return lines
 
 
@@ -163,9 +178,9 @@ def coupling(data, d):
     if not any(rs for _, rs, _ in rows):
         return None
     lines = [f"### {d['title']}", "",
-             "| coupling | seeds | `wave` windows (median, range) | windows with a lag: > 0 / < 0 | "
-             "`wave` windows: lag > 0 / < 0 | `wave` in the asked direction (median, range; seeds at 70 % or more) "
-             "| mean speed (median, range) |",
+             "| coupling | seeds | `wave` windows (median, range) | windows with a lag: > 0 / < 0 "
+             "| `wave` windows: lag > 0 / < 0 | `wave` in the asked direction (median, range; "
+             "seeds at 70 % or more) | mean speed (median, range) |",
              "|---|---|---|---|---|---|---|"]
     for name, rs, sign in rows:
         if not rs:
@@ -175,22 +190,25 @@ def coupling(data, d):
             w = _lags(r)
             waves.append(sum(1 for lab, _ in w if lab == "wave") / len(w) if w else 0)
             if sign is not None:
-                asked.append(sum(1 for lab, g in w if lab == "wave" and g is not None and g * sign > 0) / len(w)
-                             if w else 0)
+                with_sign = sum(1 for lab, g in w
+                                if lab == "wave" and g is not None and g * sign > 0)
+                asked.append(with_sign / len(w) if w else 0)
             pos += sum(1 for _, g in w if g is not None and g > 0)
             neg += sum(1 for _, g in w if g is not None and g < 0)
             wpos += sum(1 for lab, g in w if lab == "wave" and g is not None and g > 0)
             wneg += sum(1 for lab, g in w if lab == "wave" and g is not None and g < 0)
         sp = [r.summary["metrics"]["mean_speed_mps"] for r in rs]
-        direction = (f"{'lag > 0' if sign > 0 else 'lag < 0'}: {100 * median(asked):.1f} % "
-                     f"({100 * min(asked):.1f}-{100 * max(asked):.1f} %; "
-                     f"{sum(1 for a in asked if a >= 0.7)} of {len(asked)})" if sign is not None else "")
-        lines.append(f"| {name} | {len(rs)} | {100 * median(waves):.1f} % ({100 * min(waves):.1f}-{100 * max(waves):.1f} %) "
-                     f"| {pos} / {neg} | {wpos} / {wneg} | {direction} | {median(sp):.3f} m/s "
-                     f"({min(sp):.3f}-{max(sp):.3f}) |")
-    lines += ["", "Windows of 5 s over every seed's run. The lag is the mean phase difference between "
-              "neighbouring joints in the window's dominant frequency (docs/modes.md). It is defined in a "
-              f"window only when most neighbours agree on its sign. {d['note']}"]
+        direction = ""
+        if sign is not None:
+            direction = (f"{'lag > 0' if sign > 0 else 'lag < 0'}: {100 * median(asked):.1f} % "
+                         f"({100 * min(asked):.1f}-{100 * max(asked):.1f} %; "
+                         f"{sum(1 for a in asked if a >= 0.7)} of {len(asked)})")
+        lines.append(f"| {name} | {len(rs)} | {100 * median(waves):.1f} % "
+                     f"({100 * min(waves):.1f}-{100 * max(waves):.1f} %) | {pos} / {neg} "
+                     f"| {wpos} / {wneg} | {direction} | {median(sp):.3f} m/s ({_range(sp, 3)}) |")
+    lines += ["", "Windows of 5 s over every seed's run. The lag is the mean phase difference "
+              "between neighbouring joints in the window's dominant frequency (docs/modes.md). It "
+              f"is defined in a window only when most neighbours agree on its sign. {d['note']}"]
     return lines
 
 

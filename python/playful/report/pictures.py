@@ -64,7 +64,8 @@ def _family_line(ctx, family, runs):
     shown, labels = [], []
     for r in runs:
         if r.summary and "modes" in r.summary["metrics"]:
-            labels = [lab for lab in r.summary["metrics"]["modes"]["fractions"] if lab != "irregular"]
+            labels = [lab for lab in r.summary["metrics"]["modes"]["fractions"]
+                      if lab != "irregular"]
             break
     for label in labels:
         for r in runs:
@@ -107,9 +108,9 @@ def mode_pictures(data, d, ctx, old):
     camera). With --only, a family none of whose groups ran keeps its line from `old` (the
     block as the document has it); otherwise its old pictures go and it is drawn anew."""
     lines = [f"### {d['title']}", "",
-             "Each picture is from the first held-out seed that shows the mode. It is drawn in the "
-             "middle of the seed's longest stretch of windows under that label. A mode no seed shows "
-             "has no picture."]
+             "Each picture is from the first held-out seed that shows the mode. It is drawn in "
+             "the middle of the seed's longest stretch of windows under that label. A mode no "
+             "seed shows has no picture."]
     for family in d["families"]:
         runs = data.runs(family["runs"])
         name = family["family"]
@@ -135,19 +136,23 @@ def steps(data, d, ctx, old):
         if r.row is None or not shutil.which("ffmpeg"):
             continue
         prog, extra = picture_args(r)
-        common = ([str(ctx.bin / prog), "--quiet", "--seed", str(r.seed), "--no-plots", "--size", "400x300"]
-                  + extra + camera(d.get("camera")))
+        common = ([str(ctx.bin / prog), "--quiet", "--seed", str(r.seed), "--no-plots",
+                   "--size", "400x300"] + extra + camera(d.get("camera")))
         pic = ctx.scratch / f"{r.group}_steps"
         shutil.rmtree(pic, ignore_errors=True)
         dst = ctx.modes_dir / f"{r.group}_steps.png"
-        ok = (_quiet(common + ["--simtime", f"{at}s", "--checkpoint-every", f"{at}s", "--out", f"{pic}/a"])
-              and _quiet(common + ["--simtime", f"{at + 0.5}s", "--resume", f"{pic}/a/checkpoint.json",
-                                   "--frames", "--fps", "16", "--out", f"{pic}/b"])
-              and subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", f"{pic}/b/frames/frame_%06d.png",
-                                  "-vf", "tile=4x2", "-frames:v", "1", str(dst)]).returncode == 0)
+        # run to `at` with a checkpoint there, resume for half a second with frames, tile them
+        ok = (_quiet(common + ["--simtime", f"{at}s", "--checkpoint-every", f"{at}s",
+                               "--out", f"{pic}/a"])
+              and _quiet(common + ["--simtime", f"{at + 0.5}s", "--resume",
+                                   f"{pic}/a/checkpoint.json", "--frames", "--fps", "16",
+                                   "--out", f"{pic}/b"])
+              and subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i",
+                                  f"{pic}/b/frames/frame_%06d.png", "-vf", "tile=4x2",
+                                  "-frames:v", "1", str(dst)]).returncode == 0)
         if ok:
-            shown.append(f"![hexapod, {row['brain']}, seed {r.seed}, {at / 60:.0f} min: eight frames 1/16 s "
-                         f"apart](images/modes/{r.group}_steps.png)")
+            shown.append(f"![hexapod, {row['brain']}, seed {r.seed}, {at / 60:.0f} min: eight "
+                         f"frames 1/16 s apart](images/modes/{r.group}_steps.png)")
     lines += ["", "\n\n".join(shown)]
     return lines
 

@@ -18,7 +18,8 @@ WINDOWS = [(180, 840), (600, 4800)]
 
 def _in_windows(crossed):
     """whether the first two crossings fall within the original's windows"""
-    return all(crossed[i] is not None and lo <= crossed[i] <= hi for i, (lo, hi) in enumerate(WINDOWS))
+    return all(crossed[i] is not None and lo <= crossed[i] <= hi
+               for i, (lo, hi) in enumerate(WINDOWS))
 
 
 def window_line(runs):
@@ -67,10 +68,12 @@ def barrier(data, d):
         extra = (f"| {'none' if med is None else fmt(med) + ' s'} | {fmt(m.get('mean_activity'))} "
                  f"| {fmt(m.get('mean_activity_standing'))} " if recovery else "")
         lines.append(
-            f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} s "
+            f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
+            f"| {fmt(m.get('left_rest_s'))} s "
             + "".join(f"| {fmt(v, 'min')} " for v in c)
             + f"| {fmt(m.get('final_ring'))} | {fmt(m.get('max_ring'))} "
-            f"| {fmt(m.get('falls'))} / {fmt(m.get('recoveries'))} | {fmt(m.get('longest_fall_s'))} s "
+            f"| {fmt(m.get('falls'))} / {fmt(m.get('recoveries'))} "
+            f"| {fmt(m.get('longest_fall_s'))} s "
             + extra + f"| {100 * (m.get('fallen_fraction') or 0):.1f} % "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     if d.get("windows"):
@@ -102,16 +105,20 @@ def timeline(data, d):
         def first(k):
             return "" if m.get(k) is None else f" ({m[k] / 60:.0f})"
 
-        lines.append(f"| {s['seed']} | {cell(m.get('left_rest_s'), 1, 0)} | {cell(c[0])} | {cell(c[1])} "
-                     f"| {cell(c[2])} | {cell(linger)} | {'' if touch is None else f'{100 * touch:.0f} %'} "
-                     f"| {fmt(m.get('jumps'))}{first('first_jump_s')} | {fmt(m.get('rears'))}{first('first_rear_s')} "
+        touched = "" if touch is None else f"{100 * touch:.0f} %"
+        lines.append(f"| {s['seed']} | {cell(m.get('left_rest_s'), 1, 0)} | {cell(c[0])} "
+                     f"| {cell(c[1])} "
+                     f"| {cell(c[2])} | {cell(linger)} | {touched} "
+                     f"| {fmt(m.get('jumps'))}{first('first_jump_s')} "
+                     f"| {fmt(m.get('rears'))}{first('first_rear_s')} "
                      f"| {fmt(m.get('rear_s'))} | {fmt(m.get('hop_bouts'))} |")
     cols = list(zip(*rows)) if rows else [[]] * 6
     touches = [None if t is None else 100 * t for t in cols[5]]
     lines += ["", f"Left rest: {spread(cols[0], 's', 1, 0)}. "
               f"Barrier 1: {spread(cols[1], 'min', 60)}. Barrier 2: {spread(cols[2], 'min', 60)}. "
               f"Barrier 3: {spread(cols[3], 'min', 60)}. "
-              f"Lingered in ring 1: {spread(cols[4], 'min', 60)}; the original software 6-70, median 42. "
+              f"Lingered in ring 1: {spread(cols[4], 'min', 60)}; "
+              "the original software 6-70, median 42. "
               f"A foot on a barrier in ring 1: {spread(touches, '%', 1, 0)} of the time there."]
     return lines
 
@@ -120,7 +127,8 @@ def motion(data, d):
     """A row per run: leaving rest, distance, speed, displacement, activity, TLE, model error."""
     runs = data.runs(d["runs"])
     lines = [f"### {d['title']}", "",
-             "| run | seed | status | left rest | distance | mean speed | net displacement | mean activity "
+             "| run | seed | status | left rest | distance | mean speed | net displacement "
+             "| mean activity "
              "| TLE (last min) | model error (last min) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
@@ -131,7 +139,8 @@ def motion(data, d):
         m = s["metrics"]
         lines.append(
             f"| {r.label} | {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
-            f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('distance_m'))} m | {fmt(m.get('mean_speed_mps'))} m/s "
+            f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('distance_m'))} m "
+            f"| {fmt(m.get('mean_speed_mps'))} m/s "
             f"| {fmt(m.get('net_displacement_m'))} m | {fmt(m.get('mean_activity'))} "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
     return lines
@@ -143,7 +152,8 @@ def head(data, d):
     minute under 5 % of the median and a burst in the last 10 minutes) met or not."""
     runs = data.runs(d["runs"])
     lines = [f"### {d['title']}", "",
-             "| seed | left rest | head path | median per minute | least minute / median | still minutes "
+             "| seed | left rest | head path | median per minute | least minute / median "
+             "| still minutes "
              "| jammed minutes | bursts | bursts, last 10 min | goal |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     met = done = 0
@@ -153,13 +163,16 @@ def head(data, d):
             lines.append(f"| {r.seed} | missing | | | | | | | | |")
             continue
         m = s["metrics"]
-        ratio, last, rest = m.get("head_window_min_ratio"), m.get("head_bursts_last"), m.get("left_rest_s")
+        ratio, last = m.get("head_window_min_ratio"), m.get("head_bursts_last")
+        rest = m.get("left_rest_s")
         good = ratio is not None and ratio >= 0.05 and (last or 0) > 0
         done += 1
         met += good
         lines.append(
-            f"| {s['seed']} | {fmt(rest)}{'' if rest is None else ' s'} | {fmt(m.get('head_distance_m'))} m "
-            f"| {fmt(m.get('head_window_median_m'))} m | {fmt(ratio)} | {fmt(m.get('head_still_windows'))} "
+            f"| {s['seed']} | {fmt(rest)}{'' if rest is None else ' s'} "
+            f"| {fmt(m.get('head_distance_m'))} m "
+            f"| {fmt(m.get('head_window_median_m'))} m | {fmt(ratio)} "
+            f"| {fmt(m.get('head_still_windows'))} "
             f"| {fmt(m.get('head_jammed_windows'))} | {fmt(m.get('head_bursts'))} | {fmt(last)} "
             f"| {'met' if good else 'not met'} |")
     lines += ["", f"Goal met in {met} of {done} seeds."]
@@ -179,9 +192,12 @@ def rocking(data, d):
             lines.append(f"| {r.name} | missing |" + " |" * 8)
             continue
         m = dict(s["metrics"], **s["metrics"].get("modes", {}))
-        lines.append(f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) | {fmt(m.get('left_rest_s'))} "
-                     f"| {fmt(m.get('first_stamp_s'))} | {fmt(m.get('first_rock_s'))} | {fmt(m.get('roll_max_deg'))} "
-                     f"| {fmt(m.get('roll_rms_deg'))} | {fmt(m.get('rocks_per_min'))} | {fmt(m.get('stamps_per_min'))} "
+        lines.append(f"| {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
+                     f"| {fmt(m.get('left_rest_s'))} "
+                     f"| {fmt(m.get('first_stamp_s'))} | {fmt(m.get('first_rock_s'))} "
+                     f"| {fmt(m.get('roll_max_deg'))} "
+                     f"| {fmt(m.get('roll_rms_deg'))} | {fmt(m.get('rocks_per_min'))} "
+                     f"| {fmt(m.get('stamps_per_min'))} "
                      f"| {fmt(m.get('falls'))} |")
     return lines
 
@@ -226,7 +242,8 @@ def modes(data, d):
     lines += ["", "| switches per min | dominant frequency (Hz) | participation ratio "
               "| predictive information (nats) | unstable eigenvalues of L |",
               "|---|---|---|---|---|",
-              f"| {g('switches_per_min'):.2f} | {g('mean_dominant_hz'):.2f} | {g('mean_participation'):.2f} "
+              f"| {g('switches_per_min'):.2f} | {g('mean_dominant_hz'):.2f} "
+              f"| {g('mean_participation'):.2f} "
               f"| {g('mean_pi_nats'):.1f} | {g('mean_unstable'):.2f} |"]
     return lines
 
@@ -235,8 +252,10 @@ def brains(data, d):
     """The brains side by side, a row per body and brain (``[[block.rows]]``: body, brain,
     runs): medians over the seeds of speed, activity, falls, crossings, modes, gait."""
     lines = [f"### {d['title']}", "",
-             "| body | brain | seeds | left rest (s) | mean speed (m/s) | activity | fallen | barriers 1 / 2 / 3 "
-             "crossed (median min) | modes (median fraction, 5 % or more) | steady gait | stride (s) "
+             "| body | brain | seeds | left rest (s) | mean speed (m/s) | activity | fallen "
+             "| barriers 1 / 2 / 3 "
+             "crossed (median min) | modes (median fraction, 5 % or more) | steady gait "
+             "| stride (s) "
              "| phase lock | dominant (Hz) |",
              "|---" * 13 + "|"]
     for row in d["rows"]:
@@ -260,26 +279,32 @@ def brains(data, d):
         if any("barrier_crossed_s" in m for m in ms):
             parts = []
             for i in range(3):
-                c = [m["barrier_crossed_s"][i] for m in ms if len(m.get("barrier_crossed_s") or []) > i
+                c = [m["barrier_crossed_s"][i] for m in ms
+                     if len(m.get("barrier_crossed_s") or []) > i
                      and m["barrier_crossed_s"][i] is not None]
                 parts.append(f"{len(c)} ({median(c) / 60:.1f})" if c else "0")
             crossed = " / ".join(parts)
         labels = list(ms[0].get("modes", {}).get("fractions", {}).keys())
         fr = {lab: median([(m.get("modes") or {}).get("fractions", {}).get(lab) or 0 for m in ms])
               for lab in labels}
-        top = ", ".join(f"{lab} {100 * v:.0f} %" for lab, v in sorted(fr.items(), key=lambda x: -x[1])
+        top = ", ".join(f"{lab} {100 * v:.0f} %"
+                        for lab, v in sorted(fr.items(), key=lambda x: -x[1])
                         if v >= 0.05)
         # stride and lock: medians over the windows of every run that stepped
         strides = [float(w["stride_s"]) for r in got for w in r.mode_rows if w.get("stride_s")]
         locks = [float(w["phase_lock"]) for r in got for w in r.mode_rows if w.get("phase_lock")]
-        lines.append(f"| {row['body']} | {row['brain']} | {len(got)} | {num(med('left_rest_s'), 0)} "
+        lines.append(f"| {row['body']} | {row['brain']} | {len(got)} "
+                     f"| {num(med('left_rest_s'), 0)} "
                      f"| {num(med('mean_speed_mps'), 3)} | {num(med('mean_activity'), 2)} "
                      f"| {pct(med('fallen_fraction'), 1)} | {crossed} | {top} "
                      f"| {pct(med('steady_gait_fraction', True), 0)} | {num(median(strides), 2)} "
                      f"| {num(median(locks), 2)} | {num(med('mean_dominant_hz', True), 2)} |")
-    lines += ["", "Medians over the seeds. Fallen: the share of the run's time. Steady gait: windows "
-              "moving on phase-locked footfalls, named pattern or not (docs/modes.md). Stride and phase "
-              "lock: medians over every window with a stride. Dominant: the sensors' dominant frequency, "
+    lines += ["", "Medians over the seeds. Fallen: the share of the run's time. Steady gait: "
+              "windows "
+              "moving on phase-locked footfalls, named pattern or not (docs/modes.md). Stride and "
+              "phase "
+              "lock: medians over every window with a stride. Dominant: the sensors' dominant "
+              "frequency, "
               "the median of the runs' window means."]
     return lines
 
@@ -291,13 +316,15 @@ def grid_modes(data, d):
     ((rk, rvalues),), ((ck, cvalues),) = d["rows"].items(), d["columns"].items()
     shown = d["labels"]
     lines = [f"### {d['title']}", "",
-             f"| {d['headers'][0]} | {d['headers'][1]} | modes that appear (seeds with a window of it) "
+             f"| {d['headers'][0]} | {d['headers'][1]} "
+             "| modes that appear (seeds with a window of it) "
              f"| {' / '.join(shown)} fraction (median) |",
              "|---|---|---|---|"]
     for rv in rvalues:
         for cv in cvalues:
             sel = dict(d["runs"], grid={rk: rv, ck: cv})
-            got = [r.summary for r in data.runs(sel) if r.summary and "modes" in r.summary["metrics"]]
+            got = [r.summary for r in data.runs(sel)
+                   if r.summary and "modes" in r.summary["metrics"]]
             if not got:
                 lines.append(f"| {rv} | {cv} | missing | |")
                 continue
@@ -306,10 +333,11 @@ def grid_modes(data, d):
                 for label, v in s["metrics"]["modes"]["fractions"].items():
                     if v:
                         seen[label] = seen.get(label, 0) + 1
-            fractions = " / ".join(
-                f"{100 * median([s['metrics']['modes']['fractions'].get(lab) or 0 for s in got]):.0f}"
-                for lab in shown)
-            appear = ", ".join(f"{lab} ({c})" for lab, c in sorted(seen.items(), key=lambda x: -x[1]))
+            medians = [median([s["metrics"]["modes"]["fractions"].get(lab) or 0 for s in got])
+                       for lab in shown]
+            fractions = " / ".join(f"{100 * v:.0f}" for v in medians)
+            appear = ", ".join(f"{lab} ({c})"
+                               for lab, c in sorted(seen.items(), key=lambda x: -x[1]))
             lines.append(f"| {rv} | {cv} | {appear} | {fractions} % |")
     return lines
 
