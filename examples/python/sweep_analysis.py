@@ -1,5 +1,5 @@
 """A sweep analysed with pandas and matplotlib (docs/python.md): the dog at the barriers for 10
-simulated minutes at three learning rates of the controller, controller.epsC, on six seeds
+simulated minutes at three learning rates of the controller, brain.homeokinesis.epsC, on six seeds
 (examples/sweeps/dog_epsc.toml).
 
     build/bin/playful-sweep run examples/sweeps/dog_epsc.toml --out out/dog_epsc --jobs 2
@@ -24,7 +24,7 @@ folder, figure = Path(sys.argv[1]), Path(sys.argv[2])
 # one row per run: the plan (runs.tsv: each run's folder) joined to the collected metrics
 plan = pd.read_csv(folder / "runs.tsv", sep="\t")
 sweep = pd.read_csv(folder / "sweep.csv").merge(plan[["id", "out"]], on="id")
-sweep = sweep[sweep["status"] == "ok"].rename(columns={"controller.epsC": "epsC"})
+sweep = sweep[sweep["status"] == "ok"].rename(columns={"brain.homeokinesis.epsC": "epsC"})
 
 # the metrics by setting: medians over the seeds
 table = sweep.groupby("epsC").agg(
@@ -66,7 +66,7 @@ for i, (value, runs) in enumerate(sweep.groupby("epsC")):
                   color=colours[value], zorder=3)
     right.hlines(y.median(), i - 0.3, i + 0.3, color="black", lw=2)
 right.set(xticks=range(len(colours)), xticklabels=[f"{v:g}" for v in colours],
-          xlabel="controller.epsC", ylabel="left rest after (s)", title="leaving rest")
+          xlabel="brain.homeokinesis.epsC", ylabel="left rest after (s)", title="leaving rest")
 right.set_ylim(bottom=0)
 fig.tight_layout()
 figure.parent.mkdir(parents=True, exist_ok=True)

@@ -2,7 +2,7 @@
 
     import playful
     s = playful.run("dog_barriers", simtime="10m", seed=1, out="out/py",
-                    set={"controller.epsC": 0.05})      # the run's summary.json as a dict
+                    set={"brain.homeokinesis.epsC": 0.05})  # the run's summary.json
     e = playful.Experiment("sphere", seed=2, set={"world.gravity": 9.81})
     e.step(500)                                          # control steps, without the GIL
     e.time, e.sensors, e.motors, e.brain.C, e.inspectables()

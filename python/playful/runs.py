@@ -1,9 +1,9 @@
 """Run folders and sweep folders read back: the one reader of what the programs and
 playful-sweep write (docs/python.md, docs/sweeps.md).
 
-    r = playful.load_run("out/dog")             # summary.json, series.csv[.gz], modes.csv, memory.csv
-    s = playful.load_sweep("out/results/dog")   # runs.tsv: the plan, each run's folder and state
-    s.find(seed=11, kind="planar")              # the row of one run; s.run(row) its Run or None
+    r = playful.load_run("out/dog")     # summary.json, series.csv[.gz], modes.csv, memory.csv
+    s = playful.load_sweep("out/results/dog")   # runs.tsv: the plan, each run's folder, state
+    s.find(seed=11, kind="planar")      # the row of one run; s.run(row) its Run or None
 
 Pure Python: numpy (and pandas, when installed) is imported only for the tables of
 ``series``, ``modes`` and ``memory``, so that playful-sweep can use this module with a bare
@@ -265,8 +265,10 @@ def run_state(out: PathLike) -> str:
 
 def grid_matches(row: dict, key: str, text: str) -> bool:
     """Whether a runs.tsv row has grid value `text` for `key`, a grid column by its whole name
-    or its last part (``kind`` for ``snake.kind``)."""
-    column = next((c for c in row if c == key or c.endswith("." + key)), None)
+    (the old or the new one of a renamed brain parameter) or its last part (``kind`` for
+    ``snake.kind``)."""
+    keys = parameter_names(key)
+    column = next((c for c in row if any(c == k or c.endswith("." + k) for k in keys)), None)
     return column is not None and row[column] == text
 
 

@@ -112,7 +112,7 @@ def test_bad_parameters_are_value_errors_with_the_command_line_message(bin_dir):
     cases = [
         {"world.gravity": -1.0},
         {"world.nope": 1},
-        {"controller.epsC": "abc"},
+        {"brain.homeokinesis.epsC": "abc"},
         {"world.step": 0.01},  # renamed
     ]
     for settings in cases:
@@ -153,11 +153,11 @@ def test_diverged_names_the_time_and_the_body(bin_dir, tmp_path):
 
 
 def test_save_restore_is_bit_for_bit(tmp_path):
-    a = playful.Experiment("dog_barriers", seed=4, set={"controller.epsC": 0.05})
+    a = playful.Experiment("dog_barriers", seed=4, set={"brain.homeokinesis.epsC": 0.05})
     a.step(150)  # past the hold (1 s at 0.02 s per step is 50 steps)
     a.save(tmp_path / "a.json")
     a.step(100)
-    b = playful.Experiment("dog_barriers", seed=4, set={"controller.epsC": 0.05})
+    b = playful.Experiment("dog_barriers", seed=4, set={"brain.homeokinesis.epsC": 0.05})
     b.restore(tmp_path / "a.json")
     assert b.steps == 150
     b.step(100)
@@ -184,12 +184,13 @@ def test_restore_checks_program_seed_and_parameters(tmp_path):
 
 def test_python_run_is_the_programs_run_bit_for_bit(bin_dir, tmp_path):
     # the program's checkpoint after 400 steps against the Experiment's after as many
-    args = ["--seed", "2", "--set", "world.gravity=9.81", "--set", "controller.epsC=0.05",
+    args = ["--seed", "2", "--set", "world.gravity=9.81", "--set", "brain.homeokinesis.epsC=0.05",
             "--quiet", "--no-plots"]
     p = run_program(bin_dir, "sphere", *args, "--simtime", "400steps",
                     "--checkpoint-every", "400steps", "--out", str(tmp_path / "cli"))
     assert p.returncode == 0, p.stderr
-    e = playful.Experiment("sphere", seed=2, set={"world.gravity": 9.81, "controller.epsC": 0.05})
+    e = playful.Experiment("sphere", seed=2,
+                           set={"world.gravity": 9.81, "brain.homeokinesis.epsC": 0.05})
     e.step(400)
     e.save(tmp_path / "py.json")
     cli = state(tmp_path / "cli" / "checkpoint.json")
@@ -226,9 +227,9 @@ def test_python_controller_reproduces_the_sine_brain(bin_dir):
     kind = brain_kind_key("crawler")
     sine = playful.Experiment("crawler", seed=7, set={kind: "sine"})
     listing = {p["name"]: p["value"] for p in playful.params("crawler")}
-    amplitude = float(listing["sine.amplitude"])
-    period = float(listing["sine.period"])
-    shift = float(listing["sine.phase_shift"])
+    amplitude = float(listing["brain.sine.amplitude"])
+    period = float(listing["brain.sine.period"])
+    shift = float(listing["brain.sine.phase_shift"])
 
     # the rule of control::SineController, written in Python
     t = 0
@@ -358,8 +359,9 @@ def test_python_reward_errors():
 
 def test_python_teacher_reproduces_the_shift_coupling():
     coupled = playful.Experiment("snake", seed=4, set={
-        "guide.coupling": "shift", "guide.shift": 1, "guide.gain": 2.0, "controller.c0": 1.2})
-    py = playful.Experiment("snake", seed=4, set={"controller.c0": 1.2})
+        "guide.coupling": "shift", "guide.shift": 1, "guide.gain": 2.0,
+        "brain.homeokinesis.c0": 1.2})
+    py = playful.Experiment("snake", seed=4, set={"brain.homeokinesis.c0": 1.2})
     m = len(py.motor_names)
 
     # control::MotorCoupling's shift by 1 at threshold 0.4, written in Python
@@ -375,7 +377,7 @@ def test_python_teacher_reproduces_the_shift_coupling():
     assert np.array_equal(py.brain.C, coupled.brain.C)
     assert np.array_equal(py.motors, coupled.motors)
     # the teaching made a difference: an untaught twin learned otherwise
-    untaught = playful.Experiment("snake", seed=4, set={"controller.c0": 1.2})
+    untaught = playful.Experiment("snake", seed=4, set={"brain.homeokinesis.c0": 1.2})
     untaught.step(300)
     assert not np.array_equal(untaught.brain.C, coupled.brain.C)
     # None from the function: no teaching that step

@@ -13,11 +13,12 @@ from conftest import cli_error, run_program
 
 def test_run_writes_what_the_program_writes(bin_dir, tmp_path):
     s = playful.run("crawler", simtime="10s", seed=3, out=tmp_path / "py",
-                    set={"controller.epsC": 0.05}, plots=False)
+                    set={"brain.homeokinesis.epsC": 0.05}, plots=False)
     assert s["status"] == "ok" and s["program"] == "crawler" and s["seed"] == 3
-    assert s["parameters"]["controller.epsC"] == 0.05
+    assert s["parameters"]["brain.homeokinesis.epsC"] == 0.05
     p = run_program(bin_dir, "crawler", "--simtime", "10s", "--seed", "3", "--set",
-                    "controller.epsC=0.05", "--no-plots", "--quiet", "--out", str(tmp_path / "cli"))
+                    "brain.homeokinesis.epsC=0.05", "--no-plots", "--quiet", "--out",
+                    str(tmp_path / "cli"))
     assert p.returncode == 0, p.stderr
     for name in ("series.csv", "modes.csv"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()

@@ -113,7 +113,14 @@ def test_renamed_parameters_are_found_by_either_name(sweep):
         assert old.parameter(name) == 0.1 and new.parameter(name) == 0.2
     assert old.parameter("world.gravity", 9.81) == 9.81
     assert runs.parameter_names("dep.kappa") == ["dep.kappa", "brain.dep.kappa"]
-    assert runs.parameter_names("brain.constant.value") == ["brain.constant.value", "constant.value"]
+    # an old sweep's grid column by the new name, and a new one's by the old name
+    for column, key in (("controller.factorS", "brain.homeokinesis.factorS"),
+                        ("brain.homeokinesis.factorS", "controller.factorS")):
+        assert runs.grid_matches({"seed": "1", column: "0.0"}, key, "0.0")
+        assert not runs.grid_matches({"seed": "1", column: "0.0"}, key, "1.0")
+    assert not runs.grid_matches({"seed": "1", "dep.kappa": "2"}, "brain.homeokinesis.kappa", "2")
+    assert runs.parameter_names("brain.constant.value") == ["brain.constant.value",
+                                                             "constant.value"]
 
 
 def test_the_pure_parts_import_without_the_module_nor_numpy(tmp_path, sweep):
