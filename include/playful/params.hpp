@@ -248,6 +248,12 @@ class ParamTable {
     renames_.emplace_back(old_name, new_name);
   }
 
+  /// Records that every parameter under a prefix was renamed: setting `old_prefix` + X fails with
+  /// a message naming `new_prefix` + X (e.g. "controller." to "brain.homeokinesis.").
+  void renamed_prefix(const std::string& old_prefix, const std::string& new_prefix) {
+    prefix_renames_.emplace_back(old_prefix, new_prefix);
+  }
+
   /// Checks every bound member's current value against its declaration, then runs the checks
   /// registered with check(); throws InputError naming the first bad key and its value.
   void validate() const {
@@ -265,6 +271,9 @@ class ParamTable {
       }
     for (const auto& [old_name, new_name] : renames_)
       if (old_name == name) throw InputError(name + ": renamed to " + new_name);
+    for (const auto& [old_prefix, new_prefix] : prefix_renames_)
+      if (name.size() > old_prefix.size() && name.starts_with(old_prefix))
+        throw InputError(name + ": renamed to " + new_prefix + name.substr(old_prefix.size()));
     throw InputError("unknown parameter '" + name + "' (see --params)");
   }
 
@@ -274,6 +283,16 @@ class ParamTable {
     if (eq == std::string::npos || eq == 0)
       throw InputError("--set '" + assignment + "': expected KEY=VALUE");
     set(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+
+  /// The name a renamed parameter has now (renamed(), renamed_prefix()), or `name` itself.
+  std::string current_name(const std::string& name) const {
+    for (const auto& [old_name, new_name] : renames_)
+      if (old_name == name) return new_name;
+    for (const auto& [old_prefix, new_prefix] : prefix_renames_)
+      if (name.size() > old_prefix.size() && name.starts_with(old_prefix))
+        return new_prefix + name.substr(old_prefix.size());
+    return name;
   }
 
   /// True when a parameter of this name is bound.
@@ -324,6 +343,7 @@ class ParamTable {
   std::vector<Param> params_;
   std::vector<std::function<void()>> checks_;
   std::vector<std::pair<std::string, std::string>> renames_;
+  std::vector<std::pair<std::string, std::string>> prefix_renames_;
 };
 
 /// Checks a config against its own declaration: binds a copy under `prefix` (as many prefix

@@ -21,7 +21,8 @@ class OneDim final : public ProgramSetup {
   void bind(Program& program) override {
     program_ = &program;
     loop_.bind(program.params(), "one_dim");
-    brain_.bind(program.params(), "controller");
+    brain_.bind(program.params(), "brain.homeokinesis");
+    program.params().renamed_prefix("controller.", "brain.homeokinesis.");
     program.params().integer("one_dim.record_every", record_every_, {1, 1000000}, "steps",
                              "steps between rows of series.csv");
   }

@@ -231,7 +231,7 @@ std::string Dep::state_json() const {
   j["version"] = kVersion;
   j["n"] = n_;
   j["m"] = m_;
-  j["config"] = state::config_json(cfg_);
+  j["config"] = state::config_json(cfg_, "dep");
   j["t"] = t_;
   j["C_upd"] = state::to_json_matrix(C_upd_);
   j["C"] = state::to_json_matrix(C_);
@@ -254,7 +254,7 @@ void Dep::restore_state_json(const std::string& text) {
     r.fail_plain(std::to_string(r.count("n")) + " sensors and " + std::to_string(r.count("m")) +
                  " motors, this brain has " + std::to_string(n_) + " and " + std::to_string(m_));
   Dep brain(static_cast<std::size_t>(n_), static_cast<std::size_t>(m_),
-            state::read_config<DepConfig>(r));
+            state::read_config<DepConfig>(r, "dep"));
   const auto slots = static_cast<Eigen::Index>(brain.slots_);
   brain.t_ = r.count("t");
   brain.C_upd_ = state::matrix(r, "C_upd", m_, n_);

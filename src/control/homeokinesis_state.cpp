@@ -32,7 +32,7 @@ std::string Homeokinesis::state_json() const {
   j["version"] = kVersion;
   j["n"] = n_;
   j["m"] = m_;
-  j["config"] = state::config_json(cfg_);
+  j["config"] = state::config_json(cfg_, "controller");
   j["t"] = t_;
   j["C"] = to_json_matrix(C_);
   j["h"] = to_json_vector(h_);
@@ -72,7 +72,7 @@ Homeokinesis Homeokinesis::from_state_json(const std::string& text, const std::s
     r.fail_plain("bad sizes n = " + std::to_string(n) + ", m = " + std::to_string(m));
 
   // parameters, range-checked by the parameter table
-  const auto cfg = state::read_config<HomeokinesisConfig>(r);
+  const auto cfg = state::read_config<HomeokinesisConfig>(r, "controller");
 
   // the matrices sized by n and m are read (their shape checked against the text) before the
   // brain allocates anything for them

@@ -46,11 +46,13 @@ inline Eigen::VectorXd vector(const base::JsonReader& r, const std::string& key,
   return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
 }
 
-/// a brain's parameters as the exact text of its parameter table
+/// a brain's parameters as the exact text of its parameter table, under the state format's own
+/// `prefix` ("controller" for homeokinesis, "dep" for DEP: the names the saved files have had
+/// since the first, whatever the command line calls them)
 template <class Config>
-nlohmann::json config_json(Config config) {
+nlohmann::json config_json(Config config, const std::string& prefix) {
   ParamTable table;
-  config.bind(table);
+  config.bind(table, prefix);
   nlohmann::json params = nlohmann::json::object();
   for (const auto& p : table.params()) params[p.name] = p.get();
   return params;
@@ -59,10 +61,10 @@ nlohmann::json config_json(Config config) {
 /// the parameters under "config" of the reader's object, every one present and range-checked by
 /// the parameter table (a failure names the state's source)
 template <class Config>
-Config read_config(const base::JsonReader& r) {
+Config read_config(const base::JsonReader& r, const std::string& prefix) {
   Config cfg;
   ParamTable table;
-  cfg.bind(table);
+  cfg.bind(table, prefix);
   const auto params = r.text_members("config");
   const base::JsonReader config = r.object("config");
   for (const auto& p : table.params())

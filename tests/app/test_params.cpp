@@ -238,12 +238,12 @@ TEST(Declarations, SetAndValidateAgreeOnOpenEnds) {
   brain.bind(t);
   // just above zero is in, zero is out, both ways
   t.set("world.max_speed", "1e-6");
-  t.set("controller.cmax", "1e-13");
+  t.set("brain.homeokinesis.cmax", "1e-13");
   EXPECT_NO_THROW(t.validate());
   EXPECT_NO_THROW(world.validate());
   EXPECT_NO_THROW(brain.validate());
   EXPECT_THROW(t.set("world.max_speed", "0"), InputError);
-  EXPECT_THROW(t.set("controller.cmax", "0"), InputError);
+  EXPECT_THROW(t.set("brain.homeokinesis.cmax", "0"), InputError);
   world.max_speed = 0;
   brain.cmax = 0;
   EXPECT_THROW(world.validate(), InputError);

@@ -90,6 +90,38 @@ TEST(Programs, EachBodysSetUpChoosesItsModeRules) {
   EXPECT_TRUE(Built("dog_barriers").program.params().has("modes.legged.jump_speed"));
 }
 
+TEST(Programs, EachBodyDeclaresItsOwnBrainDefaults) {
+  // DEP's settings chosen for the body on its tuning seeds (scripts/results/tuning/dep_*.toml);
+  // a body without such a choice keeps DEP's own
+  const std::map<std::string, std::pair<std::string, std::string>> dep{
+      {"hexapod", {"1.2", "0.05"}},
+      {"dog_barriers", {"1.1", "0.1"}},
+      {"snake", {"2", "0.05"}},
+      {"crawler", {"5", "0.1"}}};
+  for (const auto& [name, kappa_urate] : dep) {
+    Built b(name, 1, {{"brain.kind", "dep"}});
+    EXPECT_EQ(b.program.params().get("brain.dep.kappa"), kappa_urate.first) << name;
+    EXPECT_EQ(b.program.params().get("brain.dep.urate"), kappa_urate.second) << name;
+    EXPECT_NE(control::capability<control::Inspectable>(*b.parts.controller), nullptr);
+    EXPECT_EQ(control::capability<control::Teachable>(*b.parts.controller), nullptr)
+        << "DEP is built, not the homeokinetic brain";
+  }
+  // the brains' keys before they moved under brain. answer with the new names
+  Built b("hexapod");
+  for (const auto& [old_key, new_key] : std::vector<std::pair<std::string, std::string>>{
+           {"controller.epsC", "brain.homeokinesis.epsC"},
+           {"dep.kappa", "brain.dep.kappa"},
+           {"sine.period", "brain.sine.period"},
+           {"constant.value", "brain.constant.value"}}) {
+    try {
+      b.program.params().set(old_key, "0.5");
+      ADD_FAILURE() << old_key << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), old_key + ": renamed to " + new_key);
+    }
+  }
+}
+
 TEST(Programs, EverySetupWithAWorldBuildsAnExperimentThatSteps) {
   for (const auto& p : sim::bundled_programs()) {
     if (!p.make()->has_world()) continue;
@@ -126,7 +158,7 @@ struct MapSink : sim::MetricsSink {
 
 TEST(Programs, TheHurlingSnakesHeadMotion) {
   // 130 s of the hurling snake: two full minutes, their paths adding up to at most the whole path
-  Built b("snake", 1, {{"snake.kind", "hurling"}, {"controller.factorb", "0"}});
+  Built b("snake", 1, {{"snake.kind", "hurling"}, {"brain.homeokinesis.factorb", "0"}});
   auto& metric = *b.parts.metrics.at(0);
   auto& e = *b.parts.experiment;
   while (e.time() < 130) {

@@ -178,7 +178,7 @@ TEST(Dep, BadInputIsRefused) {
     pc::Dep bad(2, 2, cfg);
     FAIL() << "no InputError";
   } catch (const playful::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("dep.timedist"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("brain.dep.timedist"), std::string::npos) << e.what();
   }
 }
 

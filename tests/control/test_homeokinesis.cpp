@@ -111,20 +111,21 @@ TEST(HomeokinesisConfig, BindsEveryMember) {
                            "steps4Delay", "steps4Averaging",
                            "learning",    "feedback_every",
                            "inspect_all", "inspect_block"};
-  for (const char* name : members) EXPECT_TRUE(t.has(std::string("controller.") + name)) << name;
+  for (const char* name : members)
+    EXPECT_TRUE(t.has(std::string("brain.homeokinesis.") + name)) << name;
   EXPECT_EQ(t.params().size(), std::size(members));
-  t.set("controller.epsC", "0.3");
-  t.set("controller.ctrl_norm", "root");
-  t.set("controller.model_norm", "log");
-  t.set("controller.steps4Delay", "3");
-  t.set("controller.learning", "false");
+  t.set("brain.homeokinesis.epsC", "0.3");
+  t.set("brain.homeokinesis.ctrl_norm", "root");
+  t.set("brain.homeokinesis.model_norm", "log");
+  t.set("brain.homeokinesis.steps4Delay", "3");
+  t.set("brain.homeokinesis.learning", "false");
   EXPECT_EQ(c.epsC, 0.3);
   EXPECT_EQ(c.ctrl_norm, pc::ErrorNorm::root);
   EXPECT_EQ(c.model_norm, pc::ErrorNorm::log);
   EXPECT_EQ(c.steps4Delay, 3);
   EXPECT_FALSE(c.learning);
-  EXPECT_THROW(t.set("controller.ctrl_norm", "square"), playful::InputError);
-  EXPECT_THROW(t.set("controller.lambda", "0"), playful::InputError);
+  EXPECT_THROW(t.set("brain.homeokinesis.ctrl_norm", "square"), playful::InputError);
+  EXPECT_THROW(t.set("brain.homeokinesis.lambda", "0"), playful::InputError);
   pc::HomeokinesisConfig d;
   playful::ParamTable u;
   d.bind(u, "brain");

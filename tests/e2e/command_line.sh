@@ -37,6 +37,11 @@ expect_bad "world.timestep" --set world.timestep=
 # a renamed key names its new name
 expect_bad "world.step: renamed to world.timestep" --set world.step=0.01
 expect_bad "controller.kind: renamed to brain.kind" --set controller.kind=dep
+# the brains' parameters moved under brain.<kind>.
+expect_bad "controller.epsC: renamed to brain.homeokinesis.epsC" --set controller.epsC=0.2
+expect_bad "dep.kappa: renamed to brain.dep.kappa" --set dep.kappa=2
+expect_bad "sine.period: renamed to brain.sine.period" --set sine.period=50
+expect_bad "constant.value: renamed to brain.constant.value" --set constant.value=0.5
 expect_bad "novalue" --set novalue
 expect_bad "1.5" --set world.quick_iterations=1.5
 expect_bad "maybe" --set experiment.learning=maybe
@@ -52,7 +57,7 @@ expect_bad "fps" --fps -3
 expect_bad "10x10" --size 10x10
 expect_bad "abc" --size abc
 expect_bad "--bogus" --bogus
-expect_bad "controller.epsC" --set controller.epsC=-1
+expect_bad "brain.homeokinesis.epsC" --set brain.homeokinesis.epsC=-1
 expect_bad "=5" --set =5
 expect_bad "1e400" --set world.gravity=1e400
 expect_bad "0x10" --set world.gravity=0x10
@@ -120,7 +125,7 @@ fi
 
 # --params lists the body's, the controller's, the world's and the experiment's parameters
 list=$("$prog" --params)
-for key in crawler.power controller.epsC controller.c0 world.timestep experiment.control_interval noise.strength render.width camera.mode; do
+for key in crawler.power brain.homeokinesis.epsC brain.homeokinesis.c0 world.timestep experiment.control_interval noise.strength render.width camera.mode; do
   grep -q "^$key = " <<<"$list" && passes=$((passes + 1)) || fail "--params lacks $key"
 done
 grep -q "^world.step = " <<<"$list" && fail "--params lists the renamed world.step" || passes=$((passes + 1))

@@ -67,7 +67,7 @@ check_program() {
   # the parameter listing names the body's, the controller's and the arena's parameters
   local listing
   listing=$("$prog" --params "${extra[@]}" 2>&1)
-  for prefix in "$body." controller. arena. world.; do
+  for prefix in "$body." brain.homeokinesis. brain.dep. arena. world.; do
     if grep -q "^ *$prefix" <<<"$listing"; then pass; else fail "$name: --params lists no $prefix*"; fi
   done
 
@@ -76,9 +76,9 @@ check_program() {
   "$prog" --quiet --simtime 1s --out "$scratch/bad" --set "$body.nosuch=1" >/dev/null 2>&1
   code=$?
   if [ $code -eq 2 ] && [ ! -e "$scratch/bad" ]; then pass; else fail "$name: bad --set -> exit $code"; fi
-  "$prog" --quiet --simtime 1s --out "$scratch/bad" --set "controller.epsC=-1" >/dev/null 2>&1
+  "$prog" --quiet --simtime 1s --out "$scratch/bad" --set "brain.homeokinesis.epsC=-1" >/dev/null 2>&1
   code=$?
-  if [ $code -eq 2 ]; then pass; else fail "$name: controller.epsC=-1 -> exit $code"; fi
+  if [ $code -eq 2 ]; then pass; else fail "$name: brain.homeokinesis.epsC=-1 -> exit $code"; fi
 }
 
 standard="left_rest_s mean_tle_last_min mean_model_error_last_min distance_m mean_speed_mps modes"

@@ -29,7 +29,7 @@ simtime = "20s"
 seeds = "11-13"
 args = ["--no-plots"]
 [set]
-"controller.epsC" = 0.1
+"brain.homeokinesis.epsC" = 0.1
 [grid]
 "stamper.mass_ratio" = [0.3, 0.5]
 "stamper.foot_spacing" = [0.2, 0.24]
@@ -93,7 +93,7 @@ class Plan(Scratch):
         self.assertEqual(r["id"], f"{r['setting']}-s12")
         self.assertEqual(shlex.split(r["command"]), [
             os.path.join(BIN, "stamper"), "--quiet", "--simtime", "20s", "--seed", "12", "--out",
-            out_dir, "--checkpoint-every", "10m", "--set", "controller.epsC=0.1", "--set",
+            out_dir, "--checkpoint-every", "10m", "--set", "brain.homeokinesis.epsC=0.1", "--set",
             "stamper.mass_ratio=0.3", "--set", "stamper.foot_spacing=0.24", "--no-plots"])
 
     def test_ids_are_stable(self):
@@ -168,7 +168,7 @@ class BadSpec(Scratch):
                    ["unknown parameter 'stamper.foot_spacin'"])
 
     def test_out_of_range_value_at_its_line(self):
-        self.check(SPEC.replace("0.1", "-5.0"), 6, ["controller.epsC"])
+        self.check(SPEC.replace("0.1", "-5.0"), 6, ["brain.homeokinesis.epsC"])
 
     def test_grid_value_not_a_list(self):
         self.check(SPEC.replace("[0.3, 0.5]", "0.3"), 8, ["non-empty list"])

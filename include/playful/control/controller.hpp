@@ -47,9 +47,9 @@ struct SineConfig {
   double period = 100;       ///< period, control steps
   double phase_shift = 0.5;  ///< phase between neighbouring motors, rad
   /// throws InputError naming the bad member (its full key under `prefix`)
-  void validate(const std::string& prefix = "sine") const;
+  void validate(const std::string& prefix = "brain.sine") const;
   /// binds every member under "<prefix>.<member>"
-  void bind(ParamTable& table, const std::string& prefix = "sine");
+  void bind(ParamTable& table, const std::string& prefix = "brain.sine");
 };
 
 /// y_i = amplitude sin(2 pi t / period + i phase_shift), ignoring the sensors.

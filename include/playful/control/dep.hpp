@@ -56,9 +56,9 @@ struct DepConfig {
   int inspect_block = 2;
 
   /// throws InputError naming the first bad member (its full key under `prefix`) and its value
-  void validate(const std::string& prefix = "dep") const;
+  void validate(const std::string& prefix = "brain.dep") const;
   /// declares every member under "<prefix>.<member>"
-  void bind(ParamTable& table, const std::string& prefix = "dep");
+  void bind(ParamTable& table, const std::string& prefix = "brain.dep");
 };
 
 /// The DEP brain. Starts with C_upd = init_feedback I, h = 0 and the inverse model M = I (m x n,

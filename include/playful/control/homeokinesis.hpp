@@ -93,9 +93,9 @@ struct HomeokinesisConfig {
   int inspect_block = 2;
 
   /// throws InputError naming the first bad member (its full key under `prefix`) and its value
-  void validate(const std::string& prefix = "controller") const;
+  void validate(const std::string& prefix = "brain.homeokinesis") const;
   /// declares every member under "<prefix>.<member>"
-  void bind(ParamTable& table, const std::string& prefix = "controller");
+  void bind(ParamTable& table, const std::string& prefix = "brain.homeokinesis");
 };
 
 /// The time loop error and its gradient with respect to C and h at one point, computed without

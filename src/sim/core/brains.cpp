@@ -10,13 +10,19 @@ void BrainConfig::bind(ParamTable& t) {
             {"dep", BrainKind::dep},
             {"sine", BrainKind::sine},
             {"constant", BrainKind::constant}},
-           "which brain drives the robot: the homeokinetic controller (controller.*), DEP (dep.*), "
-           "or a fixed sine or constant for comparison");
+           "which brain drives the robot: the homeokinetic controller (brain.homeokinesis.*), DEP "
+           "(brain.dep.*), or a fixed sine (brain.sine.*) or constant for comparison");
+  homeokinesis.bind(t, "brain.homeokinesis");
+  dep.bind(t, "brain.dep");
+  sine.bind(t, "brain.sine");
+  t.real("brain.constant.value", constant, {-1, 1}, "-",
+         "every motor's value when brain.kind=constant");
+  // the keys before the brains moved under brain.
   t.renamed("controller.kind", "brain.kind");
-  homeokinesis.bind(t, "controller");
-  dep.bind(t, "dep");
-  sine.bind(t, "sine");
-  t.real("constant.value", constant, {-1, 1}, "-", "every motor's value when brain.kind=constant");
+  t.renamed("constant.value", "brain.constant.value");
+  t.renamed_prefix("controller.", "brain.homeokinesis.");
+  t.renamed_prefix("dep.", "brain.dep.");
+  t.renamed_prefix("sine.", "brain.sine.");
 }
 
 std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,

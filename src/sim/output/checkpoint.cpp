@@ -193,8 +193,12 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
   if (c.seed != seed)
     throw InputError(head + "written with --seed " + std::to_string(c.seed) + ", this run has " +
                      std::to_string(seed));
-  // every parameter, by name, with its exact text
-  for (const auto& [name, value] : c.parameters) {
+  // every parameter, by name (as it is called now), with its exact text
+  for (const auto& [saved_name, value] : c.parameters) {
+    const std::string name = params.current_name(saved_name);
+    // a mode rule's threshold that this body's rules do not have (every program bound all of
+    // them before the rules moved to the bodies) changes nothing in the run
+    if (!params.has(name) && name.starts_with("modes.")) continue;
     if (!params.has(name))
       throw InputError(head + "has parameter '" + name + "', which this program does not know");
     const std::string here = params.get(name);
@@ -204,7 +208,8 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
   }
   for (const auto& p : params.params()) {
     bool found = false;
-    for (const auto& entry : c.parameters) found = found || entry.first == p.name;
+    for (const auto& entry : c.parameters)
+      found = found || params.current_name(entry.first) == p.name;
     if (!found) throw InputError(head + "lacks parameter '" + p.name + "'");
   }
 }

@@ -1,6 +1,7 @@
 // brains.hpp: the choice of controller an experiment program offers by --set brain.kind=...:
 // the homeokinetic brain (default), the DEP brain, a sine wave or constant motors (for
-// comparisons).
+// comparisons). Every brain's parameters are under "brain.<kind>."; a body's set-up gives each
+// its own defaults.
 #pragma once
 
 #include <cstddef>
@@ -20,14 +21,16 @@ enum class BrainKind { homeokinesis, dep, sine, constant };
 /// The controller choice and the parameters of each kind.
 struct BrainConfig {
   BrainKind kind = BrainKind::homeokinesis;  ///< homeokinesis|dep|sine|constant
-  control::HomeokinesisConfig homeokinesis;  ///< bound as "controller.*"
-  control::DepConfig dep;                    ///< bound as "dep.*"
-  control::SineConfig sine;                  ///< bound as "sine.*"
-  double constant = 0.0;                     ///< every motor's value for kind constant, -
+  control::HomeokinesisConfig homeokinesis;  ///< bound as "brain.homeokinesis.*"
+  control::DepConfig dep;                    ///< bound as "brain.dep.*"
+  control::SineConfig sine;                  ///< bound as "brain.sine.*"
+  double constant = 0.0;  ///< every motor's value for kind constant ("brain.constant.value"), -
   /// throws InputError naming the bad member
   void validate() const;
-  /// binds the kind as "brain.kind", the homeokinetic parameters under "controller.",
-  /// DEP's under "dep.", the sine's under "sine." and the constant as "constant.value"
+  /// binds the kind as "brain.kind", the homeokinetic parameters under "brain.homeokinesis.",
+  /// DEP's under "brain.dep.", the sine's under "brain.sine." and the constant as
+  /// "brain.constant.value"; the keys they had before ("controller.*", "dep.*", "sine.*",
+  /// "constant.value") answer with the new names
   void bind(ParamTable& table);
 };
 
