@@ -1,7 +1,7 @@
 # The Python module playful._playful (pybind11) and the package it belongs to, laid out in the
 # build tree as <build>/python/playful/ (PYTHONPATH=<build>/python imports it), and its pytest
 # suite, one ctest per file python/tests/test_*.py.
-pybind11_add_module(_playful MODULE src/module.cpp)
+pybind11_add_module(_playful MODULE src/module.cpp src/support.cpp)
 target_link_libraries(_playful PRIVATE playful::playful)
 # the static libraries' symbols stay inside the module: calls among them are direct, as in the
 # programs, not through the PLT, and nothing clashes with other extensions

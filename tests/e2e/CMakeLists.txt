@@ -49,6 +49,15 @@ if(PLAYFUL_BUILD_SIMULATIONS)
                        PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   set_tests_properties(e2e.sweep_slurm PROPERTIES RUN_SERIAL TRUE)
 endif()
+# the layers as built: includes only downward, no ODE in control or render, no GL in physics, no
+# dynamic_cast in the library (docs/architecture.md)
+find_program(PYTHON3_LAYERS python3)
+if(PYTHON3_LAYERS)
+  add_test(NAME e2e.layers COMMAND ${PYTHON3_LAYERS} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME e2e.layers COMMAND ${BASH} -c "echo 'SKIP: python3 not found'; exit 77")
+  set_tests_properties(e2e.layers PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 add_test(NAME e2e.install
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install)
