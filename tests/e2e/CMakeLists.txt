@@ -29,6 +29,14 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser.sh ${PROJECT_BINARY_DIR}/bin
                    ${PLAYFUL_WEB_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/replay_browser)
   set_tests_properties(e2e.replay_browser PROPERTIES TIMEOUT 300)
+  # the docs' parameter tables are the programs' --params (scripts/param-tables.py)
+  find_program(PYTHON3_TABLES python3)
+  if(PYTHON3_TABLES)
+    file(GLOB PLAYFUL_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+    add_test(NAME e2e.param_tables
+             COMMAND ${PYTHON3_TABLES} ${PROJECT_SOURCE_DIR}/scripts/param-tables.py
+                     ${PROJECT_BINARY_DIR}/bin --check ${PLAYFUL_DOCS})
+  endif()
   # playful-sweep (docs/sweeps.md): plan, bad specs, the lock, exec and collect without a
   # scheduler; a sweep with GNU parallel; a sweep on a local Slurm cluster the test starts
   find_program(PYTHON3 python3)
