@@ -271,9 +271,9 @@ class ParamTable {
       }
     for (const auto& [old_name, new_name] : renames_)
       if (old_name == name) throw InputError(name + ": renamed to " + new_name);
-    for (const auto& [old_prefix, new_prefix] : prefix_renames_)
-      if (name.size() > old_prefix.size() && name.starts_with(old_prefix))
-        throw InputError(name + ": renamed to " + new_prefix + name.substr(old_prefix.size()));
+    // a key under a renamed prefix answers with its new name, when there is one
+    const std::string now = current_name(name);
+    if (now != name && has(now)) throw InputError(name + ": renamed to " + now);
     throw InputError("unknown parameter '" + name + "' (see --params)");
   }
 

@@ -120,6 +120,13 @@ TEST(Programs, EachBodyDeclaresItsOwnBrainDefaults) {
       EXPECT_EQ(std::string(e.what()), old_key + ": renamed to " + new_key);
     }
   }
+  // a key under an old prefix that has no new name is simply unknown
+  try {
+    b.program.params().set("controller.nosuch", "1");
+    ADD_FAILURE() << "controller.nosuch was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown parameter 'controller.nosuch' (see --params)");
+  }
 }
 
 TEST(Programs, EverySetupWithAWorldBuildsAnExperimentThatSteps) {

@@ -160,6 +160,15 @@ TEST(Reward, TheLearningFactorFollowsTheRunningMean) {
   EXPECT_EQ(brain.learning_factor(), 1.0);
 }
 
+TEST(Reward, ABrainWhoseLearningCannotBeScaledKeepsTheFactorOne) {
+  // the constant brain: the reward is recorded, the factor handed to no one stays 1
+  Rig rig(reward_of(sim::RewardKind::speed, 0.1));
+  rig.move({0.5, 0, 0}, {0, 0, 0});
+  rig.experiment->step();
+  EXPECT_NEAR(rig.hook()->reward(), 0.5 / 0.1 - 1, 0.2);
+  EXPECT_EQ(rig.hook()->factor(), 1.0);
+}
+
 TEST(Reward, TheHomeokineticStepIsScaledByTheFactorExactly) {
   // two brains from one state and one input; epsC small enough that no update is clipped
   control::HomeokinesisConfig c;

@@ -2,7 +2,8 @@
 """The house's layers as built: every include of the library's sources (include/, src/, robots/)
 names a layer at or below its own, control and render include no ODE, physics includes no GL,
 and no source of the library has a dynamic_cast (capabilities are looked up through
-control::capability). Prints the arrows between layers with their counts.
+control::capability). Prints the arrows between layers with their counts, and checks them
+against the list in docs/architecture.md (the block after "Its list of arrows").
 
     layers.py SOURCE_DIR [--print]
 """
@@ -100,6 +101,16 @@ def main(argv):
     if show or errors:
         for (a, b), n in sorted(arrows.items()):
             print(f"{a} -> {b}: {n}")
+    # the arrows as docs/architecture.md lists them: "layer -> a, b, c" lines in a code block
+    doc = (root / "docs" / "architecture.md").read_text()
+    block = doc.split("Its list of arrows", 1)[1].split("```", 2)[1]
+    listed = {(a.strip(), b.strip()) for line in block.strip().splitlines()
+              for a, rest in [line.split("->")] for b in rest.split(",")}
+    built = set(arrows)
+    for a, b in sorted(built - listed):
+        errors.append(f"docs/architecture.md lacks the arrow {a} -> {b}")
+    for a, b in sorted(listed - built):
+        errors.append(f"docs/architecture.md lists {a} -> {b}, which no include makes")
     for e in errors:
         print("FAIL:", e)
     if errors:

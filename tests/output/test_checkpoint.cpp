@@ -11,6 +11,7 @@
 #include "playful/robots/crawler/crawler.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
+#include "playful/sim/core/guide.hpp"
 #include "playful/sim/core/mechanisms.hpp"
 #include "playful/sim/core/memory.hpp"
 #include "playful/sim/output/checkpoint.hpp"
@@ -179,6 +180,22 @@ TEST(Checkpoint, EachHookOfTheRunMustHaveItsSectionAndNoOther) {
   j["hooks"]["coupling"]["history"] = {1.0, 2.0, 3.0};
   Rig other(physics::Stepper::quick, sim::BrainKind::homeokinesis, 0, delayed_coupling());
   expect_refused(j.dump(), *other.experiment, "coupling state");
+}
+
+TEST(Checkpoint, AHookWithoutStateHasNoSection) {
+  // a teacher function keeps nothing: its run's checkpoint restores into a run without it
+  Rig taught(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  taught.experiment->add_hook(
+      std::make_unique<sim::TeacherHook>([](const sim::Experiment&, std::span<double> t) {
+        for (double& v : t) v = 0.2;
+        return 1.0;
+      }));
+  taught.run(30);
+  const std::string text = taught.checkpoint();
+  EXPECT_FALSE(nlohmann::json::parse(text)["hooks"].contains("teacher"));
+  Rig plain(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  EXPECT_NO_THROW(
+      sim::restore_checkpoint(sim::parse_checkpoint(text, "f"), *plain.experiment, "f"));
 }
 
 TEST(Checkpoint, AVersionOneCheckpointRestoresBitForBit) {

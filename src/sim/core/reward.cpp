@@ -104,6 +104,7 @@ void RewardHook::attach(Experiment& e) {
 
 void RewardHook::controller_changed(Experiment& e) {
   brain_ = control::capability<control::LearningModulated>(e.controller());
+  factor_ = brain_ ? learning_factor(cfg_, mean_) : 1.0;
   if (brain_) brain_->set_learning_factor(factor_);
 }
 
@@ -125,8 +126,10 @@ void RewardHook::after_physics(Experiment& e) {
   if (!std::isfinite(reward_))
     throw NumericalError("reward: not finite at t = " + std::to_string(e.time()) + " s");
   mean_ += cfg_.average * (reward_ - mean_);
+  // the factor scales a brain whose learning can be scaled; another keeps the plain 1
+  if (!brain_) return;
   factor_ = learning_factor(cfg_, mean_);
-  if (brain_) brain_->set_learning_factor(factor_);
+  brain_->set_learning_factor(factor_);
 }
 
 std::span<const std::string> RewardHook::series_names() const {
@@ -148,8 +151,9 @@ void RewardHook::restore(const HookState& s) {
   // the learning factor of the saved mean, for the first step after the restore
   reward_ = r;
   mean_ = m;
+  if (!brain_) return;
   factor_ = learning_factor(cfg_, mean_);
-  if (brain_) brain_->set_learning_factor(factor_);
+  brain_->set_learning_factor(factor_);
 }
 
 }  // namespace playful::sim

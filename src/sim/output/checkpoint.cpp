@@ -40,7 +40,12 @@ Checkpoint capture_checkpoint(const Experiment& e, const std::string& program, s
   c.motors = e.robot().motor_names();
   c.world = e.world().state();
   c.experiment = e.state();
-  for (const auto& h : e.hooks()) c.hooks.emplace_back(std::string(h->name()), h->state());
+  // a section for each hook with state (a teacher function has none)
+  for (const auto& h : e.hooks()) {
+    HookState state = h->state();
+    if (!state.numbers.empty() || !state.texts.empty())
+      c.hooks.emplace_back(std::string(h->name()), std::move(state));
+  }
   const auto* savable = control::capability<const control::Savable>(e.controller());
   c.controller = savable ? savable->state_json() : "{}";
   c.next_record = next_record;
@@ -229,9 +234,11 @@ void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& s
       if (n == name) return &s;
     return nullptr;
   };
-  for (const auto& h : e.hooks())
-    if (!section(h->name()))
+  for (const auto& h : e.hooks()) {
+    const HookState now = h->state();
+    if (!section(h->name()) && (!now.numbers.empty() || !now.texts.empty()))
       throw InputError(head + "lacks the state of the " + std::string(h->name()) + " hook");
+  }
   if (c.version != 1)
     for (const auto& [name, s] : c.hooks)
       if (!e.hook(name))
@@ -244,7 +251,8 @@ void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& s
     else if (c.controller != "{}")
       throw InputError("controller state: expected {} for a controller without state");
     e.restore(c.experiment);
-    for (const auto& h : e.hooks()) h->restore(*section(h->name()));
+    for (const auto& h : e.hooks())
+      if (const HookState* s = section(h->name())) h->restore(*s);
   } catch (const InputError& err) {
     throw InputError(head + err.what());
   }

@@ -85,7 +85,8 @@ class RewardHook final : public Hook {
   double reward() const { return reward_; }
   /// its running mean
   double mean() const { return mean_; }
-  /// the learning factor the brain's next step uses
+  /// the learning factor the brain's next step uses (1 for a brain whose learning cannot be
+  /// scaled)
   double factor() const { return factor_; }
 
  private:
