@@ -3,8 +3,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # base, control and render tests link their layer alone, which shows it needs nothing above it;
-# physics tests add the bodies (robots/) they build; the tests of the sim layers and the robots
-# link the whole library
+# physics, core and analysis tests add the bodies (robots/) they build; the tests of output, app
+# and the robots, which build the bundled programs, link the whole library
 set(PLAYFUL_TEST_LAYERS base control physics render core analysis output app robots)
 foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
@@ -14,8 +14,8 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
     add_executable(${target} ${src})
     if(layer MATCHES "^(base|control|render)$")
       target_link_libraries(${target} PRIVATE playful::${layer})
-    elseif(layer STREQUAL "physics")
-      target_link_libraries(${target} PRIVATE playful::physics playful::bodies)
+    elseif(layer MATCHES "^(physics|core|analysis)$")
+      target_link_libraries(${target} PRIVATE playful::${layer} playful::bodies)
     else()
       target_link_libraries(${target} PRIVATE playful::playful)
     endif()

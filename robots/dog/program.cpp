@@ -31,8 +31,7 @@ std::unique_ptr<DogInBarriers> dog_program(const physics::DogConfig& dog,
   hk.epsA = 0.1;
   hk.steps4Delay = 2;
   hk.steps4Averaging = 2;
-  hk.ctrl_norm = control::ErrorNorm::root;
-  hk.model_norm = control::ErrorNorm::root;
+  use_root_normalisation(s->brain);
   // DEP's loop gain chosen on the dog's tuning seeds 1-5 (scripts/results/tuning/dep_dog.toml):
   // of the settings fallen under 1 % of the time, the one that took most seeds into the third
   // ring in 30 minutes

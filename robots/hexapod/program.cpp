@@ -17,8 +17,7 @@ std::unique_ptr<sim::ProgramSetup> hexapod() {
   auto s = std::make_unique<sim::BodySetup<physics::Hexapod, physics::FlatFloor>>("hexapod");
   // the exact stepper: under QuickStep the splayed feet of the standing hexapod creep outwards
   s->world.stepper = physics::Stepper::step;
-  s->brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  s->brain.homeokinesis.model_norm = control::ErrorNorm::root;
+  sim::use_root_normalisation(s->brain);
   // DEP's settings chosen on the tuning seeds 1-10 (scripts/results/tuning/dep_hexapod.toml): the
   // fastest that fell on none of them; at DEP's own kappa 5 the hexapod falls over
   s->brain.dep.kappa = 1.2;

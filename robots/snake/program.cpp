@@ -9,20 +9,10 @@
 
 namespace playful::sim {
 
-namespace {
-
-// the root normalisation of both learning steps, which keeps them bounded
-void root_normalisation(BrainConfig& brain) {
-  brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  brain.homeokinesis.model_norm = control::ErrorNorm::root;
-}
-
-}  // namespace
-
 // the hurling snake's head motion says whether it keeps hurling
 std::unique_ptr<SnakeOnFloor> snake_setup() {
   auto s = std::make_unique<SnakeOnFloor>("snake");
-  root_normalisation(s->brain);
+  use_root_normalisation(s->brain);
   // DEP's settings chosen on the planar snake's tuning seeds 1-5
   // (scripts/results/tuning/dep_snake.toml): the most wave windows
   s->brain.dep.kappa = 2.0;
@@ -55,7 +45,7 @@ std::unique_ptr<SnakeOnFloor> long_snake_setup() {
   s->body.segment_radius = 0.1;
   s->body.segment_length = 0.5;
   s->body.segment_mass = 0.05;
-  root_normalisation(s->brain);
+  use_root_normalisation(s->brain);
   s->experiment.control_interval = 1;
   s->experiment.noise.kind = control::NoiseKind::coloured;
   s->experiment.noise.strength = 0.15;

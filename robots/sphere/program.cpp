@@ -19,8 +19,7 @@ std::unique_ptr<sim::ProgramSetup> sphere() {
   s->body.range_fraction = 0.35;
   s->arena.half_size = 4.0;
   s->arena.wall_height = 0.5;
-  s->brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  s->brain.homeokinesis.model_norm = control::ErrorNorm::root;
+  sim::use_root_normalisation(s->brain);
   s->experiment.noise.strength = 0.05;
   s->modes = std::make_unique<sim::SphereModes>();
   return s;

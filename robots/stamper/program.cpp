@@ -21,8 +21,7 @@ std::unique_ptr<sim::ProgramSetup> stamper() {
   // a softer global constraint mixing than the default 1e-5, which keeps the exact solver's LCP
   // well posed when a foot lands on the floor (docs/bodies.md)
   s->world.cfm = 1e-4;
-  s->brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  s->brain.homeokinesis.model_norm = control::ErrorNorm::root;
+  sim::use_root_normalisation(s->brain);
   s->experiment.control_interval = 2;
   s->experiment.noise.strength = 0.05;
   s->modes = std::make_unique<sim::StamperModes>();

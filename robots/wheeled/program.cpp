@@ -16,8 +16,7 @@ std::unique_ptr<sim::ProgramSetup> wheeled() {
   auto s = std::make_unique<sim::BodySetup<physics::Wheeled, physics::WalledSquare>>("wheeled");
   s->arena.half_size = 1.5;
   s->arena.wall_height = 0.3;
-  s->brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
-  s->brain.homeokinesis.model_norm = control::ErrorNorm::root;
+  sim::use_root_normalisation(s->brain);
   s->experiment.noise.strength = 0.05;
   s->modes = std::make_unique<sim::WheeledModes>();
   return s;

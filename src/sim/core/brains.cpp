@@ -25,6 +25,11 @@ void BrainConfig::bind(ParamTable& t) {
   t.renamed_prefix("sine.", "brain.sine.");
 }
 
+void use_root_normalisation(BrainConfig& brain) {
+  brain.homeokinesis.ctrl_norm = control::ErrorNorm::root;
+  brain.homeokinesis.model_norm = control::ErrorNorm::root;
+}
+
 std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,
                                                 const BrainConfig& config) {
   config.validate();

@@ -34,6 +34,10 @@ struct BrainConfig {
   void bind(ParamTable& table);
 };
 
+/// Sets the "root" normalisation on both learning steps of the homeokinetic brain, which keeps
+/// them bounded (docs/controller.md): what every bundled program's set-up uses.
+void use_root_normalisation(BrainConfig& brain);
+
 /// Makes the chosen controller for n sensors and m motors.
 std::unique_ptr<control::Controller> make_brain(std::size_t n, std::size_t m,
                                                 const BrainConfig& config);
