@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "playful/errors.hpp"
+#include "playful/sim/app/setup.hpp"
 
 namespace playful::sim {
 

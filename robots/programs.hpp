@@ -1,6 +1,7 @@
 // programs.hpp: the bundled programs (dog_barriers, sphere, ...), each registered by a
 // PLAYFUL_PROGRAM line beside its set-up in robots/<name>/program.cpp. Their mains, the Python
-// module and the tests build exactly the same experiment from the same parameters:
+// module and the tests build exactly the same experiment from the same parameters (with
+// playful/sim/app/setup.hpp for the set-up's type):
 //
 //   const auto& info = playful::sim::bundled_program("sphere");
 //   playful::sim::Program program(info.name, info.description, info.default_simtime);
@@ -16,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "playful/sim/app/setup.hpp"
+#include "playful/sim/app/program_info.hpp"
 
 namespace playful::sim {
 

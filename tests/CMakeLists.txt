@@ -6,6 +6,18 @@ include(GoogleTest)
 # physics, core and analysis tests add the bodies (robots/) they build; the tests of output, app
 # and the robots, which build the bundled programs, link the whole library
 set(PLAYFUL_TEST_LAYERS base control physics render core analysis output app robots)
+
+# GoogleTest's and Eigen's headers, parsed once for the tests that have Eigen: a precompiled
+# header made by an executable of the tests' own flags, reused by each of them
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp "int main() { return 0; }\n")
+add_executable(playful_test_pch ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+target_link_libraries(playful_test_pch PRIVATE playful::control GTest::gtest)
+target_compile_definitions(playful_test_pch PRIVATE
+  PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+playful_warnings(playful_test_pch)
+target_precompile_headers(playful_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Dense>
+                          <algorithm> <cmath> <functional> <map> <memory> <string> <vector>)
+
 foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   foreach(src IN LISTS tests)
@@ -34,6 +46,9 @@ foreach(layer IN LISTS PLAYFUL_TEST_LAYERS)
       PLAYFUL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYFUL_BINARY_DIR="${PROJECT_BINARY_DIR}")
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     playful_warnings(${target})
+    if(NOT layer MATCHES "^(base|physics|render)$")
+      target_precompile_headers(${target} REUSE_FROM playful_test_pch)
+    endif()
     gtest_discover_tests(${target} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 300)
   endforeach()

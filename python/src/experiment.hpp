@@ -24,6 +24,7 @@
 #include "playful/errors.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/robots/programs.hpp"
+#include "playful/sim/app/setup.hpp"
 #include "playful/sim/core/guide.hpp"
 #include "playful/sim/core/memory.hpp"
 #include "playful/sim/core/reward.hpp"

@@ -13,6 +13,7 @@
 #include "playful/errors.hpp"
 #include "playful/robots/programs.hpp"
 #include "playful/robots/snake/head_motion.hpp"
+#include "playful/sim/app/setup.hpp"
 #include "playful/sim/output/recorder.hpp"
 
 using namespace playful;

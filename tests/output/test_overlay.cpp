@@ -13,6 +13,7 @@
 #include "playful/errors.hpp"
 #include "playful/render/image.hpp"
 #include "playful/robots/programs.hpp"
+#include "playful/sim/app/setup.hpp"
 #include "sim/output/brain_panel.hpp"
 
 using namespace playful;

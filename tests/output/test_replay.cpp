@@ -19,6 +19,7 @@
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
 #include "playful/robots/programs.hpp"
+#include "playful/sim/app/setup.hpp"
 #include "playful/sim/output/recorder.hpp"
 #include "playful/sim/output/replay.hpp"
 #include "sim/output/replay_writer.hpp"

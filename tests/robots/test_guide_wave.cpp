@@ -14,6 +14,7 @@
 
 #include "playful/robots/programs.hpp"
 #include "playful/sim/analysis/modes.hpp"
+#include "playful/sim/app/setup.hpp"
 
 using namespace playful;
 

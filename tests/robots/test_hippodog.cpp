@@ -12,6 +12,7 @@
 #include "../robots/rig.hpp"
 #include "playful/robots/dog/dog.hpp"
 #include "playful/robots/programs.hpp"
+#include "playful/sim/app/setup.hpp"
 
 using namespace playful;
 

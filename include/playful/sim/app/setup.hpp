@@ -26,6 +26,7 @@
 #include "playful/sim/analysis/metrics.hpp"
 #include "playful/sim/analysis/modes.hpp"
 #include "playful/sim/app/program.hpp"
+#include "playful/sim/app/program_info.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
 #include "playful/sim/core/mechanisms.hpp"
@@ -116,14 +117,6 @@ class BodySetup final : public ProgramSetup {
       if (auto m = make(a)) a.metrics.push_back(std::move(m));
     return a;
   }
-};
-
-/// A program: name, one-line description, default --simtime, and how to make its set-up.
-struct ProgramInfo {
-  std::string name;             ///< the program's name (its binary, its default out/<name>)
-  std::string description;      ///< one line, as --help shows it
-  std::string default_simtime;  ///< --simtime's default, e.g. "10m"
-  std::function<std::unique_ptr<ProgramSetup>()> make;  ///< a fresh set-up, its defaults set
 };
 
 /// A program's whole main over `setup`: binds it, parses the command line and runs it
