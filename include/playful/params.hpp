@@ -31,6 +31,10 @@ inline double parse_real(const std::string& text, const std::string& what) {
   const char* b = text.data();
   const char* e = b + text.size();
   auto [p, ec] = std::from_chars(b, e, v);
+  // a number too large or too small for a double reads as out of range
+  if (!text.empty() && ec == std::errc::result_out_of_range && p == e)
+    throw InputError(what + ": '" + text + "' is out of the range of a double (about 2.2e-308 .. " +
+                     "1.8e308 in magnitude)");
   if (text.empty() || ec != std::errc() || p != e)
     throw InputError(what + ": '" + text + "' is not a number");
   if (!std::isfinite(v)) throw InputError(what + ": '" + text + "' is not finite");
@@ -52,7 +56,7 @@ inline long long parse_int(const std::string& text, const std::string& what) {
 inline bool parse_bool(const std::string& text, const std::string& what) {
   if (text == "1" || text == "true" || text == "yes" || text == "on") return true;
   if (text == "0" || text == "false" || text == "no" || text == "off") return false;
-  throw InputError(what + ": '" + text + "' is not a boolean (true/false)");
+  throw InputError(what + ": '" + text + "' is not a boolean (true/false, yes/no, on/off or 1/0)");
 }
 
 /// Formats a double so that parse_real gives back exactly the same value.

@@ -54,7 +54,9 @@ AtomicFile::AtomicFile(AtomicFile&& other) noexcept
     : path_(std::move(other.path_)),
       part_(std::move(other.part_)),
       fd_(std::exchange(other.fd_, -1)),
-      failed_errno_(std::exchange(other.failed_errno_, 0)) {}
+      failed_errno_(std::exchange(other.failed_errno_, 0)),
+      written_(std::exchange(other.written_, 0)),
+      reserved_(std::exchange(other.reserved_, false)) {}
 
 AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
   if (this != &other) {
@@ -63,6 +65,8 @@ AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
     part_ = std::move(other.part_);
     fd_ = std::exchange(other.fd_, -1);
     failed_errno_ = std::exchange(other.failed_errno_, 0);
+    written_ = std::exchange(other.written_, 0);
+    reserved_ = std::exchange(other.reserved_, false);
   }
   return *this;
 }
@@ -86,7 +90,16 @@ void AtomicFile::write(const char* data, std::size_t size) {
     }
     data += n;
     size -= static_cast<std::size_t>(n);
+    written_ += static_cast<std::size_t>(n);
   }
+}
+
+bool AtomicFile::reserve(std::size_t bytes) {
+  if (fd_ < 0) throw std::logic_error("AtomicFile " + path_.string() + ": already committed");
+  if (::posix_fallocate(fd_, static_cast<off_t>(written_), static_cast<off_t>(bytes)) != 0)
+    return false;
+  reserved_ = true;
+  return true;
 }
 
 void AtomicFile::commit() {
@@ -95,6 +108,12 @@ void AtomicFile::commit() {
     const int e = failed_errno_;
     drop();
     throw write_error(part_, e);
+  }
+  // the reserved room that was not written goes back
+  if (reserved_ && ::ftruncate(fd_, static_cast<off_t>(written_)) != 0) {
+    const int t = errno;
+    drop();
+    throw write_error(part_, t);
   }
   // a failing close may be the first report of a failed write (NFS, a full disk)
   const int e = close_fd(std::exchange(fd_, -1));

@@ -9,9 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "playful/base/files.hpp"
@@ -73,6 +76,7 @@ Output Output::to(int fd) {
 }
 
 std::string ExitStatus::text() const {
+  if (timed_out) return "killed when its time was up";
   return signal != 0 ? "signal " + std::to_string(signal) : "exit code " + std::to_string(code);
 }
 
@@ -213,6 +217,39 @@ ExitStatus Process::wait() {
   const int e = errno;
   pid_ = -1;
   if (r < 0) throw std::runtime_error("waiting for '" + program_ + "' failed: " + std::strerror(e));
+  ExitStatus s;
+  if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
+  return s;
+}
+
+ExitStatus Process::wait_for(double timeout_s) {
+  if (pid_ < 0) throw std::logic_error("Process '" + program_ + "': already waited for");
+  close_input();
+  // poll, a millisecond at first and at most 50 ms apart, until it ends or the time is up
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto pause = std::chrono::milliseconds(1);
+  int status = 0;
+  for (;;) {
+    const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+    if (r == pid_) break;
+    if (r < 0 && errno != EINTR) {
+      const int e = errno;
+      pid_ = -1;
+      throw std::runtime_error("waiting for '" + program_ + "' failed: " + std::strerror(e));
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(pid_, SIGKILL);
+      reap();
+      ExitStatus s;
+      s.signal = SIGKILL;
+      s.timed_out = true;
+      return s;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  }
+  pid_ = -1;
   ExitStatus s;
   if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);

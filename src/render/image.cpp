@@ -4,8 +4,10 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -81,20 +83,35 @@ void write_png(const std::filesystem::path& path, const Image& image) {
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::runtime_error("write_png '" + path.string() + "': malformed image " +
                              std::to_string(image.width) + "x" + std::to_string(image.height));
-  File file(std::fopen(path.c_str(), "wb"));
-  if (!file) throw std::runtime_error("write_png: cannot open '" + path.string() + "' for writing");
+  // written under "<path>.part", renamed when complete: no truncated file under the final name
+  const std::filesystem::path part = path.string() + ".part";
+  auto fail = [&](const std::string& why) {
+    std::error_code ec;
+    std::filesystem::remove(part, ec);
+    throw std::runtime_error("write_png '" + path.string() + "': " + why);
+  };
+  File file(std::fopen(part.c_str(), "wb"));
+  if (!file) fail(std::string("cannot open for writing: ") + std::strerror(errno));
   PngError error;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
-  if (!png) throw std::runtime_error("write_png: out of memory");
+  if (!png) fail("out of memory");
   png_infop info = png_create_info_struct(png);
+  errno = 0;
   bool ok = info && encode(png, info, file.get(), image);
   png_destroy_write_struct(&png, info ? &info : nullptr);
-  if (!ok) throw std::runtime_error("write_png '" + path.string() + "': " + error.text);
+  // a failed write says why (a full disk, a file size limit)
+  const int written_errno = errno;
+  if (!ok)
+    fail(error.text +
+         (written_errno ? std::string(" (") + std::strerror(written_errno) + ")" : ""));
   if (std::fflush(file.get()) != 0 || std::ferror(file.get()))
-    throw std::runtime_error("write_png '" + path.string() + "': write error");
+    fail(std::string("write error: ") + std::strerror(errno));
   if (std::fclose(file.release()) != 0)
-    throw std::runtime_error("write_png '" + path.string() + "': write error on close");
+    fail(std::string("write error on close: ") + std::strerror(errno));
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) fail("cannot rename the part file: " + ec.message());
 }
 
 Image read_png(const std::filesystem::path& path) {

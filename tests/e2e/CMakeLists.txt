@@ -13,6 +13,11 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
   set_tests_properties(e2e.checkpoint PROPERTIES TIMEOUT 600)
+  # faults made on purpose: full disk, size limit, two runs, re-runs, gnuplot (reliability.md)
+  add_test(NAME e2e.faults
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh ${PROJECT_BINARY_DIR}/bin
+                   ${CMAKE_CURRENT_BINARY_DIR}/faults)
+  set_tests_properties(e2e.faults PROPERTIES TIMEOUT 300)
   add_test(NAME e2e.programs
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/programs.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/programs)
@@ -22,8 +27,13 @@ if(PLAYFUL_BUILD_SIMULATIONS)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${PROJECT_BINARY_DIR}/bin
                    ${CMAKE_CURRENT_BINARY_DIR}/golden)
   set_tests_properties(e2e.golden PROPERTIES TIMEOUT 600)
-  # the replay viewer in chromium (docs/viewer.md); its npm packages from scripts/install-web.sh
-  set(PLAYFUL_WEB_MODULES "${PROJECT_SOURCE_DIR}/build/web/node_modules"
+  # the replay viewer in chromium (docs/viewer.md); its npm packages from scripts/install-web.sh,
+  # in this build folder's web/ when installed there, else in the source tree's build/web
+  set(web_modules "${PROJECT_BINARY_DIR}/web/node_modules")
+  if(NOT EXISTS "${web_modules}/playwright-core/package.json")
+    set(web_modules "${PROJECT_SOURCE_DIR}/build/web/node_modules")
+  endif()
+  set(PLAYFUL_WEB_MODULES "${web_modules}"
       CACHE PATH "three and playwright-core for the replay viewer's browser test")
   add_test(NAME e2e.replay_browser
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser.sh ${PROJECT_BINARY_DIR}/bin

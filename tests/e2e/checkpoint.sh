@@ -132,7 +132,9 @@ grep -q '"status": "interrupted"' burst/summary.json 2>/dev/null && pass ||
   fail "a burst of SIGTERMs: series.csv not finished"
 # the interrupted run saved where it stopped, and that checkpoint can be resumed
 [ -s long/checkpoint.json ] && pass || fail "the interrupted run wrote no checkpoint"
-"$prog" --quiet --seed 1 --no-plots --simtime 0s --resume long/checkpoint.json --out long_resumed && pass ||
+# (to one second past it: a --simtime below the checkpoint's time is exit 2)
+saved_s=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["world"]["time"] + 1)' long/checkpoint.json)
+"$prog" --quiet --seed 1 --no-plots --simtime "$saved_s" --resume long/checkpoint.json --out long_resumed && pass ||
   fail "the interrupted run's checkpoint does not resume"
 
 # absurd servo power on tiny segments: the world blows up within the first second

@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   app.add_option("RUN_DIR", dir, "a run's output folder, e.g. out/dog_barriers")->required();
   CLI11_PARSE(app, argc, argv);
   try {
-    if (!playful::sim::remake_plots(dir)) {
-      std::fprintf(stderr, "error: gnuplot is not installed or failed on '%s/plot.gp'\n",
-                   dir.c_str());
+    const std::string why = playful::sim::remake_plots(dir);
+    if (!why.empty()) {
+      std::fprintf(stderr, "error: %s/plot.gp: %s\n", dir.c_str(), why.c_str());
       return 1;
     }
   } catch (const playful::InputError& e) {

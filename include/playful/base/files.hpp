@@ -68,6 +68,10 @@ class AtomicFile {
   void write(const char* data, std::size_t size);
   /// Appends `text`; as write(data, size).
   void write(std::string_view text) { write(text.data(), text.size()); }
+  /// Allocates `bytes` of disk for the part file now (posix_fallocate), so that writing that
+  /// much later cannot fail for want of space; commit() gives back what was not written.
+  /// Returns false (and reserves nothing) when the file system refuses.
+  bool reserve(std::size_t bytes);
   /// Closes the part file and renames it to `path`. Throws std::runtime_error with the path and
   /// strerror when closing or renaming fails (the part file is then removed), or when an earlier
   /// write failed; std::logic_error when already committed.
@@ -85,6 +89,8 @@ class AtomicFile {
   std::filesystem::path path_, part_;
   int fd_ = -1;
   int failed_errno_ = 0;
+  std::size_t written_ = 0;
+  bool reserved_ = false;
 };
 
 /// Writes `text` to `path` atomically: to "<path>.part", then renamed. Throws

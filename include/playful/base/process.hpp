@@ -69,8 +69,9 @@ struct ProcessOptions {
 
 /// How a program ended.
 struct ExitStatus {
-  int code = -1;   ///< the exit code, or -1 when it was killed by a signal
-  int signal = 0;  ///< the signal that killed it, or 0 when it exited
+  int code = -1;           ///< the exit code, or -1 when it was killed by a signal
+  int signal = 0;          ///< the signal that killed it, or 0 when it exited
+  bool timed_out = false;  ///< killed by Process::wait_for when its time was up
   /// True when it exited with code 0.
   bool ok() const { return signal == 0 && code == 0; }
   /// "exit code N" or "signal N".
@@ -117,6 +118,9 @@ class Process {
   /// Closes the input pipe, waits for the child (retrying on EINTR) and returns how it ended.
   /// Throws std::logic_error when already waited for, std::runtime_error if waitpid fails.
   ExitStatus wait();
+  /// As wait(), but gives the child at most `timeout_s` seconds: one still running then is
+  /// killed (SIGKILL), reaped, and reported with ExitStatus::timed_out set.
+  ExitStatus wait_for(double timeout_s);
 
  private:
   void reap() noexcept;

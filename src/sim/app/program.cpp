@@ -6,9 +6,11 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <csignal>
 #include <iostream>
 
 #include "playful/sim/output/replay.hpp"
+#include "sim/app/run_folder.hpp"
 
 namespace playful::sim {
 
@@ -66,7 +68,18 @@ void add_flags(CLI::App& app, Flags& f, RunOptions& o) {
   value("--resume", f.resume,
         "continue the run saved in this checkpoint.json to --simtime (same program, --seed and "
         "--set)");
+  value("--plot-timeout", o.plot_timeout,
+        "seconds gnuplot may take to draw the plots before it is stopped")
+      ->capture_default_str();
 }
+
+// the flags a program without a physics world has nothing to do with
+constexpr const char* kWorldFlags[] = {
+    "--frames", "--video",      "--overlay",         "--replay",           "--size",
+    "--fps",    "--replay-fps", "--record-interval", "--checkpoint-every", "--resume"};
+
+// the seconds gnuplot may take: positive, at most a day
+constexpr Range kPlotTimeout = Range::positive(86400);
 
 // a seed is a whole number in 0 .. 2^64-1
 std::uint64_t parse_seed(const std::string& text) {
@@ -97,8 +110,9 @@ void check_output_folder(const std::filesystem::path& out) {
     throw InputError(head + "'" + parent.string() + "' is not writable");
 }
 
-// the output folder, made for a run; removed again, when still empty, if the run's body turns
-// out to have bad input (nothing written)
+// the output folder, made for a run and locked while it runs (a second run into it is refused);
+// removed again, when still empty, if the run's body turns out to have bad input (nothing
+// written)
 class OutputFolder {
  public:
   explicit OutputFolder(const std::filesystem::path& out) {
@@ -110,15 +124,20 @@ class OutputFolder {
       made_.push_back(p);
     if (!fs::create_directories(out, ec) && ec)
       throw InputError("--out '" + out.string() + "': cannot create folder (" + ec.message() + ")");
+    lock_existed_ = fs::exists(out / kRunLockName, ec);
+    lock_.emplace(out);
   }
-  void take_back() const {
+  void take_back() {
     std::error_code ec;
+    if (!lock_existed_) lock_->remove();
     for (const auto& p : made_)
       if (!std::filesystem::remove(p, ec)) break;
   }
 
  private:
   std::vector<std::filesystem::path> made_;
+  bool lock_existed_ = false;
+  std::optional<RunLock> lock_;
 };
 
 }  // namespace
@@ -145,11 +164,13 @@ Program::Program(std::string name, std::string description, std::string default_
 
 void Program::bind_shared() {
   if (render_bound_) return;
+  render_bound_ = true;
+  metrics_.bind(params_, "metrics");
+  if (worldless_) return;
   render_.bind(params_, "render");
   camera_.bind(params_, "camera");
   video_.bind(params_, "video");
   overlay_.bind(params_, "overlay");
-  metrics_.bind(params_, "metrics");
   modes_.bind(params_, "modes");
   mode_rules_->bind(params_, "modes");
   // the jump, rear and hop thresholds and the stamper's rocks moved under modes
@@ -157,7 +178,6 @@ void Program::bind_shared() {
     params_.renamed(std::string("legged.") + k, std::string("modes.legged.") + k);
   for (const char* k : {"rock_angle", "min_air"})
     params_.renamed(std::string("rocking.") + k, std::string("modes.rocking.") + k);
-  render_bound_ = true;
 }
 
 int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
@@ -175,6 +195,8 @@ int Program::main(int argc, char** argv, const std::function<int(Run&)>& body) {
 
 int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body) {
   const auto started = std::chrono::steady_clock::now();
+  // a file grown past the size limit (ulimit -f) is a failed write, reported, not a kill
+  std::signal(SIGXFSZ, SIG_IGN);
   // the renderer's and the metrics' parameters are bound last so that a program can change their
   // defaults first
   bind_shared();
@@ -206,6 +228,14 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
   if (!kReplayFrameRate.contains(opts.replay_fps))
     throw InputError("--replay-fps: " + format_real(opts.replay_fps) + " is out of range " +
                      kReplayFrameRate.text());
+  if (!kPlotTimeout.contains(opts.plot_timeout))
+    throw InputError("--plot-timeout: " + format_real(opts.plot_timeout) + " is out of range " +
+                     kPlotTimeout.text());
+  if (worldless_)
+    for (const char* flag : kWorldFlags)
+      if (app.count(flag) > 0)
+        throw InputError(std::string(flag) + ": " + name_ +
+                         " has no physics world, so nothing to draw, replay or checkpoint");
   if (!kRecordInterval.contains(opts.record_interval))
     throw InputError("--record-interval: " + format_real(opts.record_interval) +
                      " is out of range " + kRecordInterval.text());
@@ -256,7 +286,7 @@ int Program::execute(int argc, char** argv, const std::function<int(Run&)>& body
   }
 
   // the folder, last: bad input found by the body still leaves nothing behind
-  const OutputFolder folder(opts.out);
+  OutputFolder folder(opts.out);
   Run run(name_, opts, params_, render_, camera_, video_, overlay_, metrics_, modes_, *mode_rules_);
   run.resume_ = std::move(resume);
   run.started_ = started;

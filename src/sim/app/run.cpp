@@ -10,6 +10,7 @@
 #include "playful/base/files.hpp"
 #include "playful/sim/app/program.hpp"
 #include "playful/sim/output/recorder.hpp"
+#include "sim/app/run_folder.hpp"
 #include "sim/app/run_loop.hpp"
 #include "sim/output/frames.hpp"
 #include "sim/output/plots.hpp"
@@ -39,6 +40,33 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// the plots' state for the summary: ok, off, or failed and why (said on stderr too)
+void report_plots(std::string& plots, bool asked) {
+  // a run whose plots failed is still a run
+  if (plots.empty()) plots = asked ? "ok" : "off";
+  if (plots != "ok" && plots != "off") {
+    std::fprintf(stderr, "warning: plots: %s\n", plots.c_str());
+    plots = "failed: " + plots;
+  }
+}
+
+// the bytes of disk a run keeps for its summary.json from its start (a summary is some 10 KB)
+constexpr std::size_t kSummaryRoom = 256 * 1024;
+
+// writes summary.json (into `file`, or a new file in `out`); its own failure is the run's,
+// reported in the closing line
+void write_summary(const Summary& summary, const std::filesystem::path& out, Outcome& outcome,
+                   base::AtomicFile* file = nullptr) {
+  try {
+    if (file)
+      summary.write(*file);
+    else
+      summary.write(out);
+  } catch (const std::exception& x) {
+    outcome.add_failure(x.what());
+  }
+}
+
 }  // namespace
 
 int Run::execute(Experiment& e) {
@@ -48,7 +76,13 @@ int Run::execute(Experiment& e) {
   std::optional<double> every;
   if (opts_.checkpoint_every) every = opts_.checkpoint_every->seconds(e.control_period());
   // a resumed run restores everything before it writes anything
-  if (resume_) restore_checkpoint(*resume_, e, opts_.resume.string());
+  if (resume_) {
+    restore_checkpoint(*resume_, e, opts_.resume.string());
+    if (end_s + 1e-9 < e.time())
+      throw InputError("--simtime " + opts_.simtime.text() + ": below the checkpoint's time " +
+                       format_seconds(e.time()) +
+                       " (with --resume it is the total time, from the start of the first run)");
+  }
 
   // the observers: the series, the standard metrics, the program's metrics, the frames
   SeriesRecorder series(e, opts_.out / "series.csv", opts_.record_interval, opts_.series_format);
@@ -76,7 +110,6 @@ int Run::execute(Experiment& e) {
   std::unique_ptr<ReplayWriter> replay;
   if (opts_.replay) {
     replay = std::make_unique<ReplayWriter>(e, opts_.out / "replay", opts_.replay_fps, program_);
-    replay->record(e);
     e.add_observer(*replay);
   }
   // the plots: the rows reduced as they are recorded, gnuplot started now so that its start-up
@@ -88,6 +121,21 @@ int Run::execute(Experiment& e) {
     series.set_listener([&plot](std::span<const double> row) { plot->add_row(row); });
     gnuplot.emplace(opts_.out);
   }
+  // every output has started: what an earlier run wrote here goes, but for the checkpoint
+  // being resumed and what this run has opened
+  std::vector<std::filesystem::path> keep{series.part_path()};
+  if (resume_) keep.push_back(opts_.resume);
+  if (frames) keep.push_back(opts_.out / "frames");
+  if (opts_.video) keep.push_back(opts_.out / "video.part.mp4");
+  if (replay) {
+    keep.push_back(opts_.out / "replay");
+    keep.push_back(opts_.out / "replay" / "chunks");
+  }
+  clear_run_outputs(opts_.out, keep);
+  // the summary's room on the disk, taken now, so that a disk that fills still takes it
+  base::AtomicFile summary_file(opts_.out / "summary.json");
+  summary_file.reserve(kSummaryRoom);
+  if (replay) replay->record(e);
   // the first row; a resumed run writes it only where the saved run wrote one
   if (!resume_ || resume_->row_at_checkpoint) series.record(e);
 
@@ -110,7 +158,15 @@ int Run::execute(Experiment& e) {
       outcome.add_failure(x.what());
     }
   };
-  close([&] { series.finish(); });
+  // a series that cannot be finished is abandoned first: its part file may be what fills the
+  // disk, and the summary still has to be written
+  try {
+    series.finish();
+  } catch (const std::exception& x) {
+    series.abandon();
+    outcome.add_failure(x.what());
+    outcome.add_failure("series.csv not written");
+  }
   if (modes) close([&] { modes->write_csv(opts_.out); });
   // the hooks' own files (memory.csv), with the modes' labels
   LabelAt label_at;
@@ -121,7 +177,13 @@ int Run::execute(Experiment& e) {
     close([&] { replay->finish(modes ? opts_.out / "modes.csv" : std::filesystem::path()); });
   PlotContext context{program_, {}};
   if (e.arena()) context.rings.assign(e.arena()->rings().begin(), e.arena()->rings().end());
-  if (plot) write_plot_script(opts_.out, plot_scripts(*plot, context), &*gnuplot);
+  std::string plots = opts_.plots ? "" : "off";
+  if (plot)
+    close([&] {
+      plots =
+          write_plot_script(opts_.out, plot_scripts(*plot, context), &*gnuplot, opts_.plot_timeout);
+    });
+  report_plots(plots, opts_.plots);
   // the summary last, so that its wall time is the whole run's
   Summary summary(program_, opts_, params_);
   summary.outcome(outcome);
@@ -135,7 +197,8 @@ int Run::execute(Experiment& e) {
   if (modes) modes->report(summary.metrics());
   for (const auto& h : e.hooks()) h->report(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
-  summary.write(opts_.out);
+  summary.plots(plots);
+  write_summary(summary, opts_.out, outcome, &summary_file);
   print_closing(program_, opts_, e.time(), wall_s, loop.wall_s(), outcome);
   return outcome.code;
 }
@@ -162,19 +225,24 @@ int Run::write_outputs(const std::vector<std::string>& columns,
     }
     csv += '\n';
   }
+  // what an earlier run wrote here goes, then the table
+  clear_run_outputs(opts_.out, {});
   write_series_file(opts_.out / "series.csv", opts_.series_format, csv);
 
   // the plot, then the summary, as for a run with a world
-  if (opts_.plots) write_plot_script(opts_.out, {plot_script});
-  const Outcome outcome;
+  std::string plots;
+  if (opts_.plots) plots = write_plot_script(opts_.out, {plot_script}, nullptr, opts_.plot_timeout);
+  report_plots(plots, opts_.plots);
+  Outcome outcome;
   Summary summary(program_, opts_, params_);
-  summary.outcome(outcome);
+  summary.plots(plots);
   const double whole_s = since(started_);
   summary.times(simulated_s, simulated_s, whole_s, wall_s, steps, 0);
   summary.arena(nullptr);
   if (metrics) metrics(summary.metrics());
   for (auto& f : metric_functions_) f(summary.metrics());
-  summary.write(opts_.out);
+  summary.outcome(outcome);
+  write_summary(summary, opts_.out, outcome);
   print_closing(program_, opts_, simulated_s, whole_s, wall_s, outcome);
   return outcome.code;
 }

@@ -20,6 +20,13 @@ extern "C" void on_stop_signal(int sig) {
   if (!g_stop_signal) g_stop_signal = sig;
 }
 
+// a simulated time for a message: seconds to the millisecond
+std::string time_text(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3f s", t);
+  return buf;
+}
+
 // simulated times closer than this count as equal (the step sum drifts by rounding)
 constexpr double kTimeSlack = 1e-9;
 
@@ -110,11 +117,11 @@ Outcome RunLoop::run() {
   } catch (const NumericalError& d) {
     out.status = "diverged";
     out.code = exit_code::diverged;
-    out.message = std::string("t = ") + format_real(e_.time()) + " s: " + d.what();
+    out.message = "t = " + time_text(e_.time()) + ": " + d.what();
   } catch (const std::exception& x) {
     out.status = "failed";
     out.code = exit_code::failed;
-    out.message = std::string("t = ") + format_real(e_.time()) + " s: " + x.what();
+    out.message = "t = " + time_text(e_.time()) + ": " + x.what();
   }
   if (progress_) std::fprintf(stderr, "\r%80s\r", "");
   wall_s_ = elapsed();

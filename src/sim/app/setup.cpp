@@ -13,6 +13,7 @@ namespace {
 // Program::main or Program::execute over the set-up
 int main_of(const ProgramInfo& info, ProgramSetup& setup, int argc, char** argv, bool throwing) {
   Program program(info.name, info.description, info.default_simtime);
+  if (!setup.has_world()) program.set_worldless();
   setup.bind(program);
   auto body = [&setup](Run& run) { return setup.run(run); };
   return throwing ? program.execute(argc, argv, body) : program.main(argc, argv, body);

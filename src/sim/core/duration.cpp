@@ -34,9 +34,11 @@ Duration Duration::parse(const std::string& text, const std::string& what) {
     d.value_ *= 60;
   else if (unit == "h")
     d.value_ *= 3600;
-  else if (unit == "steps")
+  else if (unit == "steps") {
     d.in_steps_ = true;
-  else if (!unit.empty() && unit != "s")
+    if (d.value_ != std::floor(d.value_))
+      throw InputError(what + ": '" + text + "' is not a whole number of steps");
+  } else if (!unit.empty() && unit != "s")
     throw InputError(what + ": '" + text + "' has an unknown unit '" + unit +
                      "' (use s, m, h or steps)");
   if (!std::isfinite(d.value_) || (!d.in_steps_ && d.value_ > kLongest))

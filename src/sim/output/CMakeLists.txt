@@ -17,9 +17,14 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake
   COMMENT "Embedding the replay viewer")
 target_sources(playful_output PRIVATE ${PLAYFUL_REPLAY_WEB})
-# three.js' CommonJS build, copied into every replay; scripts/install-web.sh installs it there
-# ($PLAYFUL_THREE_JS overrides it at run time)
-set(PLAYFUL_THREE_JS "${PROJECT_SOURCE_DIR}/build/web/node_modules/three/build/three.cjs"
+# three.js' CommonJS build, copied into every replay; scripts/install-web.sh installs it, into
+# this build folder's web/ or the source tree's build/web ($PLAYFUL_THREE_JS overrides it at run
+# time)
+set(three_js "${PROJECT_BINARY_DIR}/web/node_modules/three/build/three.cjs")
+if(NOT EXISTS "${three_js}")
+  set(three_js "${PROJECT_SOURCE_DIR}/build/web/node_modules/three/build/three.cjs")
+endif()
+set(PLAYFUL_THREE_JS "${three_js}"
     CACHE FILEPATH "three.js' CommonJS build that --replay copies (build/three.cjs of npm's three)")
 set_property(SOURCE replay.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PLAYFUL_THREE_JS="${PLAYFUL_THREE_JS}")

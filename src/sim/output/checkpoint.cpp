@@ -190,6 +190,12 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   return parse_checkpoint(text, file.string());
 }
 
+bool presentation_parameter(std::string_view name) {
+  for (const char* prefix : {"render.", "camera.", "video.", "overlay.", "metrics.", "modes."})
+    if (name.starts_with(prefix)) return true;
+  return false;
+}
+
 void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::uint64_t seed,
                           const ParamTable& params, const std::string& source) {
   const std::string head = prefix(source);
@@ -198,9 +204,11 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
   if (c.seed != seed)
     throw InputError(head + "written with --seed " + std::to_string(c.seed) + ", this run has " +
                      std::to_string(seed));
-  // every parameter, by name (as it is called now), with its exact text
+  // every parameter, by name (as it is called now), with its exact text; those that only shape
+  // the outputs (the frames, the video, the panel, the metrics, the modes) may differ
   for (const auto& [saved_name, value] : c.parameters) {
     const std::string name = params.current_name(saved_name);
+    if (presentation_parameter(name)) continue;
     // a mode rule's threshold that this body's rules do not have (every program bound all of
     // them before the rules moved to the bodies) changes nothing in the run
     if (!params.has(name) && name.starts_with("modes.")) continue;
@@ -212,6 +220,7 @@ void check_checkpoint_run(const Checkpoint& c, const std::string& program, std::
                        " here (pass the same --set values)");
   }
   for (const auto& p : params.params()) {
+    if (presentation_parameter(p.name)) continue;
     bool found = false;
     for (const auto& entry : c.parameters)
       found = found || params.current_name(entry.first) == p.name;

@@ -5,8 +5,12 @@
 // the track coloured by time over the arena's walls.
 #include "sim/output/plots.hpp"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,6 +18,7 @@
 
 #include "playful/base/files.hpp"
 #include "playful/base/process.hpp"
+#include "playful/params.hpp"
 #include "playful/sim/output/recorder.hpp"
 
 namespace playful::sim {
@@ -60,6 +65,15 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
+// the time axis over the bins: from the first bin's start to the last one's end; a run of no
+// time (--simtime 0: one row) gets an axis a unit wide, as gnuplot takes no empty range
+std::string time_range(const Envelope& env, const TimeUnit& u) {
+  const double start = env.start() / u.seconds;
+  double end = (env.start() + env.width() * static_cast<double>(env.bins())) / u.seconds;
+  if (!(end > start)) end = start + 1;
+  return "set xrange [" + text(start) + ":" + text(end) + "]\n";
+}
+
 // the smallest positive value of a learning channel: the floor of its log-scaled panel
 double positive_floor(const Envelope& env, std::size_t c) {
   double floor = std::numeric_limits<double>::infinity();
@@ -100,8 +114,7 @@ void heat_maps(std::string& gp, const Envelope& env, std::size_t first,
         std::to_string(n) + "-0.5:-0.5]\nset xlabel 't [" + u.name + "]'\n";
   // the matrices' column indices on the hidden x2 axis, spanning exactly the time axis below: no
   // expression evaluated per pixel
-  const double end = env.start() + env.width() * static_cast<double>(env.bins());
-  gp += "set xrange [" + text(env.start() / u.seconds) + ":" + text(end / u.seconds) + "]\n";
+  gp += time_range(env, u);
   gp += "set x2range [-0.5:" + text(static_cast<double>(env.bins()) - 0.5) + "]\nunset x2tics\n";
   gp +=
       "set title 'mean within each bin'\nset cbrange [-1:1]\n"
@@ -154,6 +167,8 @@ void learning(std::string& gp, const Envelope& env, const std::vector<LearningPa
   gp += "set multiplot layout " + std::to_string(panels.size()) +
         ",1 title 'learning: the range within each time bin shaded, its running median drawn'\n";
   gp += "set lmargin 12\nset rmargin 4\nset grid\nset key top left\n";
+  // a run of no time (one row) gets a second-wide axis; others scale to their rows
+  if (!(env.width() > 0)) gp += time_range(env, u);
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const auto& p = panels[k];
     const std::string lo = std::to_string(2 + 3 * k), hi = std::to_string(3 + 3 * k),
@@ -343,48 +358,100 @@ Gnuplot::Gnuplot(const std::filesystem::path& dir, std::size_t count) {
   options.working_dir = dir;
   options.input = base::Input::pipe;
   try {
-    for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t i = 0; i < count; ++i) {
+      // its standard error into a file in memory, read when it fails
+      const int err = memfd_create("gnuplot-stderr", MFD_CLOEXEC);
+      if (err >= 0) errors_.push_back(err);
+      options.error = err >= 0 ? base::Output::to(err) : base::Output::null();
       processes_.push_back(
           std::make_unique<base::Process>(std::vector<std::string>{"gnuplot"}, options));
-  } catch (const std::runtime_error&) {
-    // not installed (base::ProgramNotFound), or it could not be started: no plots
-    processes_.clear();
+    }
+  } catch (const base::ProgramNotFound&) {
+    missing_ = "gnuplot not found (install it, or pass --no-plots)";
+  } catch (const std::runtime_error& e) {
+    missing_ = std::string("gnuplot could not be started: ") + e.what();
   }
+  if (!missing_.empty()) processes_.clear();
 }
 
-Gnuplot::~Gnuplot() = default;
+Gnuplot::~Gnuplot() {
+  for (int fd : errors_) ::close(fd);
+}
 
-bool Gnuplot::draw(const std::vector<std::string>& parts) {
-  if (processes_.empty()) return false;
+namespace {
+
+// the last line gnuplot wrote to its standard error that names a line of its script, else its
+// last line: gnuplot's own words for what failed
+std::string last_error_line(int fd) {
+  std::string text(8192, '\0');
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  const off_t from = size > static_cast<off_t>(text.size()) ? size - text.size() : 0;
+  const ssize_t n = ::pread(fd, text.data(), text.size(), from);
+  text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  std::string last, named;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (line.find_first_not_of(" \t^") == std::string::npos) continue;
+    last = line;
+    if (line.find("line ") != std::string::npos) named = line;
+  }
+  const std::string& pick = named.empty() ? last : named;
+  const auto first = pick.find_first_not_of(' ');
+  return first == std::string::npos ? "" : pick.substr(first);
+}
+
+}  // namespace
+
+std::string Gnuplot::draw(const std::vector<std::string>& parts, double timeout_s) {
+  if (processes_.empty()) return missing_.empty() ? "gnuplot was started already" : missing_;
   const auto processes = std::move(processes_);
   // every part to its process, then each input closed so that they all draw at once. gnuplot
   // reads commands from a pipe one byte per read call, which for a data block of some hundred
   // kilobytes costs more than drawing it; its first command therefore loads the rest of the
   // pipe as a script, which it reads buffered (it has read nothing ahead of that line)
-  bool ok = true;
+  std::string why;
   static constexpr std::string_view load = "load '/dev/stdin'\n";
-  for (const auto& p : processes) ok = p->write_input(load.data(), load.size()) == 0 && ok;
+  for (const auto& p : processes) p->write_input(load.data(), load.size());
   for (std::size_t k = 0; k < parts.size(); ++k)
-    ok = processes[k % processes.size()]->write_input(parts[k].data(), parts[k].size()) == 0 && ok;
+    processes[k % processes.size()]->write_input(parts[k].data(), parts[k].size());
   for (const auto& p : processes) p->close_input();
-  for (const auto& p : processes) {
+  // each within what is left of the time
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (std::size_t i = 0; i < processes.size(); ++i) {
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    base::ExitStatus s;
     try {
-      ok = p->wait().ok() && ok;
-    } catch (const std::runtime_error&) {
-      ok = false;
+      s = processes[i]->wait_for(std::max(left, 0.0));
+    } catch (const std::runtime_error& e) {
+      if (why.empty()) why = e.what();
+      continue;
     }
+    if (s.ok() || !why.empty()) continue;
+    if (s.timed_out) {
+      why = "gnuplot took more than " + format_real(timeout_s) + " s and was stopped";
+      continue;
+    }
+    why = "gnuplot ended with " + s.text();
+    const std::string line = i < errors_.size() ? last_error_line(errors_[i]) : "";
+    if (!line.empty()) why += ": " + line;
   }
-  return ok;
+  return why;
 }
 
-bool write_plot_script(const std::filesystem::path& dir, const std::vector<std::string>& parts,
-                       Gnuplot* gnuplot) {
+std::string write_plot_script(const std::filesystem::path& dir,
+                              const std::vector<std::string>& parts, Gnuplot* gnuplot,
+                              double timeout_s) {
   std::string whole;
   for (const auto& p : parts) whole += p;
   base::write_file_atomically(dir / "plot.gp", whole);
-  if (gnuplot) return gnuplot->draw(parts);
+  if (gnuplot) return gnuplot->draw(parts, timeout_s);
   Gnuplot fresh(dir, 1);
-  return fresh.draw(parts);
+  return fresh.draw(parts, timeout_s);
 }
 
 }  // namespace playful::sim

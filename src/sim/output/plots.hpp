@@ -71,27 +71,37 @@ struct PlotContext {
 /// other, are plot.gp, which alone remakes the plots.
 std::vector<std::string> plot_scripts(const PlotData& data, const PlotContext& context);
 
+/// How long gnuplot may take to draw a run's plots, s, unless told otherwise (--plot-timeout).
+inline constexpr double kPlotTimeout = 120;
+
 /// gnuplot processes, started before a run so that their start-up overlaps the simulation; each
 /// reads its commands from a pipe, and at the end they draw their shares of the figures at the
 /// same time. When gnuplot is not installed they are inactive and draw nothing.
 class Gnuplot {
  public:
-  /// starts `count` gnuplot processes in `dir` (the plots are written there)
+  /// starts `count` gnuplot processes in `dir` (the plots are written there); their standard
+  /// error is kept, for the message of a failure
   explicit Gnuplot(const std::filesystem::path& dir, std::size_t count = 2);
   ~Gnuplot();
   Gnuplot(const Gnuplot&) = delete;
   Gnuplot& operator=(const Gnuplot&) = delete;
-  /// hands the parts to the processes in turn and waits until every one has drawn; false when
-  /// gnuplot is missing or one of them failed. Once only.
-  bool draw(const std::vector<std::string>& parts);
+  /// Hands the parts to the processes in turn and waits until every one has drawn, at most
+  /// `timeout_s` seconds (a process still drawing then is killed). Returns "" when every one
+  /// drew, else why not: gnuplot not found, or how a process ended with its last error line.
+  /// Once only.
+  std::string draw(const std::vector<std::string>& parts, double timeout_s = kPlotTimeout);
 
  private:
   std::vector<std::unique_ptr<base::Process>> processes_;
+  std::vector<int> errors_;  // a memory file per process that holds its standard error
+  std::string missing_;      // why no process started, or ""
 };
 
 /// Writes `dir`/plot.gp with the parts one after the other and draws them with `gnuplot` (a
-/// fresh one when null); false when gnuplot is missing or failed (plot.gp is written anyway).
-bool write_plot_script(const std::filesystem::path& dir, const std::vector<std::string>& parts,
-                       Gnuplot* gnuplot = nullptr);
+/// fresh one when null), as Gnuplot::draw; returns "" or why the plots are missing (plot.gp is
+/// written anyway).
+std::string write_plot_script(const std::filesystem::path& dir,
+                              const std::vector<std::string>& parts, Gnuplot* gnuplot = nullptr,
+                              double timeout_s = kPlotTimeout);
 
 }  // namespace playful::sim

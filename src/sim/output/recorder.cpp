@@ -187,18 +187,19 @@ SeriesRecorder::SeriesRecorder(const Experiment& e, const std::filesystem::path&
     gzip_ = std::make_unique<base::GzipFile>(series_path(path, format), kSeriesGzip);
   else
     file_ = std::make_unique<base::AtomicFile>(path);
+  part_ = gzip_ ? gzip_->part_path() : file_->part_path();
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
   header += '\n';
   write_out(header.data(), header.size());
 }
 
-SeriesRecorder::~SeriesRecorder() {
-  try {
-    finish();
-  } catch (...) {
-    // a destructor must not throw; finish() was the place to report it
-  }
+SeriesRecorder::~SeriesRecorder() { abandon(); }
+
+void SeriesRecorder::abandon() {
+  // the files' own destructors remove their part files
+  file_.reset();
+  gzip_.reset();
 }
 
 void SeriesRecorder::observe(const Experiment& e) {

@@ -43,7 +43,7 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
-bool remake_plots(const std::filesystem::path& dir) {
+std::string remake_plots(const std::filesystem::path& dir) {
   // series.csv, or the series.csv.gz of a --series-format csv.gz run
   std::error_code ec;
   auto file = dir / "series.csv";

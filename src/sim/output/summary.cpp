@@ -59,6 +59,7 @@ void Outcome::add_failure(const std::string& what) {
     status = "failed";
     code = exit_code::failed;
   }
+  if (message.find(what) != std::string::npos) return;
   message += (message.empty() ? "" : "; ") + what;
 }
 
@@ -138,6 +139,8 @@ void Summary::arena(const physics::Arena* arena) {
   impl_->root["arena_rings"] = rings;
 }
 
+void Summary::plots(const std::string& state) { impl_->root["plots"] = state; }
+
 void Summary::resumed(const std::string& checkpoint, double from_s) {
   impl_->root["resumed"] = {{"checkpoint", checkpoint},
                             {"from_s", from_s},
@@ -147,9 +150,15 @@ void Summary::resumed(const std::string& checkpoint, double from_s) {
 MetricsSink& Summary::metrics() { return *impl_; }
 
 void Summary::write(const std::filesystem::path& folder) const {
+  base::AtomicFile file(folder / "summary.json");
+  write(file);
+}
+
+void Summary::write(base::AtomicFile& file) const {
   nlohmann::json j = impl_->root;
   j["metrics"] = impl_->metrics;
-  base::write_file_atomically(folder / "summary.json", j.dump(2) + "\n");
+  file.write(j.dump(2) + "\n");
+  file.commit();
 }
 
 }  // namespace playful::sim

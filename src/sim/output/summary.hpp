@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "playful/base/files.hpp"
 #include "playful/params.hpp"
 #include "playful/physics/arena.hpp"
 #include "playful/physics/robot.hpp"
@@ -21,6 +22,7 @@ struct Outcome {
   int code = exit_code::ok;   ///< the program's exit code
   std::string message;        ///< what went wrong (empty when ok)
   /// records a failure that happened while closing outputs; an earlier failure keeps its status
+  /// (a message already recorded is not repeated)
   void add_failure(const std::string& what);
 };
 
@@ -44,12 +46,17 @@ class Summary {
   void robot(const physics::Robot& robot);
   /// the arena's name, or "none", and its walls ("arena_rings", from the inside out)
   void arena(const physics::Arena* arena);
+  /// the plots: "ok", "off" (--no-plots) or "failed: <why>"
+  void plots(const std::string& state);
   /// a resumed run: the checkpoint and the time it continued from, s
   void resumed(const std::string& checkpoint, double from_s);
   /// the sink the metrics report into
   MetricsSink& metrics();
   /// writes `folder`/summary.json atomically
   void write(const std::filesystem::path& folder) const;
+  /// writes the summary into `file` (summary.json's part file, opened and reserved when the run
+  /// began, so that a full disk still takes it) and commits it
+  void write(base::AtomicFile& file) const;
 
  private:
   struct Impl;

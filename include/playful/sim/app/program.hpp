@@ -129,6 +129,11 @@ class Program {
   void set_mode_rules(ModeRulesKind& rules) { mode_rules_ = &rules; }
   /// the mode rules
   const ModeRulesKind& mode_rules() const { return *mode_rules_; }
+  /// Declares a program without a physics world (one_dim): the world's settings (render,
+  /// camera, video, overlay, modes) are not bound, and the flags that need a world (--frames,
+  /// --video, --overlay, --replay, --size, --fps, --replay-fps, --record-interval,
+  /// --checkpoint-every, --resume) are bad input. Call it before bind_shared().
+  void set_worldless() { worldless_ = true; }
   /// Parses the command line, applies --set, validates every parameter, handles --params and
   /// --help, creates the output folder, then calls `body`. Returns the exit code: 0, 2 for bad
   /// input (one line "error: ..." on stderr, nothing written), 3 diverged, 4 other failures,
@@ -157,6 +162,7 @@ class Program {
   GenericModes generic_modes_;
   ModeRulesKind* mode_rules_ = &generic_modes_;
   bool render_bound_ = false;
+  bool worldless_ = false;
 };
 
 }  // namespace playful::sim

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -53,8 +54,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source);
 /// Reads a checkpoint file; throws InputError when it cannot be read or is malformed.
 Checkpoint read_checkpoint(const std::filesystem::path& file);
 
+/// True for a parameter that shapes only the outputs, never the simulation: render.*, camera.*,
+/// video.*, overlay.*, metrics.* and modes.*. A run may resume with other values of these.
+bool presentation_parameter(std::string_view name);
+
 /// Throws InputError naming the first difference between the checkpoint and this run: the
-/// program, the seed or a parameter's value.
+/// program, the seed or the value of a parameter that is not a presentation_parameter().
 void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& program,
                           std::uint64_t seed, const ParamTable& params, const std::string& source);
 

@@ -63,6 +63,8 @@ class SeriesRecorder : public StepObserver {
   /// in s (0: every step). Throws std::runtime_error if the file cannot be opened.
   SeriesRecorder(const Experiment& experiment, const std::filesystem::path& path, double interval,
                  SeriesFormat format = SeriesFormat::csv);
+  /// abandons the series unless finish() was called: an unfinished run (a start-up failure, an
+  /// exception) leaves no series under its final name
   ~SeriesRecorder() override;
   SeriesRecorder(const SeriesRecorder&) = delete;
   SeriesRecorder& operator=(const SeriesRecorder&) = delete;
@@ -71,6 +73,11 @@ class SeriesRecorder : public StepObserver {
   void record(const Experiment& experiment);
   /// flushes, closes and renames to the final name; idempotent
   void finish();
+  /// closes and removes the part file, writing nothing more (after a failed write, to free the
+  /// disk); idempotent
+  void abandon();
+  /// the file written until finish(): the series' name + ".part"
+  const std::filesystem::path& part_path() const { return part_; }
   /// the column names, in order
   const std::vector<std::string>& columns() const { return columns_; }
   /// rows written so far
@@ -93,6 +100,7 @@ class SeriesRecorder : public StepObserver {
   void write_out(const char* data, std::size_t size);
   std::unique_ptr<base::AtomicFile> file_;  // csv; null once finished
   std::unique_ptr<base::GzipFile> gzip_;    // csv.gz; null once finished
+  std::filesystem::path part_;
   double interval_;
   double next_time_ = 0;
   std::vector<std::string> columns_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace playful::sim {
 
@@ -9,8 +10,9 @@ namespace playful::sim {
 /// series.csv.gz) and summary.json,
 /// exactly as the run draws them: the series is reduced to the same time bins and plot.gp is
 /// written again. A series without a body (one_dim's) is drawn by the plot.gp the run wrote.
-/// Returns false when gnuplot is not installed or failed; throws InputError when `run_dir` is not
-/// a run's output folder (no series, unreadable, malformed).
-bool remake_plots(const std::filesystem::path& run_dir);
+/// Returns "" when the plots are drawn, else why not (gnuplot missing, failed, or stopped after
+/// its time); throws InputError when `run_dir` is not a run's output folder (no series,
+/// unreadable, malformed).
+std::string remake_plots(const std::filesystem::path& run_dir);
 
 }  // namespace playful::sim

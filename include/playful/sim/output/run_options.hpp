@@ -37,6 +37,7 @@ struct RunOptions {
   /// --series-format: series.csv as text (csv) or gzip-compressed as series.csv.gz (csv.gz)
   SeriesFormat series_format = SeriesFormat::csv;
   bool plots = true;                         ///< write plot.gp and, with gnuplot, the PNG plots
+  double plot_timeout = 120;                 ///< --plot-timeout: s gnuplot may take to draw
   std::optional<Duration> checkpoint_every;  ///< --checkpoint-every; none: no checkpoints
   std::filesystem::path resume;              ///< --resume FILE; empty: a fresh run
   bool replay = false;                       ///< --replay: write replay/ (docs/viewer.md)
