@@ -148,3 +148,17 @@ TEST(UniqueFd, ClosesReleasesAndMoves) {
   kept = UniqueFd();
   EXPECT_FALSE(is_open(released));
 }
+
+TEST(AtomicFile, AReservationIsGivenBackOnCommit) {
+  // the reserved blocks are the part file's while it is written; the committed file holds only
+  // what was written
+  TempDir dir("playful-files-reserve");
+  const fs::path path = dir.path / "summary.json";
+  AtomicFile file(path);
+  ASSERT_TRUE(file.reserve(1 << 20));
+  EXPECT_GE(fs::file_size(file.part_path()), 1u << 20);
+  file.write("{}\n");
+  file.commit();
+  EXPECT_EQ(slurp(path), "{}\n");
+  EXPECT_EQ(fs::file_size(path), 3u);
+}

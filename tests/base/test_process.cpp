@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -185,6 +186,28 @@ TEST(Process, WaitRetriesOnEintr) {
   setitimer(ITIMER_REAL, &off, nullptr);
   sigaction(SIGALRM, &old, nullptr);
   EXPECT_EQ(s.code, 3);
+}
+
+TEST(Process, WaitForKillsAChildPastItsTime) {
+  // a child that ends in time is reported as wait() reports it; one that does not is killed
+  Process quick({"sh", "-c", "exit 3"});
+  const ExitStatus q = quick.wait_for(30);
+  EXPECT_EQ(q.code, 3);
+  EXPECT_FALSE(q.timed_out);
+  Process slow({"sleep", "30"});
+  const pid_t pid = slow.pid();
+  const auto start = std::chrono::steady_clock::now();
+  const ExitStatus s = slow.wait_for(0.2);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(s.timed_out);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.text(), "killed when its time was up");
+  EXPECT_GE(waited, 0.2);
+  EXPECT_LT(waited, 10.0);
+  EXPECT_EQ(slow.pid(), -1);
+  EXPECT_NE(::kill(pid, 0), 0);  // reaped: no such process
+  EXPECT_THROW(slow.wait_for(1), std::logic_error);
 }
 
 TEST(Process, TheDestructorWaitsAfterClosingTheInput) {
