@@ -21,7 +21,8 @@ import playful
 
 folder, figure = Path(sys.argv[1]), Path(sys.argv[2])
 
-# one row per run: the plan (runs.tsv: each run's folder) joined to the collected metrics
+# one row per run: the plan (runs.tsv: each run's folder, relative to the sweep folder) joined
+# to the collected metrics
 plan = pd.read_csv(folder / "runs.tsv", sep="\t")
 sweep = pd.read_csv(folder / "sweep.csv").merge(plan[["id", "out"]], on="id")
 sweep = sweep[sweep["status"] == "ok"].rename(columns={"brain.homeokinesis.epsC": "epsC"})
@@ -39,7 +40,7 @@ print(table.to_string(float_format="{:.1f}".format))
 # every run's series: how far out the trunk is in the squares of barriers, max(|x|, |y|)
 series = []
 for run in sweep.itertuples():
-    s = playful.load_run(run.out).series[["t", "body_x", "body_y"]]
+    s = playful.load_run(folder / run.out).series[["t", "body_x", "body_y"]]
     s = s.assign(out_m=np.maximum(s.body_x.abs(), s.body_y.abs()), epsC=run.epsC, seed=run.seed)
     series.append(s)
 series = pd.concat(series)

@@ -18,7 +18,7 @@ import statistics
 import subprocess
 import sys
 
-from .runs import FINAL, read_json, read_runs, run_state
+from .runs import FINAL, read_json, read_runs, run_folder, run_state
 
 
 def write_atomically(path, text):
@@ -146,9 +146,10 @@ def collect(folder):
     metric_cols = []
     seen = set()
     for r in rows:
-        summary = read_json(os.path.join(r["out"], "summary.json"))
-        state = run_state(r["out"])
-        info = read_json(os.path.join(r["out"], "sweep-run.json")) or {}
+        out = run_folder(folder, r["out"])
+        summary = read_json(os.path.join(out, "summary.json"))
+        state = run_state(out)
+        info = read_json(os.path.join(out, "sweep-run.json")) or {}
         rec = {"id": r["id"], "setting": r["setting"], "seed": r["seed"],
                "status": summary.get("status", "failed") if summary and state != "running"
                else state}

@@ -233,6 +233,19 @@ def read_runs(folder: PathLike) -> tuple[list[str], list[dict]]:
     return fields[3:-2], rows
 
 
+def run_folder(sweep: PathLike, out: str) -> str:
+    """A run's folder from the ``out`` of its runs.tsv row: relative to the sweep folder, as
+    playful-sweep writes it. An absolute ``out`` (an older runs.tsv) outside the sweep folder
+    is read as the same ``runs/<name>`` inside it: the folder was moved or copied since."""
+    sweep = os.fspath(sweep)
+    if not os.path.isabs(out):
+        return os.path.join(sweep, out)
+    real = os.path.realpath(sweep)
+    if os.path.commonpath([real, os.path.realpath(out)]) == real:
+        return out
+    return os.path.join(sweep, "runs", os.path.basename(os.path.normpath(out)))
+
+
 def run_locked(out: PathLike) -> bool:
     """Whether the run in folder `out` is running now (its run.lock is held)."""
     import fcntl
@@ -275,8 +288,8 @@ def grid_matches(row: dict, key: str, text: str) -> bool:
 class Sweep:
     """A sweep folder: ``grid_keys`` and ``rows`` of its runs.tsv (``id``, ``setting``,
     ``seed``, the grid's values, ``command``, ``out``, all text), each run's folder
-    (``folder(row)``, <sweep>/runs/<id>, so that a moved sweep is still read), its state and
-    its :class:`Run`."""
+    (``folder(row)``, inside the sweep folder, so that a moved sweep is still read), its state
+    and its :class:`Run`."""
 
     def __init__(self, path: PathLike, pandas: Optional[bool] = None):
         self.path = Path(path)
@@ -287,8 +300,8 @@ class Sweep:
         return f"playful.Sweep({os.fspath(self.path)!r}, {len(self.rows)} runs)"
 
     def folder(self, row: dict) -> Path:
-        """the folder of a row's run inside this sweep folder"""
-        return self.path / "runs" / row["id"]
+        """the folder of a row's run inside this sweep folder (run_folder)"""
+        return Path(run_folder(self.path, row["out"]))
 
     def find(self, seed: int, **grid: str) -> Optional[dict]:
         """The row of the run of this seed and grid values (text as runs.tsv has them; a key

@@ -20,13 +20,15 @@ import tomllib
 
 from .runs import UsageError
 
-TOP_KEYS = ("program", "simtime", "seeds", "args", "checkpoint_every", "set", "grid")
+TOP_KEYS = ("program", "simtime", "seeds", "args", "checkpoint_every", "max_runs", "set", "grid")
 # options the sweep sets itself on every run's command line
 OWN_OPTIONS = ("--seed", "--out", "--simtime", "--resume", "--checkpoint-every", "--params",
                "--help")
 # a run in one of these states is final and never run again
 SEED_MAX = 2**64 - 1
 DEFAULT_CHECKPOINT = "10m"
+# the most runs a spec may expand to, unless it sets max_runs
+DEFAULT_MAX_RUNS = 100000
 
 
 class SpecError(UsageError):
@@ -106,18 +108,22 @@ def format_value(value):
 
 
 def parse_seeds(value):
-    """The seeds of a spec's `seeds`: "A-B", "N", or a list of integers; in order, unique."""
+    """The seeds of a spec's `seeds`: "A-B" (a range, not expanded), "N", or a list of
+    integers; in order, unique."""
     if isinstance(value, str):
         m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", value)
         if not m:
             raise ValueError(f"'{value}' is not a range A-B, a number or a list of numbers")
+        # more digits than 2^64-1 has: past the largest seed (and past int()'s digit limit)
+        if any(g is not None and len(g.lstrip("0")) > 20 for g in m.groups()):
+            raise ValueError(f"'{value}' goes past the largest seed 2^64-1")
         first = int(m.group(1))
         last = int(m.group(2)) if m.group(2) is not None else first
         if last < first:
             raise ValueError(f"'{value}' is an empty range: {last} < {first}")
         if last > SEED_MAX:
             raise ValueError(f"'{value}' goes past the largest seed 2^64-1")
-        return list(range(first, last + 1))
+        return range(first, last + 1)
     if isinstance(value, int) and not isinstance(value, bool):
         value = [value]
     if isinstance(value, list):
@@ -130,6 +136,12 @@ def parse_seeds(value):
             raise ValueError("names a seed twice")
         return list(value)
     raise ValueError("must be a range \"A-B\", a number or a list of numbers")
+
+
+def seed_count(seeds):
+    """The number of seeds parse_seeds gave, counted without expanding a range (len() of a
+    range longer than sys.maxsize fails)."""
+    return seeds.stop - seeds.start if isinstance(seeds, range) else len(seeds)
 
 
 def search_path(first=()):
@@ -207,9 +219,14 @@ class Spec:
         self.simtime = str(simtime)
 
         try:
-            self.seeds = parse_seeds(data["seeds"])
+            seeds = parse_seeds(data["seeds"])
         except ValueError as e:
             raise self._error(None, "seeds", f"seeds {e}") from e
+
+        max_runs = data.get("max_runs", DEFAULT_MAX_RUNS)
+        if isinstance(max_runs, bool) or not isinstance(max_runs, int) or max_runs < 1:
+            raise self._error(None, "max_runs", f"max_runs {max_runs!r} is not a positive integer")
+        self.max_runs = max_runs
 
         args = data.get("args", [])
         if not isinstance(args, list) or not all(isinstance(a, str) for a in args):
@@ -259,6 +276,19 @@ class Spec:
             if not re.fullmatch(r"[A-Za-z0-9_.]+", k):
                 raise self._error("set" if k in self.set else "grid", k,
                                   f"'{k}' is not a parameter name")
+
+        # the number of runs, counted before any list of them is made
+        n_seeds = seed_count(seeds)
+        n_settings = math.prod(len(v) for v in self.grid_text.values())
+        if n_seeds * n_settings > max_runs:
+            limit = f"more than max_runs = {max_runs} (a spec key: set it higher to run them)"
+            if n_seeds > max_runs:
+                text = (f"'{data['seeds']}'" if isinstance(data["seeds"], str)
+                        else f"(a list of {n_seeds})")
+                raise self._error(None, "seeds", f"seeds {text} are {n_seeds} runs, {limit}")
+            raise self._error("grid", "", f"grid: {n_settings} settings x {n_seeds} seeds are "
+                              f"{n_settings * n_seeds} runs, {limit}")
+        self.seeds = list(seeds)
 
     def settings(self):
         """Every combination of the grid's values, as {key: text}, in the file's order."""

@@ -164,6 +164,19 @@ def test_a_spec_checked(tmp_path):
     path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "4-3"\n')
     with pytest.raises(spec.SpecError, match=r"s.toml:3: seeds '4-3' is an empty range"):
         spec.Spec(str(path), [str(tmp_path)])
+    # more runs than max_runs (100000 by default), counted before they are listed
+    path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "1-60000"\n'
+                    '[grid]\n"brain.dep.kappa" = [1.1, 2]\n')
+    with pytest.raises(spec.SpecError, match=r"s.toml:4: grid: 2 settings x 60000 seeds are "
+                       r"120000 runs, more than max_runs = 100000"):
+        spec.Spec(str(path), [str(tmp_path)])
+    path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "1-60000"\nmax_runs = 120000\n'
+                    '[grid]\n"brain.dep.kappa" = [1.1, 2]\n')
+    assert len(spec.Spec(str(path), [str(tmp_path)]).seeds) == 60000
+    path.write_text('program = "prog"\nsimtime = "1m"\nseeds = "0-18446744073709551615"\n')
+    with pytest.raises(spec.SpecError, match=r"s.toml:3: seeds '0-18446744073709551615' are "
+                       r"18446744073709551616 runs"):
+        spec.Spec(str(path), [str(tmp_path)])
 
 
 def test_collect_writes_the_statistics(tmp_path):

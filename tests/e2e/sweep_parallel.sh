@@ -2,8 +2,8 @@
 # A sweep on this machine with GNU parallel: 4 stamper runs, 2 at a time; one is stopped with
 # SIGTERM mid-run (it writes its checkpoint and ends interrupted), so the run fails; the rerun
 # (parallel's --resume-failed on its joblog) runs that row only, from its checkpoint, and leaves
-# the other runs untouched; then collect. Skipped (exit 77) when GNU parallel or Python 3.11 is
-# missing.
+# the other runs untouched; then collect. A SIGTERM to playful-sweep run stops parallel and the
+# programs. Skipped (exit 77) when GNU parallel or Python 3.11 is missing.
 #   sweep_parallel.sh BIN_DIR SCRATCH_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd) scratch=$2
@@ -32,8 +32,8 @@ SPEC
 
 sweep run sweep.toml --out s --jobs 2 >run1.log 2>&1 &
 runner=$!
-# row 3's program is stopped once it has written a checkpoint
-row3=$(for _ in $(seq 1 100); do [ -f s/runs.tsv ] && break; sleep 0.1; done
+# row 3's program is stopped once it has written a checkpoint (runs.tsv: its folder in s/)
+row3=$(pwd -P)/s/$(for _ in $(seq 1 100); do [ -f s/runs.tsv ] && break; sleep 0.1; done
   awk -F'\t' 'NR == 4 {print $NF}' s/runs.tsv)
 for _ in $(seq 1 300); do
   [ -f "$row3/checkpoint.json" ] && break
@@ -88,6 +88,50 @@ sweep run short.toml --out s --jobs 2 >run4.log 2>&1 || fail "run of the changed
 grep -q '^run: 4 runs: 4 done, 0 running, 0 failed, 0 missing$' run4.log && pass ||
   fail "the changed spec's runs did not run: $(cat run4.log)"
 [ "$(ls s/joblog.*.tsv 2>/dev/null | wc -l)" -eq 1 ] && pass || fail "the old plan's joblog was not kept apart"
+
+# a SIGTERM to playful-sweep alone (its own session, so that nothing else gets it) stops parallel
+# and the programs: each writes an interrupted summary and exits with 130; then playful-sweep
+# exits with 130. None of the sweep's processes is left (zombies aside)
+sed 's/^simtime = .*/simtime = "1h"/; s/^seeds = .*/seeds = "1-2"/' sweep.toml >long.toml
+python3 -c 'import os, sys; os.setsid(); os.execvp(sys.argv[1], sys.argv[1:])' \
+  python3 "$bin/playful-sweep" run long.toml --out t --jobs 2 >term.log 2>&1 &
+runner=$!
+living() { # the sweep's living processes: its session's
+  for p in $(pgrep -s "$runner"); do
+    case $(ps -o stat= -p "$p" 2>/dev/null) in Z* | '') ;; *) echo "$p" ;; esac
+  done
+}
+# both programs run, and catch the stop signals: they do before they open series.csv.part
+started() {
+  local n=0 f
+  for f in t/runs/*/series.csv.part; do [ -f "$f" ] && n=$((n + 1)); done
+  [ "$n" -eq 2 ] && [ "$(pgrep -s "$runner" -f -x ".*/stamper .*--out .*/t/runs/.*" | wc -l)" -eq 2 ]
+}
+for _ in $(seq 1 300); do
+  started && break
+  sleep 0.1
+done
+started && pass || fail "the two long runs did not start within 30 s: $(cat term.log)"
+kill -TERM "$runner"
+for _ in $(seq 1 100); do
+  kill -0 "$runner" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$runner" 2>/dev/null; then
+  fail "playful-sweep run still runs 10 s after its SIGTERM"
+  kill -KILL "$runner"
+fi
+wait "$runner"
+code=$?
+[ "$code" -eq 130 ] && pass || fail "playful-sweep run exited $code after its SIGTERM, not 130: $(cat term.log)"
+left=$(living)
+[ -z "$left" ] && pass || fail "left running after the SIGTERM: $(ps -o pid=,args= -p "${left//$'\n'/,}")"
+for p in $left; do kill -KILL "$p" 2>/dev/null; done
+[ "$(grep -l '"status": "interrupted"' t/runs/*/summary.json | wc -l)" -eq 2 ] && pass ||
+  fail "the stopped runs wrote no interrupted summary: $(cat t/runs/*/summary.json)"
+[ "$(grep -l '"exit_code": 130' t/runs/*/sweep-run.json | wc -l)" -eq 2 ] && pass ||
+  fail "the stopped programs did not exit with 130"
+grep -q '^run: 2 runs: 0 done, 0 running, 2 failed, 0 missing$' term.log && pass || fail "term: $(cat term.log)"
 
 echo "sweep_parallel: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -51,8 +51,8 @@ grep -q 'submit: job [0-9]*, array 1-4%2 (4 of 4 runs)' submit.log && pass || fa
 job=$(awk -F'\t' 'NR == 2 {print $1}' s/slurm-jobs.tsv)
 [ -n "$job" ] && pass || fail "no job id in slurm-jobs.tsv"
 
-# task 3 is cancelled once its run has written a checkpoint
-row3=$(awk -F'\t' 'NR == 4 {print $NF}' s/runs.tsv)
+# task 3 is cancelled once its run has written a checkpoint (runs.tsv: its folder in s/)
+row3=s/$(awk -F'\t' 'NR == 4 {print $NF}' s/runs.tsv)
 for _ in $(seq 1 300); do
   [ -f "$row3/checkpoint.json" ] && break
   sleep 0.1

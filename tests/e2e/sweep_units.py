@@ -1,6 +1,8 @@
 """playful-sweep without a scheduler: plan (stable ids, one row per setting and seed, the
-command lines), bad specs (exit 2, one line naming the spec's line), the folder lock, exec's
-skipping of finished runs, and collect's flattening and statistics on a hand-made folder.
+command lines), bad specs (exit 2, one line naming the spec's line; too many runs refused before
+they are listed), the folder lock, exec's skipping of finished runs and keeping of a resumed
+run's parts, a sweep folder moved or copied, and collect's flattening and statistics on a
+hand-made folder.
   python3 sweep_units.py BIN_DIR SCRATCH_DIR
 """
 
@@ -8,6 +10,7 @@ import csv
 import fcntl
 import json
 import os
+import resource
 import shlex
 import shutil
 import subprocess
@@ -36,9 +39,15 @@ args = ["--no-plots"]
 """
 
 
-def sweep(*args):
-    """Runs playful-sweep; returns (exit status, stdout, stderr)."""
-    p = subprocess.run([sys.executable, SWEEP, *args], capture_output=True, text=True, timeout=120)
+def sweep(*args, memory=None):
+    """Runs playful-sweep (with at most `memory` bytes of address space); returns (exit status,
+    stdout, stderr)."""
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+
+    p = subprocess.run([sys.executable, SWEEP, *args], capture_output=True, text=True, timeout=120,
+                       preexec_fn=limit if memory else None)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -88,8 +97,9 @@ class Plan(Scratch):
         self.assertEqual(len({r["id"] for r in rows}), 12)
         self.assertEqual(len({r["setting"] for r in rows}), 4)
         r = rows[4]
+        # the run's folder relative to the sweep folder; its command names where that is now
         out_dir = os.path.join(self.dir, "o", "runs", r["id"])
-        self.assertEqual(r["out"], out_dir)
+        self.assertEqual(r["out"], f"runs/{r['id']}")
         self.assertEqual(r["id"], f"{r['setting']}-s12")
         self.assertEqual(shlex.split(r["command"]), [
             os.path.join(BIN, "stamper"), "--quiet", "--simtime", "20s", "--seed", "12", "--out",
@@ -129,11 +139,11 @@ class Plan(Scratch):
 class BadSpec(Scratch):
     """A bad spec: exit 2, one line `error: SPEC:LINE: ...`, nothing written."""
 
-    def check(self, text, line, words):
+    def check(self, text, line, words, memory=None):
         """Plans `text` and checks the error's line and words, and that no folder was made."""
         path = self.spec(text)
         o = os.path.join(self.dir, "o")
-        code, out, err = sweep("plan", path, "--out", o)
+        code, out, err = sweep("plan", path, "--out", o, memory=memory)
         self.assertEqual(code, 2, err)
         self.assertEqual(len(err.strip().splitlines()), 1, err)
         self.assertTrue(err.startswith(f"error: {path}:{line}: "), err)
@@ -141,7 +151,7 @@ class BadSpec(Scratch):
             self.assertIn(w, err)
         self.assertFalse(os.path.exists(o))
         # run and submit refuse it the same way, before starting anything
-        code, _, err2 = sweep("run", path, "--out", o, "--jobs", "1")
+        code, _, err2 = sweep("run", path, "--out", o, "--jobs", "1", memory=memory)
         self.assertEqual((code, err2), (2, err))
         self.assertFalse(os.path.exists(o))
 
@@ -155,6 +165,27 @@ class BadSpec(Scratch):
         self.check(SPEC.replace('"11-13"', '"13-11"'), 3, ["seeds", "empty range"])
         self.check(SPEC.replace('"11-13"', '"a-b"'), 3, ["seeds", "'a-b'"])
         self.check(SPEC.replace('"11-13"', "[1, 1]"), 3, ["seed twice"])
+
+    def test_too_many_runs(self):
+        # counted, not listed: 2^64 seeds and 10^8 seeds are refused in 256 MB of address space
+        for seeds in ("0-18446744073709551615", "1-100000000"):
+            self.check(SPEC.replace('"11-13"', f'"{seeds}"'), 3,
+                       [f"seeds '{seeds}' are", "more than max_runs = 100000"], memory=256 << 20)
+        # 4 settings x 30000 seeds: the grid's line
+        self.check(SPEC.replace('"11-13"', '"1-30000"'), 7,
+                   ["grid: 4 settings x 30000 seeds are 120000 runs", "max_runs = 100000"],
+                   memory=256 << 20)
+        # a lower limit of the spec's own, and a bad one
+        self.check(SPEC.replace('args =', 'max_runs = 11\nargs ='), 8, ["12 runs", "max_runs = 11"])
+        self.check(SPEC.replace('args =', 'max_runs = 0\nargs ='), 4, ["max_runs 0"])
+        self.check(SPEC.replace('args =', 'max_runs = "many"\nargs ='), 4, ["max_runs 'many'"])
+
+    def test_max_runs_is_the_most(self):
+        o = os.path.join(self.dir, "o")
+        code, out, err = sweep("plan", self.spec(SPEC.replace("args =", "max_runs = 12\nargs =")),
+                               "--out", o)
+        self.assertEqual(code, 0, err)
+        self.assertIn("12 runs (4 settings x 3 seeds)", out)
 
     def test_unknown_program(self):
         self.check(SPEC.replace('"stamper"', '"no_such_program"'), 1,
@@ -209,20 +240,113 @@ class Exec(Scratch):
         rows = read_tsv(os.path.join(o, "runs.tsv"))
         code, out, err = sweep("exec", o, "1")
         self.assertEqual(code, 0, err)
-        summary = os.path.join(rows[0]["out"], "summary.json")
+        summary = os.path.join(o, rows[0]["out"], "summary.json")
         before = os.stat(summary).st_mtime_ns
         code, out, _ = sweep("exec", o, "1")
         self.assertEqual(code, 0)
         self.assertIn("already ok, not run again", out)
         self.assertEqual(os.stat(summary).st_mtime_ns, before)
         # a failed run is run again
-        write(os.path.join(rows[1]["out"], "summary.json"), '{"status": "failed"}')
+        write(os.path.join(o, rows[1]["out"], "summary.json"), '{"status": "failed"}')
         code, out, _ = sweep("status", o)
         self.assertIn("2 runs: 1 done, 0 running, 1 failed, 0 missing", out)
         self.assertEqual(sweep("exec", o, "2")[0], 0)
-        with open(os.path.join(rows[1]["out"], "summary.json"), encoding="utf-8") as f:
+        with open(os.path.join(o, rows[1]["out"], "summary.json"), encoding="utf-8") as f:
             self.assertEqual(json.load(f)["status"], "ok")
         self.assertEqual(sweep("exec", o, "3")[0], 2)
+
+
+class Resume(Scratch):
+    """exec resumes a failed run from its checkpoint and keeps what the first part wrote."""
+
+    def test_resumed_run_keeps_the_first_parts_files(self):
+        spec = ('program = "crawler"\nsimtime = "2s"\nseeds = 1\ncheckpoint_every = "1.5s"\n'
+                'args = ["--no-plots"]\n[set]\n"reward.kind" = "speed"\n'
+                '"memory.enabled" = true\n"memory.window" = 10\n"memory.warmup" = 1\n')
+        o = os.path.join(self.dir, "o")
+        self.assertEqual(sweep("plan", self.spec(spec), "--out", o)[0], 0)
+        run = os.path.join(o, read_tsv(os.path.join(o, "runs.tsv"))[0]["out"])
+        code, _, err = sweep("exec", o, "1")
+        self.assertEqual(code, 0, err)
+        # the first part as if it had been stopped after its checkpoint; its files marked
+        write(os.path.join(run, "summary.json"), '{"status": "interrupted"}')
+        first = {}
+        for name in ("series.csv", "modes.csv", "memory.csv"):
+            with open(os.path.join(run, name), "a", encoding="utf-8") as f:
+                f.write("first part\n")
+            with open(os.path.join(run, name), encoding="utf-8") as f:
+                first[name] = f.read()
+        code, out, err = sweep("exec", o, "1")
+        self.assertEqual(code, 0, err)
+        self.assertIn("resumed from 1.5 s", out)
+        for name, text in first.items():
+            with open(os.path.join(run, "part-1", name), encoding="utf-8") as f:
+                self.assertEqual(f.read(), text, name)
+            with open(os.path.join(run, name), encoding="utf-8") as f:
+                self.assertNotIn("first part", f.read(), name)
+
+
+class Moved(Scratch):
+    """A sweep folder moved or copied: status, collect and exec find its runs in it."""
+
+    SPEC = 'program = "crawler"\nsimtime = "2s"\nseeds = "1-2"\nargs = ["--no-plots"]\n'
+
+    def status(self, folder):
+        """status's count line of a folder."""
+        code, out, err = sweep("status", folder)
+        self.assertEqual(code, 0, err)
+        return out.splitlines()[0]
+
+    def collected(self, folder):
+        """collect's statuses of a folder's runs."""
+        code, _, err = sweep("collect", folder)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(folder, "sweep.csv"), encoding="utf-8", newline="") as f:
+            return [r["status"] for r in csv.DictReader(f)]
+
+    def test_moved_and_copied(self):
+        o, c, m = (os.path.join(self.dir, n) for n in ("o", "c", "m"))
+        self.assertEqual(sweep("plan", self.spec(self.SPEC), "--out", o)[0], 0)
+        rows = read_tsv(os.path.join(o, "runs.tsv"))
+        self.assertEqual(sweep("exec", o, "1")[0], 0)
+        self.assertEqual(self.status(o), "2 runs: 1 done, 0 running, 0 failed, 1 missing")
+        # a copy reads its own runs, not the original's
+        shutil.copytree(o, c)
+        write(os.path.join(o, "runs", rows[0]["id"], "summary.json"), '{"status": "failed"}')
+        self.assertEqual(self.status(c), "2 runs: 1 done, 0 running, 0 failed, 1 missing")
+        self.assertEqual(self.collected(c), ["ok", "missing"])
+        # exec in the copy writes into the copy
+        self.assertEqual(sweep("exec", c, "2")[0], 0)
+        self.assertTrue(os.path.isfile(os.path.join(c, "runs", rows[1]["id"], "summary.json")))
+        self.assertFalse(os.path.exists(os.path.join(o, "runs", rows[1]["id"])))
+        with open(os.path.join(c, "runs", rows[1]["id"], "summary.json"), encoding="utf-8") as f:
+            self.assertEqual(json.load(f)["status"], "ok")
+        # moved: the runs move with it
+        os.rename(c, m)
+        self.assertEqual(self.status(m), "2 runs: 2 done, 0 running, 0 failed, 0 missing")
+        self.assertEqual(self.collected(m), ["ok", "ok"])
+
+    def test_older_runs_tsv_with_absolute_folders(self):
+        o, m = os.path.join(self.dir, "o"), os.path.join(self.dir, "m")
+        self.assertEqual(sweep("plan", self.spec(self.SPEC), "--out", o)[0], 0)
+        rows = read_tsv(os.path.join(o, "runs.tsv"))
+        for r in rows:
+            write(os.path.join(o, r["out"], "summary.json"), summary(int(r["seed"]), [], 1.0, {}))
+        shutil.copytree(o, m)
+        # the original: run 1 failed, run 2 ok; the copy: run 1 ok, run 2 not there
+        write(os.path.join(o, rows[0]["out"], "summary.json"), '{"status": "failed"}')
+        shutil.rmtree(os.path.join(m, rows[1]["out"]))
+        # the copy's runs.tsv as older versions wrote it: the absolute folders of the original
+        with open(os.path.join(m, "runs.tsv"), encoding="utf-8") as f:
+            text = f.read()
+        for folder in (o, m):
+            with open(os.path.join(m, "runs.tsv"), "w", encoding="utf-8") as f:
+                f.write(text.replace("\truns/", "\t" + os.path.join(folder, "runs", "")))
+            self.assertEqual(read_tsv(os.path.join(m, "runs.tsv"))[0]["out"],
+                             os.path.join(folder, "runs", rows[0]["id"]))
+            self.assertEqual(self.status(m), "2 runs: 1 done, 0 running, 0 failed, 1 missing")
+            self.assertEqual(self.collected(m), ["ok", "missing"])
+        self.assertEqual(self.status(o), "2 runs: 1 done, 0 running, 1 failed, 0 missing")
 
 
 def summary(seed, crossed, distance, fractions, simulated=7200.0):
