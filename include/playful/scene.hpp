@@ -44,8 +44,10 @@ struct SceneShape {
 /// Everything to draw in one frame.
 struct Scene {
   std::vector<SceneShape> shapes;  ///< drawable shapes, invisible ones already left out
-  Vec3 focus{0, 0, 0};             ///< the robot's main body centre, m (for follow cameras)
-  bool has_ground = true;          ///< draw the infinite tiled ground plane at z = 0
+  /// the robot's main body centre, m: where a follow camera looks when the scene has no robot
+  /// shapes (group > 0); with them it frames their bounding box
+  Vec3 focus{0, 0, 0};
+  bool has_ground = true;  ///< draw the infinite tiled ground plane at z = 0
   /// empty the scene but keep its capacity (no allocation when refilled)
   void clear() { shapes.clear(); }
 };

@@ -35,6 +35,7 @@ __all__ = [
     "programs",
     "program_info",
     "run",
+    "save_png",
 ]
 
 # the parts that need numpy, and the compiled module: without them the names stay undefined
@@ -45,9 +46,9 @@ try:
 except ImportError as e:
     _missing.update(dict.fromkeys(("Replay", "load_replay"), e))
 try:
-    from ._playful import Brain, Diverged, __version__
+    from ._playful import Brain, Diverged, __version__, save_png
 except ImportError as e:
-    _missing.update(dict.fromkeys(("Brain", "Diverged", "__version__"), e))
+    _missing.update(dict.fromkeys(("Brain", "Diverged", "__version__", "save_png"), e))
 try:
     from .experiment import Experiment, _text, params, program_info, programs, run
 except ImportError as e:

@@ -23,6 +23,7 @@
 #include "playful/control/dep.hpp"
 #include "playful/control/homeokinesis.hpp"
 #include "playful/errors.hpp"
+#include "playful/render/image.hpp"
 #include "playful/render/renderer.hpp"
 #include "playful/robots/programs.hpp"
 #include "playful/sim/core/guide.hpp"
@@ -151,6 +152,21 @@ PYBIND11_MODULE(_playful, m) {
         "the parameters of program `name` after `sets` [(key, text)], as --params lists them");
   m.def("run_program", &run_program, py::arg("name"), py::arg("args"),
         "runs program `name` with command-line `args` in this process; returns its exit code");
+  m.def(
+      "save_png",
+      [](const std::string& path,
+         const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& image) {
+        // an (height, width, 3) RGB array, as Experiment.render gives it
+        if (image.ndim() != 3 || image.shape(2) != 3 || image.shape(0) < 1 || image.shape(1) < 1)
+          throw py::value_error("save_png: the image must be a (height, width, 3) uint8 array");
+        render::Image im;
+        im.height = static_cast<int>(image.shape(0));
+        im.width = static_cast<int>(image.shape(1));
+        im.rgb.assign(image.data(), image.data() + image.size());
+        render::write_png(path, im);
+      },
+      py::arg("path"), py::arg("image"),
+      "writes an (height, width, 3) uint8 RGB image (Experiment.render's) as a PNG file");
 
   py::class_<BrainView>(m, "Brain", "the brain of an Experiment (copies of its matrices)")
       .def_property_readonly(

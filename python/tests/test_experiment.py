@@ -422,6 +422,20 @@ def test_render_is_a_headless_frame():
     assert e.render(320, 240).shape == (240, 320, 3)
 
 
+def test_save_png_writes_the_frame(tmp_path):
+    # a PNG file (its 8-byte signature) of the frame's size (in its IHDR chunk); a frame that is
+    # not (height, width, 3) is a ValueError
+    e = playful.Experiment("sphere", seed=1)
+    image = e.render(64, 48)
+    path = tmp_path / "frame.png"
+    playful.save_png(str(path), image)
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    assert int.from_bytes(data[16:20], "big") == 64 and int.from_bytes(data[20:24], "big") == 48
+    with pytest.raises(ValueError):
+        playful.save_png(str(path), image[:, :, 0])
+
+
 def test_threads_step_one_experiment_at_a_time_and_stay_deterministic():
     import threading
 

@@ -59,6 +59,11 @@ Body& ServoRobot::add_body(BodySpec spec) {
   return b;
 }
 
+void ServoRobot::add_geom(Body& body, GeomSpec spec) {
+  spec.group = group_;
+  world_->add_geom(body, spec);
+}
+
 Joint& ServoRobot::add_hinge(Body& a, Body* b, const Vec3& anchor, const Vec3& axis) {
   dof_ += 1;
   return world_->add_hinge(a, b, anchor, axis);

@@ -104,6 +104,10 @@ void WorldConfig::bind(ParamTable& table, const std::string& prefix) {
              "a body spinning faster than this counts as diverged");
   table.real(prefix + ".bounce_velocity", bounce_velocity, {0, 100}, "m/s",
              "slower contacts do not bounce");
+  table.real(prefix + ".overlap_tolerance", overlap_tolerance, {0, 1}, "m",
+             "shapes interpenetrating deeper than this at the start are an error");
+  table.flag(prefix + ".allow_overlap", allow_overlap,
+             "true: a start with interpenetrating shapes is a warning, not an error");
 }
 
 void Material::validate(const std::string& prefix) const { validate_bound(*this, prefix); }
@@ -360,6 +364,13 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
   dContact* contact = contact_buffer.data();
   const int n = dCollide(a, b, cfg.max_contacts, &contact[0].geom, sizeof(dContact));
   if (n <= 0) return;
+  // overlaps() asks only how deep the pair interpenetrates
+  if (probe) {
+    double depth = 0;
+    for (int i = 0; i < n; ++i) depth = std::max(depth, contact[i].geom.depth);
+    if (depth > probe_tolerance) probe->push_back({describe(a), describe(b), depth});
+    return;
+  }
 
   // the pair's surface: springs and dampers turned into erp and cfm for this step size
   const Material m = combine(ia.material, ib.material);
@@ -390,6 +401,51 @@ void World::Impl::collide(dGeomID a, dGeomID b) {
   // each body's flags: what it touched
   if (ba) static_cast<OdeBody*>(dBodyGetData(ba))->touching() |= ib.category;
   if (bb) static_cast<OdeBody*>(dBodyGetData(bb))->touching() |= ia.category;
+}
+
+std::string World::Impl::describe(dGeomID g) const {
+  // a body's shape by the body's name, a static one by its kind and place
+  if (dBodyID b = dGeomGetBody(g))
+    return "'" + static_cast<OdeBody*>(dBodyGetData(b))->name() + "'";
+  const GeomSpec& spec = info_of(g).spec;
+  if (spec.shape.kind == ShapeKind::plane) return "the ground";
+  static constexpr const char* kinds[] = {"box", "sphere", "capsule", "cylinder"};
+  const auto kind = static_cast<std::size_t>(spec.shape.kind);
+  const Vec3& at = spec.offset.position;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "a static %s at (%.3g, %.3g, %.3g) m",
+                kind < 4 ? kinds[kind] : "shape", at[0], at[1], at[2]);
+  return buf;
+}
+
+std::vector<Overlap> World::overlaps(double tolerance) const {
+  // one collision pass that records instead of making contacts
+  Impl& w = *impl_;
+  std::vector<Overlap> found;
+  w.probe = &found;
+  w.probe_tolerance = tolerance;
+  dSpaceCollide(w.space, &w, &Impl::near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(w.static_space), reinterpret_cast<dGeomID>(w.space), &w,
+                 &Impl::near_callback);
+  w.probe = nullptr;
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Overlap& x, const Overlap& y) { return x.depth > y.depth; });
+  return found;
+}
+
+std::vector<Overlap> World::check_start_overlaps() const {
+  const double tolerance = impl_->cfg.overlap_tolerance;
+  auto found = overlaps(tolerance);
+  if (found.empty() || impl_->cfg.allow_overlap) return found;
+  const Overlap& o = found.front();
+  char depth[32];
+  std::snprintf(depth, sizeof depth, "%.3f", o.depth);
+  throw InputError(
+      "the start: " + o.first + " and " + o.second + " interpenetrate " + depth +
+      " m (world.overlap_tolerance " + format_real(tolerance) + " m" +
+      (found.size() > 1 ? "; " + std::to_string(found.size() - 1) + " more pairs" : "") +
+      "): a body built through a wall or through itself. Move it, or "
+      "--set world.allow_overlap=true");
 }
 
 void World::add_step_hook(std::function<void()> hook) { impl_->hooks.push_back(std::move(hook)); }

@@ -109,6 +109,8 @@ struct World::Impl {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   /// the contacts of two geoms, filtered, with their combined material
   void collide(dGeomID a, dGeomID b);
+  /// a shape for a message: its body's name, or a static shape's kind and place
+  std::string describe(dGeomID g) const;
   /// throws DivergenceError when a body's state is not finite or too fast
   void check_divergence() const;
 
@@ -131,6 +133,8 @@ struct World::Impl {
   std::vector<std::pair<dBodyID, dBodyID>> ignored;  ///< pairs that never collide
   std::vector<std::pair<dBodyID, dBodyID>> joined_colliding;  ///< joined pairs that collide
   std::vector<dContact> contact_buffer;                       ///< max_contacts contacts, sized once
+  std::vector<Overlap>* probe = nullptr;  ///< set by overlaps(): collide records, makes nothing
+  double probe_tolerance = 0;             ///< the depth overlaps() reports from, m
 };
 
 /// the World's ODE-facing state (for code and tests of src/physics)

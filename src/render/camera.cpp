@@ -1,6 +1,7 @@
 // camera.cpp: view/projection maths and the fixed, follow and top-down camera rules.
 #include "playful/render/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,6 +10,46 @@ namespace playful::render {
 namespace {
 
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
+
+// the half of a shape's largest extent: the radius of a sphere around its centre that holds it
+double reach(const SceneShape& s) {
+  switch (s.kind) {
+    case ShapeKind::box:
+      return 0.5 * std::sqrt(dot(s.size, s.size));
+    case ShapeKind::sphere:
+      return s.size[0];
+    case ShapeKind::capsule:
+      return s.size[0] + 0.5 * s.size[1];
+    case ShapeKind::cylinder:
+      return std::hypot(s.size[0], 0.5 * s.size[1]);
+    case ShapeKind::plane:
+      return 0;
+  }
+  return 0;
+}
+
+// the bounding sphere of the robot's shapes (group > 0): its centre and radius; false for none
+bool robot_bounds(const Scene& scene, Vec3& centre, double& radius) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  bool any = false;
+  for (const auto& s : scene.shapes) {
+    if (s.group <= 0 || s.kind == ShapeKind::plane) continue;
+    const double r = reach(s);
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], s.pose.position[i] - r);
+      hi[i] = std::max(hi[i], s.pose.position[i] + r);
+    }
+    any = true;
+  }
+  if (!any) return false;
+  for (int i = 0; i < 3; ++i) centre[i] = 0.5 * (lo[i] + hi[i]);
+  const Vec3 half = sub(hi, centre);
+  radius = std::sqrt(dot(half, half));
+  return true;
+}
+
+// the room around a framed robot, as a fraction of the view's half height
+constexpr double kFrameMargin = 1.15;
 
 }  // namespace
 
@@ -63,21 +104,29 @@ const CameraPose& Camera::update(const Scene& scene, double sim_time_s) {
                {0, 1, 0}};
       break;
     case CameraMode::follow: {
-      // exponential smoothing of the focus: a first-order lag with time constant smoothing_s
+      // the target: the robot's bounding sphere, which must fit the vertical field of view
+      Vec3 focus = scene.focus;
+      double radius = 0;
+      robot_bounds(scene, focus, radius);
+      const double offset = std::hypot(config_.distance, config_.height);
+      const double fits = offset * std::sin(radians(config_.fov_deg) / 2);
+      const double scale = fits > 0 ? std::max(1.0, kFrameMargin * radius / fits) : 1.0;
+      // exponential smoothing of both: a first-order lag with time constant smoothing_s
       double dt = sim_time_s - last_time_s_;
       if (!primed_ || dt < 0 || config_.smoothing_s <= 0) {
-        smoothed_focus_ = scene.focus;
+        smoothed_focus_ = focus;
+        smoothed_scale_ = scale;
       } else {
         double a = 1.0 - std::exp(-dt / config_.smoothing_s);
-        for (int i = 0; i < 3; ++i) smoothed_focus_[i] += a * (scene.focus[i] - smoothed_focus_[i]);
+        for (int i = 0; i < 3; ++i) smoothed_focus_[i] += a * (focus[i] - smoothed_focus_[i]);
+        smoothed_scale_ += a * (scale - smoothed_scale_);
       }
-      // eye on a circle of the given distance around the smoothed focus, at the given height
+      // eye on a circle of the given distance around the smoothed focus, at the given height,
+      // both times the scale
       double az = radians(config_.azimuth_deg);
       const Vec3& f = smoothed_focus_;
-      pose_ = {{f[0] + config_.distance * std::cos(az), f[1] + config_.distance * std::sin(az),
-                f[2] + config_.height},
-               f,
-               {0, 0, 1}};
+      const double d = config_.distance * smoothed_scale_, h = config_.height * smoothed_scale_;
+      pose_ = {{f[0] + d * std::cos(az), f[1] + d * std::sin(az), f[2] + h}, f, {0, 0, 1}};
       break;
     }
   }

@@ -63,9 +63,12 @@ for entry in "${programs[@]}"; do
   exe=build/$name
   [ -f "$src" ] || { fail "CMakeLists.txt builds $name from $src, which the tutorial does not show"; continue; }
   [ -x "$exe" ] || { fail "$src did not build $exe"; continue; }
-  if grep -q 'sim::Program' "$src"; then
+  if grep -qE 'sim::Program|program_main' "$src"; then
     # a program with playful's command line
-    "$exe" --simtime 3s --quiet --frames --fps 1 --size 160x120 >/dev/null || { fail "$name exited with $?"; continue; }
+    # (a body built into its arena or itself stops here: exit 2, naming the two shapes)
+    "$exe" --simtime 3s --quiet --frames --fps 1 --size 160x120 --video >/dev/null 2>"$name.err" ||
+      { fail "$name exited with $?: $(cat "$name.err")"; continue; }
+    ! grep -q 'warning: the start' "$name.err" || fail "$name: $(cat "$name.err")"
     grep -q '"status": "ok"' "out/$name/summary.json" || fail "$name: status not ok"
     [ "$(wc -l < "out/$name/series.csv")" -gt 10 ] || fail "$name: series.csv too short"
     [ -f "out/$name/frames/frame_000000.png" ] || fail "$name: no frames"
@@ -77,6 +80,15 @@ for entry in "${programs[@]}"; do
   fi
 done
 [ -f out/my_robot/modes.csv ] || fail "my_robot: no modes.csv"
+# the outputs the tutorial lists ("ls out/NAME", then "# the names") are those the run wrote
+while IFS='|' read -r name listed; do
+  got=$(cd "out/$name" && ls | tr '\n' ' ')
+  want=$(tr -s ' ' '\n' <<<"$listed" | sort | tr '\n' ' ' | sed 's/^ //')
+  got=$(tr ' ' '\n' <<<"$got" | sort | tr '\n' ' ' | sed 's/^ //')
+  [ "$got" = "$want" ] || fail "the tutorial lists out/$name as '$want', the run wrote '$got'"
+done < <(awk '/^ls out\/[A-Za-z0-9_]+$/ { name = substr($2, 5); next }
+              name != "" && /^# / { sub(/^# /, ""); print name "|" $0 }
+              { name = "" }' "$doc")
 grep -q '"forward_m"' out/my_robot/summary.json || fail "my_robot: no forward_m metric"
 [ -f out/by_hand/brain.json ] || fail "by_hand: no brain.json"
 

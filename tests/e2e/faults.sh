@@ -34,7 +34,7 @@ startup_failure() {
   grep -q ffmpeg err2 || fail "startup: ffmpeg missing said: $(cat err2)"
   [ "$(sha256sum keep/series.csv keep/summary.json)" = "$before" ] ||
     fail "startup: the earlier run's series.csv or summary.json changed"
-  [ -z "$(ls keep | grep -v -e '^series.csv$' -e '^summary.json$' -e '^modes.csv$' -e '^playful.lock$')" ] ||
+  [ -z "$(ls keep | grep -v -e '^series.csv$' -e '^summary.json$' -e '^modes.csv$' -e '^.playful.lock$')" ] ||
     fail "startup: left $(ls keep | tr '\n' ' ')"
 }
 
@@ -85,7 +85,7 @@ two_runs() {
   "$bin/crawler" --quiet --simtime 20m --no-plots --out shared --seed 1 &
   local first=$! i
   # until the first holds the folder
-  for i in $(seq 100); do [ -s shared/playful.lock ] && break; sleep 0.05; done
+  for i in $(seq 100); do [ -s shared/.playful.lock ] && break; sleep 0.05; done
   crawler --simtime 2s --no-plots --out shared --seed 2 2>err6
   local code=$?
   kill -INT $first
@@ -104,8 +104,8 @@ rerun() {
   crawler --simtime 1s --no-plots --series-format csv.gz --out used --seed 2 ||
     fail "re-run: second run"
   local left
-  left=$(cd used && find . -mindepth 1 | sort | tr '\n' ' ')
-  [ "$left" = "./modes.csv ./notes.txt ./playful.lock ./series.csv.gz ./summary.json " ] ||
+  left=$(cd used && find . -mindepth 1 | LC_ALL=C sort | tr '\n' ' ')
+  [ "$left" = "./.playful.lock ./modes.csv ./notes.txt ./series.csv.gz ./summary.json " ] ||
     fail "re-run: the folder holds: $left"
   # resumed into the folder that holds its checkpoint: the checkpoint stays
   crawler --simtime 4s --checkpoint-every 2s --no-plots --out again >/dev/null

@@ -26,6 +26,21 @@ cmake --build "$scratch/build" -j 2 >/dev/null
 "$scratch/build/my_robot" --simtime 3s --quiet --out "$scratch/run" --no-plots
 grep -q '"status": "ok"' "$scratch/run/summary.json"
 test "$(wc -l < "$scratch/run/series.csv")" -gt 10
+# the outside program's replay carries three.js from the installed library alone: when the build
+# embedded it, the program names no file of the build's (the source tree may be gone)
+if [ -f "$build/web/node_modules/three/build/three.cjs" ] ||
+   [ -f "$source/build/web/node_modules/three/build/three.cjs" ]; then
+  env -u PLAYFUL_THREE_JS "$scratch/build/my_robot" --simtime 1s --quiet --no-plots --replay \
+    --out "$scratch/replay" 2>"$scratch/replay.err"
+  if grep -q 'three.js not found' "$scratch/replay.err"; then
+    echo "FAIL: the outside program's replay has no three.js: $(cat "$scratch/replay.err")"; exit 1
+  fi
+  test "$(stat -c %s "$scratch/replay/replay/three.js")" -gt 1000000
+  if grep -q 'node_modules/three' "$scratch/build/my_robot"; then
+    echo "FAIL: the outside program names the build's three.cjs"; exit 1
+  fi
+  echo "install: the outside program's replay has three.js embedded"
+fi
 # the Python package, when the build has it, imports from the prefix and steps an experiment
 module=
 if [ -d "$build/python/playful" ]; then

@@ -230,6 +230,52 @@ TEST(World, NonCollidingGeomFallsThrough) {
   EXPECT_LT(b.position()[2], -1.0);
 }
 
+TEST(World, OverlapsFindShapesBuiltIntoEachOtherAndChangeNothing) {
+  // a ball sunk 0.2 m into the block, one resting on the ground 5 mm deep, and two joined balls
+  // overlapping: only the first pair counts, and looking changes no state
+  WorldConfig cfg;
+  World w(cfg);
+  w.add_ground();
+  add_block(w);
+  w.add_body(sphere_spec(0.1, 0.4, "sunk"));  // the block's top is at 0.5
+  BodySpec rest = sphere_spec(0.1, 0.095, "resting");
+  rest.pose.position = {3, 0, 0.095};
+  w.add_body(rest);
+  BodySpec j1 = sphere_spec(0.2, 1, "joined_a"), j2 = sphere_spec(0.2, 1, "joined_b");
+  j1.pose.position = {-3, 0, 1};
+  j2.pose.position = {-2.7, 0, 1};
+  Body& a = w.add_body(j1);
+  Body& b = w.add_body(j2);
+  w.add_ball(a, &b, {-2.85, 0, 1});
+  const auto before = w.state_hash();
+  const auto found = w.overlaps(0.01);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].second, "'sunk'");
+  EXPECT_EQ(found[0].first, "a static box at (0, 0, 0.25) m");
+  EXPECT_NEAR(found[0].depth, 0.2, 1e-9);
+  EXPECT_EQ(w.state_hash(), before);
+  EXPECT_EQ(w.last_contacts(), 0);
+  // the start check throws InputError naming the pair, unless overlaps are allowed
+  try {
+    w.check_start_overlaps();
+    ADD_FAILURE() << "no error for a body built into the block";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'sunk'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("world.allow_overlap=true"), std::string::npos);
+  }
+  cfg.allow_overlap = true;
+  World allowed(cfg);
+  allowed.add_ground();
+  add_block(allowed);
+  allowed.add_body(sphere_spec(0.1, 0.4, "sunk"));
+  EXPECT_EQ(allowed.check_start_overlaps().size(), 1u);
+  // the resting ball alone, 5 mm deep, is within the tolerance
+  World fine;
+  fine.add_ground();
+  fine.add_body(rest);
+  EXPECT_TRUE(fine.check_start_overlaps().empty());
+}
+
 TEST(World, ExportsVisibleShapesWithPoses) {
   World w;
   w.add_ground();

@@ -138,6 +138,48 @@ TEST(Camera, NoSmoothingFollowsExactly) {
   EXPECT_EQ(camera.update(scene, 0.01).target, scene.focus);
 }
 
+TEST(Camera, FollowFramesTheWholeRobot) {
+  // a robot 8 m long (two spheres of 0.1 m at x = -4 and 4): the camera looks at its middle and
+  // backs off until the bounding sphere fits the vertical field of view; a small robot keeps
+  // the configured offset
+  CameraConfig c;
+  c.smoothing_s = 0;
+  c.distance = 3;
+  c.height = 1;
+  c.azimuth_deg = 90;
+  c.fov_deg = 45;
+  Camera camera(c);
+  Scene scene;
+  scene.focus = {4, 0, 0.1};  // the main body: one end
+  SceneShape ball;
+  ball.kind = ShapeKind::sphere;
+  ball.size = {0.1, 0, 0};
+  ball.group = 1;
+  for (double x : {-4.0, 4.0}) {
+    ball.pose.position = {x, 0, 0.1};
+    scene.shapes.push_back(ball);
+  }
+  SceneShape wall = ball;  // the environment does not count
+  wall.group = 0;
+  wall.pose.position = {30, 0, 0};
+  scene.shapes.push_back(wall);
+  const CameraPose& p = camera.update(scene, 0);
+  EXPECT_NEAR(p.target[0], 0, 1e-12);
+  EXPECT_NEAR(p.target[2], 0.1, 1e-12);
+  const Vec3 to = sub(p.eye, p.target);
+  const double eye_distance = std::sqrt(dot(to, to));
+  const double radius = std::hypot(4.1, 0.1);
+  EXPECT_GE(eye_distance * std::sin(std::numbers::pi / 8), radius);
+  // the eye stays on the configured line of sight: the ratio of height to distance holds
+  EXPECT_NEAR(to[2] / to[1], 1.0 / 3.0, 1e-12);
+  // a robot of 0.2 m fits at the configured offset
+  scene.shapes.resize(1);
+  scene.shapes[0].pose.position = {1, 2, 0.1};
+  const CameraPose& q = camera.update(scene, 0.01);
+  EXPECT_NEAR(q.eye[1], 2 + 3, 1e-9);
+  EXPECT_NEAR(q.eye[2], 0.1 + 1, 1e-9);
+}
+
 TEST(Camera, TopDownLooksStraightDown) {
   CameraConfig c;
   c.mode = CameraMode::top;

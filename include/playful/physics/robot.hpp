@@ -70,6 +70,9 @@ class ServoRobot : public Robot {
   // building
   /// adds a body (spec.group is set to the robot's); the first added is the main body unless set
   Body& add_body(BodySpec spec);
+  /// adds a massless shape fixed to one of the robot's bodies (spec.offset relative to the body;
+  /// spec.group is set to the robot's)
+  void add_geom(Body& body, GeomSpec spec);
   /// chooses the main body
   void set_main_body(Body& body) { main_ = &body; }
   /// adds a leg's last segment to feet(), in the order of the legs

@@ -34,6 +34,11 @@ struct WorldConfig {
   double max_speed = 200;         ///< divergence bound on any body's linear speed, m/s
   double max_angular_speed = 2000;  ///< divergence bound on any body's angular speed, rad/s
   double bounce_velocity = 0.01;    ///< a bouncy contact slower than this does not bounce, m/s
+  /// two shapes that may touch and interpenetrate deeper than this at the start are an error
+  /// (Experiment checks it), m
+  double overlap_tolerance = 0.01;
+  /// false: such a start is an error (exit 2); true: a warning
+  bool allow_overlap = false;
   /// throws InputError naming the first bad member (its full key under `prefix`)
   void validate(const std::string& prefix = "world") const;
   /// declares every member in `table` under "<prefix>.<member>"
@@ -99,6 +104,13 @@ struct GeomSpec {
   std::uint32_t category = category::robot;  ///< what this geom is
   std::uint32_t mask = category::all;        ///< what it may touch
   int group = 0;                             ///< scene tag (0 environment, > 0 a robot)
+};
+
+/// Two shapes that interpenetrate, as World::overlaps finds them.
+struct Overlap {
+  std::string first;   ///< the first shape: its body's name, or a static shape and its place
+  std::string second;  ///< the second shape, likewise
+  double depth = 0;    ///< how deep they interpenetrate, m
 };
 
 /// A rigid body made of one main shape, centred on it, which gives its mass distribution.
@@ -336,6 +348,14 @@ class World {
   const WorldConfig& config() const;
   /// contact joints made in the last step
   int last_contacts() const;
+  /// The pairs of shapes that would collide in the next step (by the same filters: joined
+  /// bodies, ignored pairs, categories) and interpenetrate deeper than `tolerance` m, deepest
+  /// first. Changes nothing in the world.
+  std::vector<Overlap> overlaps(double tolerance) const;
+  /// Checks that no two shapes interpenetrate deeper than config().overlap_tolerance: a body
+  /// built through a wall or through itself. Throws InputError naming the deepest pair, or with
+  /// allow_overlap returns them (the caller warns); else returns none.
+  std::vector<Overlap> check_start_overlaps() const;
 
   // reading
   /// every body, in creation order

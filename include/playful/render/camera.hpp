@@ -35,8 +35,11 @@ class Camera {
   explicit Camera(const CameraConfig& config = {});
 
   /// Moves the camera for a frame of `scene` at simulated time `sim_time_s` (s) and returns its
-  /// pose. The follow mode smooths the focus with the elapsed simulated time; the first call after
-  /// construction or reset(), and a call with an earlier time, jump straight to the focus.
+  /// pose. The follow mode keeps the robot's shapes (group > 0) in view: it looks at the centre
+  /// of their bounding box (scene.focus when there are none) and moves back along its line of
+  /// sight when the box does not fit at `distance` and `height`. It smooths both with the elapsed
+  /// simulated time; the first call after construction or reset(), and a call with an earlier
+  /// time, jump straight to them.
   const CameraPose& update(const Scene& scene, double sim_time_s);
 
   /// The pose of the last update (or the initial one).
@@ -66,6 +69,7 @@ class Camera {
   CameraConfig config_;
   CameraPose pose_;
   Vec3 smoothed_focus_{0, 0, 0};
+  double smoothed_scale_ = 1.0;  // how far back the follow camera is, times its configured offset
   double last_time_s_ = 0.0;
   bool primed_ = false;
 };

@@ -1,5 +1,5 @@
 // run_folder.hpp (internal): a run owns its output folder. One program at a time writes into a
-// folder (the lock, playful.lock); a new run clears what an earlier run wrote there once every
+// folder (the lock, .playful.lock); a new run clears what an earlier run wrote there once every
 // start-up check has passed, so that the folder never mixes two runs (docs/reliability.md).
 #pragma once
 
@@ -10,9 +10,9 @@
 namespace playful::sim {
 
 /// The name of the lock file in a run's folder.
-inline constexpr const char* kRunLockName = "playful.lock";
+inline constexpr const char* kRunLockName = ".playful.lock";
 
-/// An exclusive flock on `<folder>/playful.lock`, held until destroyed (or the process ends).
+/// An exclusive flock on `<folder>/.playful.lock`, held until destroyed (or the process ends).
 /// The file holds the holder's process id, for the message of the run refused.
 class RunLock {
  public:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -46,6 +47,10 @@ Experiment::Experiment(physics::World& world, physics::Robot& robot,
   cfg_.validate();
   check_controller_sizes(controller, robot);
   find_capabilities();
+  // a body built through a wall or through itself is an error (a warning when allowed)
+  for (const auto& o : world_.check_start_overlaps())
+    std::fprintf(stderr, "warning: the start: %s and %s interpenetrate %.3f m\n", o.first.c_str(),
+                 o.second.c_str(), o.depth);
   // hold the robot at the start if asked
   if (cfg_.hold_time > 0) {
     robot_.hold(true);

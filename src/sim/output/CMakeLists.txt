@@ -17,14 +17,21 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/cmake/EmbedWeb.cmake
   COMMENT "Embedding the replay viewer")
 target_sources(playful_output PRIVATE ${PLAYFUL_REPLAY_WEB})
-# three.js' CommonJS build, copied into every replay; scripts/install-web.sh installs it, into
-# this build folder's web/ or the source tree's build/web ($PLAYFUL_THREE_JS overrides it at run
-# time)
+# three.js' CommonJS build, copied into every replay. scripts/install-web.sh installs it, into
+# this build folder's web/ or the source tree's build/web. Found at configure time, it is
+# embedded into the library (three_js.cpp, with the assembler's .incbin), so that an installed
+# program needs no source tree; else the replay asks for $PLAYFUL_THREE_JS at run time.
 set(three_js "${PROJECT_BINARY_DIR}/web/node_modules/three/build/three.cjs")
 if(NOT EXISTS "${three_js}")
   set(three_js "${PROJECT_SOURCE_DIR}/build/web/node_modules/three/build/three.cjs")
 endif()
 set(PLAYFUL_THREE_JS "${three_js}"
-    CACHE FILEPATH "three.js' CommonJS build that --replay copies (build/three.cjs of npm's three)")
-set_property(SOURCE replay.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-             PLAYFUL_THREE_JS="${PLAYFUL_THREE_JS}")
+    CACHE FILEPATH "three.js' CommonJS build that --replay embeds (build/three.cjs of npm's three)")
+if(EXISTS "${PLAYFUL_THREE_JS}")
+  set_property(SOURCE three_js.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               PLAYFUL_THREE_JS_FILE="${PLAYFUL_THREE_JS}")
+  set_property(SOURCE three_js.cpp APPEND PROPERTY OBJECT_DEPENDS "${PLAYFUL_THREE_JS}")
+else()
+  message(STATUS "three.js not found at ${PLAYFUL_THREE_JS}: replays need $PLAYFUL_THREE_JS "
+                 "(scripts/install-web.sh installs it)")
+endif()

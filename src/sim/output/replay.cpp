@@ -32,15 +32,13 @@
 #include "playful/sim/output/recorder.hpp"
 #include "sim/output/replay_writer.hpp"
 
-#ifndef PLAYFUL_THREE_JS
-#define PLAYFUL_THREE_JS ""
-#endif
-
 namespace playful::sim {
 
 // the viewer's page and script (replay_web.cpp, generated from web/ at build time)
 extern const char* const kReplayIndexHtml;
 extern const char* const kReplayViewerJs;
+// three.js as the build embedded it (three_js.cpp), or empty
+std::string_view embedded_three_js();
 
 namespace {
 
@@ -152,12 +150,15 @@ nlohmann::json shape_json(const SceneShape& s, bool with_pose) {
   return j;
 }
 
-// three.js' CommonJS build: $PLAYFUL_THREE_JS, else where the build installed it
-std::filesystem::path find_three_js() {
+// three.js' CommonJS build: the file $PLAYFUL_THREE_JS names, else the one the build embedded;
+// empty when neither is there
+std::string three_js_source() {
   const char* env = std::getenv("PLAYFUL_THREE_JS");
-  const std::filesystem::path p = env && *env ? env : PLAYFUL_THREE_JS;
-  std::error_code ec;
-  return !p.empty() && std::filesystem::is_regular_file(p, ec) ? p : std::filesystem::path();
+  if (env && *env) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(env, ec) ? base::read_file(env) : std::string();
+  }
+  return std::string(embedded_three_js());
 }
 
 }  // namespace
@@ -257,12 +258,12 @@ ReplayWriter::ReplayWriter(const Experiment& e, std::filesystem::path folder, do
   packed_.assign(deflateBound(&deflater_->z, static_cast<uLong>(raw_.size())), 0);
   text_.reserve(packed_.size() / 3 * 4 + 64);
   std::filesystem::create_directories(folder_ / "chunks");
-  three_ = find_three_js();
+  three_ = three_js_source();
   if (three_.empty())
-    std::cerr << "warning: --replay: three.js not found (scripts/install-web.sh installs it, or "
-                 "set PLAYFUL_THREE_JS to three's build/three.cjs); the replay is written, but "
-                 "its page draws no 3-D scene until that file is copied into replay/ as "
-                 "three.js\n";
+    std::cerr << "warning: --replay: three.js not found (this build has none embedded: "
+                 "scripts/install-web.sh installs it before the build, or set PLAYFUL_THREE_JS "
+                 "to three's build/three.cjs); the replay is written, but its page draws no 3-D "
+                 "scene until that file is copied into replay/ as three.js\n";
   start_time_ = e.time();
   next_ = e.time();
 }
@@ -435,9 +436,8 @@ void ReplayWriter::finish(const std::filesystem::path& modes_csv) {
   base::write_file_atomically(folder_ / "viewer.js", kReplayViewerJs);
   // three.js' CommonJS build wrapped into a plain script that sets window.THREE
   if (!three_.empty())
-    base::write_file_atomically(
-        folder_ / "three.js",
-        "(function (exports) {\n" + base::read_file(three_) + "\n})(window.THREE = {});\n");
+    base::write_file_atomically(folder_ / "three.js",
+                                "(function (exports) {\n" + three_ + "\n})(window.THREE = {});\n");
 }
 
 // ---- the reader

@@ -79,7 +79,7 @@ class ReplayWriter : public StepObserver {
   std::vector<std::uint8_t> packed_;    // after, sized once
   std::string text_;                    // its JavaScript file, reserved once
   std::unique_ptr<Deflater> deflater_;  // zlib's compressor, made once
-  std::filesystem::path three_;         // three.js' CommonJS build, empty when missing
+  std::string three_;                   // three.js' CommonJS build, empty when missing
   bool finished_ = false;
   bool has_ground_ = true;
 };
