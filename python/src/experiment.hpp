@@ -95,7 +95,8 @@ class PyExperiment {
         }
       } catch (const physics::DivergenceError& d) {
         // the world's message names the body and the time
-        fault = StepDiverged{d.what(), d.time(), d.body()};
+        fault = StepDiverged{d.what(), d.time(),
+                             d.body().empty() ? std::nullopt : std::optional(d.body())};
       } catch (const NumericalError& d) {
         fault = StepDiverged{"t = " + format_real(e().time()) + " s: " + d.what(), e().time(),
                              std::nullopt};

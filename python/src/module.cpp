@@ -126,7 +126,7 @@ PYBIND11_MODULE(_playful, m) {
     } catch (const InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const physics::DivergenceError& d) {
-      set_diverged({d.what(), d.time(), d.body()});
+      set_diverged({d.what(), d.time(), d.body().empty() ? std::nullopt : std::optional(d.body())});
     } catch (const NumericalError& d) {
       set_diverged({d.what(), std::nan(""), std::nullopt});
     }

@@ -9,7 +9,8 @@ void CrawlerConfig::bind(ParamTable& table, const std::string& prefix) {
   table.real(prefix + ".radius", radius, Range::positive(1), "m", "capsule radius of each segment");
   table.real(prefix + ".length", length, Range::positive(5), "m",
              "straight length of each segment");
-  table.real(prefix + ".mass", mass, Range::positive(100), "kg", "mass of each segment");
+  // below a gram the servos' torque on the segments' tiny inertia is beyond what ODE integrates
+  table.real(prefix + ".mass", mass, {0.001, 100}, "kg", "mass of each segment");
   table.real(prefix + ".range", range, Range::positive(2.5), "rad", "hinge servo range is +-range");
   table.real(prefix + ".power", power, Range::positive(1e4), "N m", "servo torque limit");
   table.real(prefix + ".damping", damping, {0, 100}, "N m s/rad", "servo viscous damping");

@@ -15,7 +15,7 @@ struct CrawlerConfig {
   double radius = 0.1;
   /// straight length of each capsule (the caps add a radius at each end), m
   double length = 0.4;
-  /// mass of each segment, kg
+  /// mass of each segment, kg (at least 0.001: lighter segments are beyond what ODE integrates)
   double mass = 0.2;
   /// each hinge's servo range is [-range, range] about straight, rad
   double range = 1.0;

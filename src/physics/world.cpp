@@ -4,7 +4,10 @@
 // checkpoints in world_state.cpp, the ODE-facing declarations in world_ode.hpp.
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
+#include <new>
 #include <sstream>
 
 #include "world_ode.hpp"
@@ -17,10 +20,40 @@ namespace {
 std::mutex ode_mutex;
 int ode_users = 0;
 
+// the ode objects of the worlds a fault left half way through a step, never destroyed
+struct FaultedWorld {
+  dWorldID world;
+  dSpaceID space;
+  dSpaceID static_space;
+  dJointGroupID contacts;
+  dThreadingImplementationID threading;
+};
+std::vector<FaultedWorld> faulted_worlds;
+
+// ode's message as one line, thrown: ode aborts when its error or debug handler returns
+[[noreturn]] void throw_ode_fault(const char* kind, int number, const char* format, va_list args) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, args);
+  std::string what = std::string("ODE ") + kind + " " + std::to_string(number) + ": " + text;
+  std::replace(what.begin(), what.end(), '\n', ' ');
+  throw OdeFault(what);
+}
+
+void on_ode_error(int number, const char* format, va_list args) {
+  throw_ode_fault("error", number, format, args);
+}
+
+void on_ode_debug(int number, const char* format, va_list args) {
+  throw_ode_fault("internal error", number, format, args);
+}
+
 void acquire_ode() {
   std::lock_guard<std::mutex> lock(ode_mutex);
   if (ode_users++ == 0) dInitODE2(0);
   dAllocateODEDataForThread(dAllocateMaskAll);
+  // the handlers are process-wide too, and stay after dCloseODE
+  dSetErrorHandler(&on_ode_error);
+  dSetDebugHandler(&on_ode_debug);
 }
 
 void release_ode() {
@@ -183,6 +216,14 @@ World::Impl::Impl(const WorldConfig& config, std::uint64_t seed) : cfg(config) {
   cfg.validate();
   acquire_ode();
   world = dWorldCreate();
+  threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!threading) {
+    dWorldDestroy(world);
+    release_ode();
+    throw std::bad_alloc();
+  }
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                       threading);
   // simple spaces: their collide allocates nothing (the hash space grows a vector every call), and
   // the quadratic bounding-box test is cheap for the few tens of geoms of a robot. The ground and
   // the static obstacles have a space of their own, collided only against the bounding box of the
@@ -206,10 +247,18 @@ World::Impl::~Impl() {
   joints.clear();
   body_list.clear();
   bodies.clear();
-  dJointGroupDestroy(contacts);
-  dSpaceDestroy(space);
-  dSpaceDestroy(static_space);
-  dWorldDestroy(world);
+  if (faulted) {
+    // ode left a step half way (a space locked, the step's jobs queued): destroying what it holds
+    // would assert, so the handles are kept, reachable, until the process ends
+    std::lock_guard<std::mutex> lock(ode_mutex);
+    faulted_worlds.push_back({world, space, static_space, contacts, threading});
+  } else {
+    dJointGroupDestroy(contacts);
+    dSpaceDestroy(space);
+    dSpaceDestroy(static_space);
+    dWorldDestroy(world);
+    dThreadingFreeImplementation(threading);
+  }
   geoms.clear();
   release_ode();
 }
@@ -396,25 +445,32 @@ void World::add_step_hook(std::function<void()> hook) { impl_->hooks.push_back(s
 
 void World::step() {
   Impl& w = *impl_;
+  if (w.faulted) throw DivergenceError(w.fault, w.time, w.culprit);
   // this world's random state (ode's is global) in, for the solver's constraint shuffling
   dRandSetSeed(w.rand_state);
 
-  // servos
-  for (const auto& s : w.servos) s->update();
-  for (const auto& hook : w.hooks) hook();
+  // ode's fatal reports inside the step (an assertion on a state it cannot integrate) come as an
+  // OdeFault, which ends the run as diverged
+  try {
+    // servos
+    for (const auto& s : w.servos) s->update();
+    for (const auto& hook : w.hooks) hook();
 
-  // collision and contacts, the contact flags made anew
-  w.last_contacts = 0;
-  for (const auto& b : w.bodies) b->touching() = 0;
-  dSpaceCollide(w.space, &w, &Impl::near_callback);
-  dSpaceCollide2(reinterpret_cast<dGeomID>(w.static_space), reinterpret_cast<dGeomID>(w.space), &w,
-                 &Impl::near_callback);
+    // collision and contacts, the contact flags made anew
+    w.last_contacts = 0;
+    for (const auto& b : w.bodies) b->touching() = 0;
+    dSpaceCollide(w.space, &w, &Impl::near_callback);
+    dSpaceCollide2(reinterpret_cast<dGeomID>(w.static_space), reinterpret_cast<dGeomID>(w.space),
+                   &w, &Impl::near_callback);
 
-  // integration
-  if (w.cfg.stepper == Stepper::step)
-    dWorldStep(w.world, w.cfg.timestep);
-  else
-    dWorldQuickStep(w.world, w.cfg.timestep);
+    // integration
+    if (w.cfg.stepper == Stepper::step)
+      dWorldStep(w.world, w.cfg.timestep);
+    else
+      dWorldQuickStep(w.world, w.cfg.timestep);
+  } catch (const OdeFault& fault) {
+    w.fail_step(fault);
+  }
   dJointGroupEmpty(w.contacts);
   w.rand_state = dRandGetSeed();
   w.time += w.cfg.timestep;
@@ -437,16 +493,51 @@ void World::Impl::check_divergence() const {
 
     // the message names the body, the time and what went wrong
     std::ostringstream os;
-    os << "body '" << body->name() << "' diverged at t = " << time << " s: ";
-    if (!ok_values)
-      os << "its state is not finite";
-    else if (speed > cfg.max_speed)
-      os << "linear speed " << speed << " m/s exceeds world.max_speed " << cfg.max_speed;
-    else
-      os << "angular speed " << spin << " rad/s exceeds world.max_angular_speed "
-         << cfg.max_angular_speed;
+    os << "body '" << body->name() << "' diverged at t = " << time << " s: " << fault_of(*body);
     throw DivergenceError(os.str(), time, body->name());
   }
+}
+
+std::string World::Impl::fault_of(const OdeBody& body) const {
+  const dReal* p = dBodyGetPosition(body.id);
+  const dReal* r = dBodyGetRotation(body.id);
+  const dReal* v = dBodyGetLinearVel(body.id);
+  const dReal* w = dBodyGetAngularVel(body.id);
+  if (!(finite(p, 3) && finite(r, 12) && finite(v, 3) && finite(w, 3)))
+    return "its state is not finite";
+  std::ostringstream os;
+  const double speed = norm(vec(v));
+  const double spin = norm(vec(w));
+  if (speed > cfg.max_speed)
+    os << "linear speed " << speed << " m/s exceeds world.max_speed " << cfg.max_speed;
+  else if (spin > cfg.max_angular_speed)
+    os << "angular speed " << spin << " rad/s exceeds world.max_angular_speed "
+       << cfg.max_angular_speed;
+  return os.str();
+}
+
+void World::Impl::fail_step(const OdeFault& error) {
+  // the step counts, as a step that diverged does; ode's objects are not touched again
+  faulted = true;
+  time += cfg.timestep;
+  ++steps;
+  // the first body whose state went bad is the one at fault; ode's message says the rest
+  std::string reason;
+  for (const auto& body : bodies) {
+    reason = fault_of(*body);
+    if (!reason.empty()) {
+      culprit = body->name();
+      break;
+    }
+  }
+  std::ostringstream os;
+  if (!culprit.empty())
+    os << "body '" << culprit << "' diverged at t = " << time << " s: " << reason << "; ";
+  else
+    os << "the world diverged at t = " << time << " s: ";
+  os << error.what();
+  fault = os.str();
+  throw DivergenceError(fault, time, culprit);
 }
 
 void World::export_scene(Scene& scene) const {

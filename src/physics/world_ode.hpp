@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -46,6 +47,18 @@ inline bool finite(const dReal* v, int n) {
     if (!std::isfinite(v[i])) return false;
   return true;
 }
+
+/// A fault ODE reported through its error or debug handler: an internal assertion (its "ODE
+/// INTERNAL ERROR"), a bad argument to one of its functions, a failed allocation. ODE aborts the
+/// process when such a handler returns, so the handlers every World installs as it takes ODE's
+/// init throw this instead, through ODE's own frames (libode is C++, built with unwind tables and
+/// exceptions). World::step turns it into a DivergenceError. ODE's message handler stays its own:
+/// a message is not fatal, ODE goes on after it (an LCP the dense stepper cannot solve exactly).
+class OdeFault : public NumericalError {
+ public:
+  /// ODE's message, as "ODE <kind> <number>: <text>" on one line
+  explicit OdeFault(const std::string& what) : NumericalError(what) {}
+};
 
 /// A Body as a World makes it: with its ODE body.
 struct OdeBody final : Body {
@@ -111,9 +124,24 @@ struct World::Impl {
   void collide(dGeomID a, dGeomID b);
   /// throws DivergenceError when a body's state is not finite or too fast
   void check_divergence() const;
+  /// what is wrong with a body's state: not finite, or faster than the speed bounds (with the
+  /// speed and the bound); empty when nothing is
+  std::string fault_of(const OdeBody& body) const;
+  /// ODE stopped inside a step with `error`: counts the step, marks the world faulted and throws
+  /// DivergenceError naming the time, the first body whose state is bad (if any) and ODE's
+  /// message
+  [[noreturn]] void fail_step(const OdeFault& error);
 
-  WorldConfig cfg;                                   ///< the configuration, validated
-  dWorldID world = nullptr;                          ///< the ODE world
+  WorldConfig cfg;           ///< the configuration, validated
+  dWorldID world = nullptr;  ///< the ODE world
+  /// the world's own self-threaded implementation of ODE's step jobs (ODE's global default would
+  /// keep the jobs of a step a fault broke off, and run them in the next world's step)
+  dThreadingImplementationID threading = nullptr;
+  /// ODE failed inside a step (fail_step): the world neither steps nor restores again, and its ODE
+  /// objects, which ODE left half way through the step, are never destroyed (that would assert)
+  bool faulted = false;
+  std::string fault;                                 ///< the faulted step's DivergenceError message
+  std::string culprit;                               ///< the body it named (empty: none)
   dSpaceID space = nullptr;                          ///< the bodies' geoms
   dSpaceID static_space = nullptr;                   ///< the ground and static obstacles
   dJointGroupID contacts = nullptr;                  ///< this step's contact joints

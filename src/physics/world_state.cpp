@@ -76,6 +76,9 @@ void World::restore(const WorldState& s) {
   const auto& geoms = w.geoms;
   // check everything before changing anything
   auto fail = [](const std::string& what) { throw InputError("world state: " + what); };
+  if (w.faulted)
+    fail("ODE failed inside this world's step at t = " + format_real(w.time) +
+         " s, and it cannot take a state again (a new world can)");
   if (s.bodies.size() != bodies.size())
     fail(std::to_string(s.bodies.size()) + " bodies, the world has " +
          std::to_string(bodies.size()));
@@ -106,6 +109,23 @@ void World::restore(const WorldState& s) {
                       b.quaternion[2] * b.quaternion[2] + b.quaternion[3] * b.quaternion[3];
     if (std::abs(qq - 1) > 1e-6)
       fail("body '" + b.name + "' has a quaternion that is not of unit length");
+    // absurd values that are finite: far beyond any run, or faster than the world lets a body be
+    for (double p : b.position)
+      if (std::abs(p) > kMaxRestoredPosition)
+        fail("body '" + b.name + "' is at " + format_real(p) + " m, beyond " +
+             format_real(kMaxRestoredPosition) + " m from the origin");
+    for (std::size_t k = 0; k < 12; ++k)
+      if (k % 4 != 3 && std::abs(b.rotation[k]) > 1 + 1e-5)
+        fail("body '" + b.name + "' has a rotation entry " + format_real(b.rotation[k]) +
+             " beyond 1");
+    const double speed = norm(b.linear_velocity);
+    if (speed > w.cfg.max_speed)
+      fail("body '" + b.name + "' has linear speed " + format_real(speed) +
+           " m/s beyond world.max_speed " + format_real(w.cfg.max_speed));
+    const double spin = norm(b.angular_velocity);
+    if (spin > w.cfg.max_angular_speed)
+      fail("body '" + b.name + "' has angular speed " + format_real(spin) +
+           " rad/s beyond world.max_angular_speed " + format_real(w.cfg.max_angular_speed));
   }
   for (double t : s.servo_targets)
     if (!(t >= -1 && t <= 1)) fail("servo target " + format_real(t) + " is not in [-1, 1]");

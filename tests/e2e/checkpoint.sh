@@ -7,7 +7,9 @@
 # - a resumed run writes its series in the format asked for (--series-format csv.gz);
 # - SIGTERM ends a long run cleanly: exit 130, status "interrupted", complete series.csv (and a
 #   whole series.csv.gz with --series-format csv.gz);
-# - absurd servo power blows the world up: exit 3, time and body named, outputs complete.
+# - absurd servo power blows the world up: exit 3, time and body named, outputs complete;
+# - masses and a checkpoint that ODE cannot integrate (it aborted the process) end with exit 2 or
+#   3 and one line.
 #   checkpoint.sh BIN_DIR SCRATCH_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd) scratch=$2
@@ -142,6 +144,31 @@ err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set brain.kind=sine 
 [[ $err == error:*crawler.segment*"t = "* ]] && pass || fail "absurd power message: $err"
 grep -q '"status": "diverged"' boom/summary.json 2>/dev/null && pass || fail "absurd power summary"
 complete boom
+
+# values ODE cannot integrate, which stopped the process inside ODE (SIGABRT, exit 134, only
+# series.csv.part left): a range that excludes them (exit 2, one line naming the value, no
+# output), or a divergence (exit 3, one line, summary.json with status diverged, outputs complete)
+expect_stopped() {
+  local name=$1 needle=$2; shift 2
+  rm -rf "$name"
+  local err code
+  err=$("$prog" "${run[@]}" --simtime 10s --out "$name" "$@" 2>&1 >/dev/null); code=$?
+  if [ "$(printf '%s\n' "$err" | grep -c '^error:')" -ne 1 ]; then fail "$* -> exit $code, not one error line: $err"; return; fi
+  case $code in
+    2) [[ $err == error:*"$needle"* ]] || { fail "$* -> '$err' does not name '$needle'"; return; }
+       [ -e "$name" ] && { fail "$* -> exit 2 left output behind"; return; }
+       pass ;;
+    3) grep -q '"status": "diverged"' "$name/summary.json" 2>/dev/null || { fail "$* -> exit 3 without a diverged summary"; return; }
+       complete "$name" ;;
+    *) fail "$* -> exit $code, expected 2 or 3 ($err)" ;;
+  esac
+}
+expect_stopped microgram crawler.mass --set world.stepper=step --set crawler.mass=1e-9
+expect_stopped picogram crawler.mass --set world.stepper=step --set crawler.mass=1e-12
+# a checkpoint edited to put a body at 1e308 m
+sed '/"position": \[/{n;s/^\( *\)[^,]*,/\11e308,/;:a;n;ba}' $cp > far_away.json
+grep -q '^ *1e308,$' far_away.json && pass || fail "far_away.json: the edit did not take"
+expect_stopped far_away 1e+308 --resume far_away.json
 
 echo "checkpoint: $passes passed, $failures failed"
 [ $failures -eq 0 ]

@@ -193,12 +193,13 @@ TEST(CrawlerConfig, ValidateAndBind) {
   EXPECT_DOUBLE_EQ(c.power, 2.5);
   t.set("crawler.mode", "pid");
   EXPECT_EQ(c.mode, ServoMode::pid);
-  c.mass = 0;
+  // below a gram ODE cannot integrate the segments under their servos
+  c.mass = 1e-9;
   try {
     c.validate();
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "crawler.mass: 0 is out of range (0, 100]");
+    EXPECT_STREQ(e.what(), "crawler.mass: 1e-09 is out of range [0.001, 100]");
   }
   World w;
   EXPECT_THROW(Crawler(w, c), InputError);

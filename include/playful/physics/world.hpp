@@ -241,7 +241,8 @@ class Servo {
   double implicit_;  // the pid damper's implicit factor 1 + damping x timestep / inertia
 };
 
-/// A numerical blow-up detected in a step: non-finite state or a speed beyond the bound.
+/// A numerical blow-up detected in a step: non-finite state, a speed beyond the bound, or ODE
+/// failing inside the step (its internal error, which it would otherwise abort the process on).
 class DivergenceError : public NumericalError {
  public:
   /// message, simulated time (s) and the name of the body at fault
@@ -249,7 +250,7 @@ class DivergenceError : public NumericalError {
       : NumericalError(what), time_(time), body_(std::move(body)) {}
   /// simulated time of the fault, s
   double time() const { return time_; }
-  /// name of the body at fault
+  /// name of the body at fault (empty when ODE failed and no body's state is bad)
   const std::string& body() const { return body_; }
 
  private:
@@ -267,6 +268,11 @@ struct BodyState {
   Vec3 linear_velocity{};              ///< m/s
   Vec3 angular_velocity{};             ///< rad/s, world frame
 };
+
+/// The farthest from the origin, on any axis, that World::restore puts a body, m: a state beyond
+/// it (a hand-edited checkpoint's 1e308, say) is rejected as bad input before ODE, whose collision
+/// and integration would overflow, sees it.
+inline constexpr double kMaxRestoredPosition = 1e6;
 
 /// Everything in a World that changes while it runs (for checkpoints). Joints carry no state of
 /// their own between steps; contact joints live for one step only.
@@ -326,7 +332,8 @@ class World {
 
   // stepping
   /// one physics step: servos, collision, contacts, integration, divergence check.
-  /// Throws DivergenceError on a non-finite state or a speed beyond the bounds.
+  /// Throws DivergenceError on a non-finite state or a speed beyond the bounds, and when ODE fails
+  /// inside the step; after that failure every step throws it again (and restore InputError).
   void step();
   /// simulated time, s
   double time() const;
@@ -348,7 +355,9 @@ class World {
   WorldState state() const;
   /// sets the state saved by state() on a world built the same way; the next steps are then
   /// bit-identical to the saved world's. Throws InputError when the bodies, servos or geoms do
-  /// not match or a value is not finite.
+  /// not match, a value is not finite, a body lies beyond kMaxRestoredPosition, its rotation is
+  /// not one, or it moves faster than the world's max_speed or max_angular_speed (a state the
+  /// saved world could not have had), and on a world that ODE failed in.
   void restore(const WorldState& state);
 
  private:
