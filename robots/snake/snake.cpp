@@ -189,4 +189,30 @@ Snake::~Snake() {
   if (push_) push_->y[0] = push_->y[1] = 0;
 }
 
+std::vector<double> Snake::state() const {
+  if (cfg_.kind != SnakeKind::hurling) return {};
+  return {last_head_[0], last_head_[1]};
+}
+
+void Snake::restore_state(std::span<const double> state) {
+  if (cfg_.kind != SnakeKind::hurling) {
+    Robot::restore_state(state);
+    return;
+  }
+  // none saved: the head where it is now, as when the snake was built
+  if (state.empty()) {
+    last_head_ = head_->position();
+    return;
+  }
+  if (state.size() != 2)
+    throw InputError("robot state: " + std::to_string(state.size()) + " values, the robot '" +
+                     name() + "' has 2 (the head's last x and y)");
+  for (double v : state)
+    if (!(std::abs(v) <= kMaxRestoredPosition))
+      throw InputError("robot state: the head's last position " + format_real(v) +
+                       " m is not finite or beyond " + format_real(kMaxRestoredPosition) + " m");
+  last_head_[0] = state[0];
+  last_head_[1] = state[1];
+}
+
 }  // namespace playful::physics

@@ -5,7 +5,9 @@
 
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "playful/params.hpp"
 #include "playful/physics/robot.hpp"
@@ -92,8 +94,8 @@ struct SnakeConfig {
 /// hold it straight.
 /// Hurling snake: motors "push_x", "push_y" (force push_force y on the head, in the plane);
 /// sensors "head_dx", "head_dy" (the head's planar displacement since the previous sense(), times
-/// displacement_gain: sense() must be called once per control step). Main body: the middle
-/// segment.
+/// displacement_gain: sense() must be called once per control step); its state() is the head's
+/// planar position at the previous sense(). Main body: the middle segment.
 class Snake : public ServoRobot {
  public:
   /// the configuration type (sim::BodySetup reads it)
@@ -111,6 +113,12 @@ class Snake : public ServoRobot {
   const SnakeConfig& config() const { return cfg_; }
   /// the head segment (ball)
   Body& head() const { return *head_; }
+  /// the hurling snake: the head's x and y at the previous sense(), m, which its displacement
+  /// sensors subtract; the servo snakes: none
+  std::vector<double> state() const override;
+  /// the hurling snake takes the two numbers of state() (finite, within kMaxRestoredPosition), or
+  /// none: then the head's position now, as at the start (the next displacement reads 0)
+  void restore_state(std::span<const double> state) override;
 
  private:
   // the hurling push, shared with the world's step hook

@@ -1,10 +1,19 @@
-// robot.cpp: ServoRobot, the generic robot of bodies, joints and position servos.
+// robot.cpp: the Robot default of restore_state, and ServoRobot, the generic robot of bodies,
+// joints and position servos.
 #include "playful/physics/robot.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
+#include "playful/errors.hpp"
+
 namespace playful::physics {
+
+void Robot::restore_state(std::span<const double> state) {
+  if (!state.empty())
+    throw InputError("robot state: " + std::to_string(state.size()) + " values, the robot '" +
+                     name() + "' has none");
+}
 
 ServoRobot::ServoRobot(World& world, std::string name, int group)
     : world_(&world), name_(std::move(name)), group_(group) {}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Checkpoints, resuming, interruption and blow-ups, seen from outside:
 # - a run resumed from its checkpoint at 5 s writes, row for row and byte for byte, the series
-#   of the uninterrupted run after 5 s;
+#   of the uninterrupted run after 5 s; so does every program, and the snake with every kind;
 # - a bad checkpoint (missing, truncated, garbage, another program, other parameters or seed,
 #   wrong shapes) gives exit 2, one line "error: ..." and no output;
 # - a resumed run writes its series in the format asked for (--series-format csv.gz);
@@ -59,6 +59,44 @@ grep -q '"resumed"' resumed/summary.json && pass || fail "summary does not say r
 [ $code -eq 0 ] && [ ! -e resumed_gz/series.csv ] && pass || fail "resumed csv.gz run -> exit $code"
 zcat resumed_gz/series.csv.gz 2>/dev/null | cmp -s - resumed/series.csv && pass ||
   fail "the resumed series.csv.gz differs from the resumed series.csv"
+
+# every bundled program, and the snake program with every snake kind, resumes bit for bit: a run
+# straight to 6 s, and a run to 3 s that checkpoints there, then resumed to 6 s, write the same
+# rows (one every control step) from 3 s on, byte for byte. A program with no world (one_dim)
+# writes no checkpoint and is left out; a program this list lacks fails
+same_after_resume() {
+  local name=$1 program=$2; shift 2
+  local dir=every/$name opts=("${run[@]}" --record-interval 0 "$@")
+  mkdir -p "$dir"
+  "$bin/$program" "${opts[@]}" --simtime 6s --out "$dir/full" >/dev/null 2>"$dir/full.err" ||
+    { fail "$name: the full run failed: $(cat "$dir/full.err")"; return; }
+  "$bin/$program" "${opts[@]}" --simtime 3s --checkpoint-every 3s --out "$dir/first" >/dev/null 2>"$dir/first.err" ||
+    { fail "$name: the checkpointing run failed: $(cat "$dir/first.err")"; return; }
+  "$bin/$program" "${opts[@]}" --simtime 6s --resume "$dir/first/checkpoint.json" --out "$dir/resumed" >/dev/null 2>"$dir/resumed.err" ||
+    { fail "$name: the resumed run failed: $(cat "$dir/resumed.err")"; return; }
+  local first_row line rows differ
+  first_row=$(sed -n 2p "$dir/resumed/series.csv")
+  line=$(grep -n -F -x -- "$first_row" "$dir/full/series.csv" | cut -d: -f1)
+  rows=$(($(wc -l < "$dir/resumed/series.csv") - 1))
+  if [ -z "$line" ]; then fail "$name: the resumed run's first row (t = ${first_row%%,*}) is not the full run's"; return; fi
+  differ=$(diff <(tail -n +"$line" "$dir/full/series.csv") <(tail -n +2 "$dir/resumed/series.csv") | grep -c '^>')
+  [ "$differ" -eq 0 ] && [ "$rows" -gt 50 ] && pass ||
+    fail "$name: $differ of the resumed run's $rows rows differ from the full run's"
+}
+kinds=$("$bin/snake" --params | sed -n 's/^snake\.kind = .*, range \([a-z0-9|]*\), unit.*/\1/p' | tr '|' ' ')
+[ "$(wc -w <<<"$kinds")" -ge 5 ] && pass || fail "snake --params lists the kinds '$kinds'"
+covered=" one_dim "
+for program in crawler dog_barriers hippodog hexapod long_snake sphere stamper wheeled; do
+  same_after_resume "$program" "$program"
+  covered+="$program "
+done
+for kind in $kinds; do same_after_resume "snake_$kind" snake --set "snake.kind=$kind"; done
+covered+="snake "
+for exe in "$bin"/*; do
+  program=$(basename "$exe")
+  case $program in playful*) continue ;; esac
+  [[ $covered == *" $program "* ]] || fail "$program: not among the programs resumed bit for bit"
+done
 
 # bad checkpoints: exit 2, one line naming the problem, no output
 expect_bad() {

@@ -1,6 +1,6 @@
-// checkpoints: a restored run continues bit for bit with both steppers and with each hook; a
-// version 1 checkpoint (before the hooks) is read too; bad checkpoint text is rejected with
-// InputError naming what is wrong
+// checkpoints: a restored run continues bit for bit with both steppers, with each hook and with a
+// robot's own state; a version 1 checkpoint (before the hooks) and one from before the robots'
+// state are read too; bad checkpoint text is rejected with InputError naming what is wrong
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "playful/physics/arena.hpp"
 #include "playful/robots/crawler/crawler.hpp"
+#include "playful/robots/snake/snake.hpp"
 #include "playful/sim/core/brains.hpp"
 #include "playful/sim/core/experiment.hpp"
 #include "playful/sim/core/guide.hpp"
@@ -226,6 +227,98 @@ TEST(Checkpoint, AVersionOneCheckpointRestoresBitForBit) {
     EXPECT_EQ(a.brain_state(), b.brain_state());
     EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
   }
+}
+
+namespace {
+
+// the hurling snake on a flat floor, whose displacement sensors keep the head's last position
+struct SnakeRig {
+  SnakeRig() {
+    physics::SnakeConfig body;
+    body.kind = physics::SnakeKind::hurling;
+    world = std::make_unique<physics::World>(physics::WorldConfig{}, 5);
+    arena = std::make_unique<physics::FlatFloor>(*world);
+    robot = std::make_unique<physics::Snake>(*world, body);
+    controller = sim::make_brain(robot->sensor_count(), robot->motor_count(), sim::BrainConfig{});
+    experiment = std::make_unique<sim::Experiment>(*world, *robot, *controller, arena.get(),
+                                                   sim::ExperimentConfig{}, 5);
+  }
+  void run(int steps) {
+    for (int i = 0; i < steps; ++i) experiment->step();
+  }
+  std::vector<double> sensors() const {
+    return {experiment->sensors().begin(), experiment->sensors().end()};
+  }
+  std::string checkpoint() const {
+    return sim::checkpoint_json(
+        sim::capture_checkpoint(*experiment, "test", 5, params, 0.0, false));
+  }
+  ParamTable params;
+  std::unique_ptr<physics::World> world;
+  std::unique_ptr<physics::FlatFloor> arena;
+  std::unique_ptr<physics::Snake> robot;
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<sim::Experiment> experiment;
+};
+
+}  // namespace
+
+TEST(Checkpoint, TheRobotsOwnStateIsSavedAndTheRunContinuesBitForBit) {
+  SnakeRig a;
+  a.run(150);
+  const std::string text = a.checkpoint();
+  a.run(150);
+  const auto state = nlohmann::json::parse(text)["robot"]["state"];
+  ASSERT_EQ(state.size(), 2u) << state.dump();
+  EXPECT_EQ(sim::checkpoint_json(sim::parse_checkpoint(text, "t")), text);
+
+  SnakeRig b;
+  sim::restore_checkpoint(sim::parse_checkpoint(text, "t"), *b.experiment, "t");
+  b.run(150);
+  EXPECT_EQ(a.sensors(), b.sensors());
+  EXPECT_EQ(a.world->state_hash(), b.world->state_hash());
+  EXPECT_EQ(a.robot->state(), b.robot->state());
+}
+
+TEST(Checkpoint, ACheckpointFromBeforeTheRobotsStateStillResumes) {
+  // the robot takes its state from the restored world, and the run goes on
+  SnakeRig a;
+  a.run(150);
+  auto j = nlohmann::json::parse(a.checkpoint());
+  j["robot"].erase("state");
+  SnakeRig b;
+  const auto c = sim::parse_checkpoint(j.dump(1), "old");
+  EXPECT_TRUE(c.robot_state.empty());
+  sim::restore_checkpoint(c, *b.experiment, "old");
+  const Vec3 head = b.robot->head().position();
+  EXPECT_EQ(b.robot->state(), (std::vector<double>{head[0], head[1]}));
+  EXPECT_NO_THROW(b.run(150));
+}
+
+TEST(Checkpoint, ARobotWithoutStateWritesNoneAndTakesNone) {
+  Rig a(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  a.run(20);
+  auto j = nlohmann::json::parse(a.checkpoint());
+  EXPECT_FALSE(j["robot"].contains("state")) << j["robot"].dump();
+  j["robot"]["state"] = {0.5};
+  Rig b(physics::Stepper::quick, sim::BrainKind::homeokinesis);
+  try {
+    sim::restore_checkpoint(sim::parse_checkpoint(j.dump(1), "f"), *b.experiment, "f");
+    ADD_FAILURE() << "a state for a robot without one was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot state: 1 values, the robot 'crawler' has none"),
+              std::string::npos)
+        << e.what();
+  }
+  // a hurling snake's state of the wrong size is refused too
+  SnakeRig snake;
+  snake.run(10);
+  auto k = nlohmann::json::parse(snake.checkpoint());
+  k["robot"]["state"] = {0.5, 0.5, 0.5};
+  SnakeRig other;
+  EXPECT_THROW(
+      sim::restore_checkpoint(sim::parse_checkpoint(k.dump(1), "f"), *other.experiment, "f"),
+      InputError);
 }
 
 TEST(Checkpoint, TextRoundTrips) {

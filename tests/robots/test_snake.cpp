@@ -246,6 +246,60 @@ TEST(HurlingSnake, PushMovesTheHeadAndTheSensorsSeeIt) {
   EXPECT_NEAR(x[1], (p2[1] - p1[1]) * 20, 1e-12);
 }
 
+TEST(HurlingSnake, ItsStateIsTheHeadsLastPositionAndRestoresExactly) {
+  // two snakes pushed alike; the second takes the first's world and state at 1 s and then reads
+  // the same displacements, bit for bit
+  auto push = [](World& world, Snake& snake, std::vector<double>& x, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      snake.act(std::vector<double>{0.3 + 0.01 * k, -0.7});
+      world.step();
+      snake.sense(x);
+    }
+  };
+  World a(world_config());
+  a.add_ground();
+  Snake sa(a, snake_config(SnakeKind::hurling));
+  World b(world_config());
+  b.add_ground();
+  Snake sb(b, snake_config(SnakeKind::hurling));
+  std::vector<double> xa(2), xb(2);
+  push(a, sa, xa, 100);
+  const std::vector<double> state = sa.state();
+  ASSERT_EQ(state.size(), 2u);
+  EXPECT_EQ(state[0], sa.head().position()[0]);
+  EXPECT_EQ(state[1], sa.head().position()[1]);
+  b.restore(a.state());
+  sb.restore_state(state);
+  push(a, sa, xa, 50);
+  push(b, sb, xb, 50);
+  EXPECT_EQ(xa, xb);
+  EXPECT_EQ(sa.state(), sb.state());
+
+  // without the state (a checkpoint from before it) the head is taken where it is: the next
+  // displacement is 0, the snake goes on
+  b.restore(a.state());
+  sb.restore_state({});
+  sb.sense(xb);
+  EXPECT_EQ(xb, (std::vector<double>{0, 0}));
+  EXPECT_EQ(sb.state(), sa.state());
+
+  // a state of another size, or one no run has, is bad input
+  EXPECT_THROW(sb.restore_state(std::vector<double>{1, 2, 3}), InputError);
+  EXPECT_THROW(sb.restore_state(std::vector<double>{std::nan(""), 0}), InputError);
+  EXPECT_THROW(sb.restore_state(std::vector<double>{0, 1e308}), InputError);
+}
+
+TEST(Snake, AServoSnakeHasNoStateOfItsOwn) {
+  for (const SnakeKind kind : kServoKinds) {
+    World world(world_config());
+    world.add_ground();
+    Snake snake(world, snake_config(kind));
+    EXPECT_TRUE(snake.state().empty());
+    EXPECT_NO_THROW(snake.restore_state({}));
+    EXPECT_THROW(snake.restore_state(std::vector<double>{0.5}), InputError);
+  }
+}
+
 TEST(HurlingSnake, PushActsOnEveryPhysicsStep) {
   // the push is a step hook: two physics steps after one act() give twice the momentum of one
   auto momentum_after = [](int steps) {

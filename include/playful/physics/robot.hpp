@@ -47,6 +47,17 @@ class Robot {
   virtual double mass() const = 0;
   /// degrees of freedom of the joints (not counting the free body's 6)
   virtual int dof() const = 0;
+  /// the robot's own state outside the world's bodies, joints and servos that its next sense()
+  /// or act() depends on: a sensor's last reading, a filter, a counter, a phase, a random
+  /// generator. A checkpoint saves these numbers exactly, so that a resumed run continues bit for
+  /// bit. Empty (the default) for a robot whose sensors and motors read only the world.
+  virtual std::vector<double> state() const { return {}; }
+  /// sets the state that state() returned, on a robot built the same way, after its world was
+  /// restored. An empty span (a checkpoint from before the robots' state) sets the state from the
+  /// world as it is now, as the robot sets it when it is built, so that the run goes on. Throws
+  /// InputError on any other size than state()'s and on a value the robot cannot take; the
+  /// default takes only an empty span.
+  virtual void restore_state(std::span<const double> state);
 };
 
 /// A robot built of bodies, joints and servos. Its sensors are its servos' positions (in the

@@ -38,6 +38,7 @@ Checkpoint capture_checkpoint(const Experiment& e, const std::string& program, s
   c.robot = e.robot().name();
   c.sensors = e.robot().sensor_names();
   c.motors = e.robot().motor_names();
+  c.robot_state = e.robot().state();
   c.world = e.world().state();
   c.experiment = e.state();
   // a section for each hook with state (a teacher function has none)
@@ -63,6 +64,8 @@ std::string checkpoint_json(const Checkpoint& c) {
   for (const auto& [name, value] : c.parameters) params.push_back({name, value});
   j["parameters"] = params;
   j["robot"] = {{"name", c.robot}, {"sensors", c.sensors}, {"motors", c.motors}};
+  // the robot's own state, when it has one (a robot without writes none, as before)
+  if (!c.robot_state.empty()) j["robot"]["state"] = c.robot_state;
   // the world
   json bodies = json::array();
   for (const auto& b : c.world.bodies) bodies.push_back(body_json(b));
@@ -110,6 +113,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   c.robot = robot.text("name");
   c.sensors = robot.texts("sensors");
   c.motors = robot.texts("motors");
+  // a checkpoint from before the robots' state, or of a robot without, has none
+  if (robot.value().contains("state")) c.robot_state = robot.reals("state");
 
   // the world
   const base::JsonReader world = r.object("world");
@@ -246,6 +251,7 @@ void restore_checkpoint(const Checkpoint& c, Experiment& e, const std::string& s
   // each part checks its own sizes and values
   try {
     e.world().restore(c.world);
+    e.robot().restore_state(c.robot_state);
     if (auto* savable = control::capability<control::Savable>(e.controller()))
       savable->restore_state_json(c.controller);
     else if (c.controller != "{}")

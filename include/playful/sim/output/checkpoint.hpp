@@ -1,9 +1,9 @@
 // checkpoint.hpp: a run's complete state at one control step, written by --checkpoint-every as
 // checkpoint.json and read by --resume. A resumed run continues bit for bit: the world (bodies,
-// servo targets, ODE's random state, the collision order), the loop (step count, hold, noise
-// generator and means), the controller (its state_json), each hook's own section and the
-// recorder's row schedule are all saved exactly. The metrics are not saved: a resumed run's
-// metrics describe the resumed part.
+// servo targets, ODE's random state, the collision order), the robot's own state (its sensors'
+// last readings), the loop (step count, hold, noise generator and means), the controller (its
+// state_json), each hook's own section and the recorder's row schedule are all saved exactly. The
+// metrics are not saved: a resumed run's metrics describe the resumed part.
 #pragma once
 
 #include <cstdint>
@@ -28,8 +28,11 @@ struct Checkpoint {
   std::string robot;                 ///< the robot's name
   std::vector<std::string> sensors;  ///< the robot's sensor names
   std::vector<std::string> motors;   ///< the robot's motor names
-  physics::WorldState world;         ///< the world's state
-  ExperimentState experiment;        ///< the loop's state
+  /// the robot's own state (Robot::state()): empty for a robot without, and in a checkpoint from
+  /// before the robots' state, whose robot then takes it from the restored world
+  std::vector<double> robot_state;
+  physics::WorldState world;   ///< the world's state
+  ExperimentState experiment;  ///< the loop's state
   /// each hook's state by its name, in the experiment's order (a version 1 checkpoint's reward,
   /// coupling and memory members become sections "reward", "coupling" and "memory")
   std::vector<std::pair<std::string, HookState>> hooks;
@@ -59,9 +62,9 @@ void check_checkpoint_run(const Checkpoint& checkpoint, const std::string& progr
                           std::uint64_t seed, const ParamTable& params, const std::string& source);
 
 /// Checks the robot's name, sensors and motors against the checkpoint, then restores the world,
-/// the controller, the loop and each hook. Throws InputError on a mismatch (before changing
-/// anything when the robot differs), and when the checkpoint has a hook this run has not or lacks
-/// one it has (a version 1 checkpoint's sections of absent hooks are passed over).
+/// the robot's own state, the controller, the loop and each hook. Throws InputError on a mismatch
+/// (before changing anything when the robot differs), and when the checkpoint has a hook this run
+/// has not or lacks one it has (a version 1 checkpoint's sections of absent hooks are passed over).
 void restore_checkpoint(const Checkpoint& checkpoint, Experiment& experiment,
                         const std::string& source);
 
