@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Checkpoints, resuming, interruption and blow-ups, seen from outside:
 # - a run resumed from its checkpoint at 5 s writes, row for row and byte for byte, the series
-#   of the uninterrupted run after 5 s;
+#   of the uninterrupted run after 5 s; so does every program, and the snake with every kind;
 # - a bad checkpoint (missing, truncated, garbage, another program, other parameters or seed,
 #   wrong shapes) gives exit 2, one line "error: ..." and no output;
 # - a resumed run writes its series in the format asked for (--series-format csv.gz);
 # - SIGTERM ends a long run cleanly: exit 130, status "interrupted", complete series.csv (and a
 #   whole series.csv.gz with --series-format csv.gz);
-# - absurd servo power blows the world up: exit 3, time and body named, outputs complete.
+# - absurd servo power blows the world up: exit 3, time and body named, outputs complete;
+# - masses and a checkpoint that ODE cannot integrate (it aborted the process) end with exit 2 or
+#   3 and one line.
 #   checkpoint.sh BIN_DIR SCRATCH_DIR
 set -uo pipefail
 bin=$(cd "$1" && pwd) scratch=$2
@@ -57,6 +59,44 @@ grep -q '"resumed"' resumed/summary.json && pass || fail "summary does not say r
 [ $code -eq 0 ] && [ ! -e resumed_gz/series.csv ] && pass || fail "resumed csv.gz run -> exit $code"
 zcat resumed_gz/series.csv.gz 2>/dev/null | cmp -s - resumed/series.csv && pass ||
   fail "the resumed series.csv.gz differs from the resumed series.csv"
+
+# every bundled program, and the snake program with every snake kind, resumes bit for bit: a run
+# straight to 6 s, and a run to 3 s that checkpoints there, then resumed to 6 s, write the same
+# rows (one every control step) from 3 s on, byte for byte. A program with no world (one_dim)
+# writes no checkpoint and is left out; a program this list lacks fails
+same_after_resume() {
+  local name=$1 program=$2; shift 2
+  local dir=every/$name opts=("${run[@]}" --record-interval 0 "$@")
+  mkdir -p "$dir"
+  "$bin/$program" "${opts[@]}" --simtime 6s --out "$dir/full" >/dev/null 2>"$dir/full.err" ||
+    { fail "$name: the full run failed: $(cat "$dir/full.err")"; return; }
+  "$bin/$program" "${opts[@]}" --simtime 3s --checkpoint-every 3s --out "$dir/first" >/dev/null 2>"$dir/first.err" ||
+    { fail "$name: the checkpointing run failed: $(cat "$dir/first.err")"; return; }
+  "$bin/$program" "${opts[@]}" --simtime 6s --resume "$dir/first/checkpoint.json" --out "$dir/resumed" >/dev/null 2>"$dir/resumed.err" ||
+    { fail "$name: the resumed run failed: $(cat "$dir/resumed.err")"; return; }
+  local first_row line rows differ
+  first_row=$(sed -n 2p "$dir/resumed/series.csv")
+  line=$(grep -n -F -x -- "$first_row" "$dir/full/series.csv" | cut -d: -f1)
+  rows=$(($(wc -l < "$dir/resumed/series.csv") - 1))
+  if [ -z "$line" ]; then fail "$name: the resumed run's first row (t = ${first_row%%,*}) is not the full run's"; return; fi
+  differ=$(diff <(tail -n +"$line" "$dir/full/series.csv") <(tail -n +2 "$dir/resumed/series.csv") | grep -c '^>')
+  [ "$differ" -eq 0 ] && [ "$rows" -gt 50 ] && pass ||
+    fail "$name: $differ of the resumed run's $rows rows differ from the full run's"
+}
+kinds=$("$bin/snake" --params | sed -n 's/^snake\.kind = .*, range \([a-z0-9|]*\), unit.*/\1/p' | tr '|' ' ')
+[ "$(wc -w <<<"$kinds")" -ge 5 ] && pass || fail "snake --params lists the kinds '$kinds'"
+covered=" one_dim "
+for program in crawler dog_barriers hippodog hexapod long_snake sphere stamper wheeled; do
+  same_after_resume "$program" "$program"
+  covered+="$program "
+done
+for kind in $kinds; do same_after_resume "snake_$kind" snake --set "snake.kind=$kind"; done
+covered+="snake "
+for exe in "$bin"/*; do
+  program=$(basename "$exe")
+  case $program in playful*) continue ;; esac
+  [[ $covered == *" $program "* ]] || fail "$program: not among the programs resumed bit for bit"
+done
 
 # bad checkpoints: exit 2, one line naming the problem, no output
 expect_bad() {
@@ -144,6 +184,31 @@ err=$("$prog" --quiet --no-plots --simtime 20s --out boom --set brain.kind=sine 
 [[ $err == error:*crawler.segment*"t = "* ]] && pass || fail "absurd power message: $err"
 grep -q '"status": "diverged"' boom/summary.json 2>/dev/null && pass || fail "absurd power summary"
 complete boom
+
+# values ODE cannot integrate, which stopped the process inside ODE (SIGABRT, exit 134, only
+# series.csv.part left): a range that excludes them (exit 2, one line naming the value, no
+# output), or a divergence (exit 3, one line, summary.json with status diverged, outputs complete)
+expect_stopped() {
+  local name=$1 needle=$2; shift 2
+  rm -rf "$name"
+  local err code
+  err=$("$prog" "${run[@]}" --simtime 10s --out "$name" "$@" 2>&1 >/dev/null); code=$?
+  if [ "$(printf '%s\n' "$err" | grep -c '^error:')" -ne 1 ]; then fail "$* -> exit $code, not one error line: $err"; return; fi
+  case $code in
+    2) [[ $err == error:*"$needle"* ]] || { fail "$* -> '$err' does not name '$needle'"; return; }
+       [ -e "$name" ] && { fail "$* -> exit 2 left output behind"; return; }
+       pass ;;
+    3) grep -q '"status": "diverged"' "$name/summary.json" 2>/dev/null || { fail "$* -> exit 3 without a diverged summary"; return; }
+       complete "$name" ;;
+    *) fail "$* -> exit $code, expected 2 or 3 ($err)" ;;
+  esac
+}
+expect_stopped microgram crawler.mass --set world.stepper=step --set crawler.mass=1e-9
+expect_stopped picogram crawler.mass --set world.stepper=step --set crawler.mass=1e-12
+# a checkpoint edited to put a body at 1e308 m
+sed '/"position": \[/{n;s/^\( *\)[^,]*,/\11e308,/;:a;n;ba}' $cp > far_away.json
+grep -q '^ *1e308,$' far_away.json && pass || fail "far_away.json: the edit did not take"
+expect_stopped far_away 1e+308 --resume far_away.json
 
 echo "checkpoint: $passes passed, $failures failed"
 [ $failures -eq 0 ]
