@@ -1,6 +1,6 @@
 """playful-sweep collect (docs/sweeps.md, "What collect writes"): a sweep folder's runs as one
-table (sweep.csv: every metric flattened), their statistics per setting (sweep.md) and the
-barrier crossings as survival curves (survival.png, drawn by gnuplot).
+table (sweep.csv: every metric flattened), the settings side by side and their statistics
+(sweep.md) and the barrier crossings as survival curves (survival.png, drawn by gnuplot).
 
     rows = collect("out/results/dog")   # writes the three files; the number of runs
 """
@@ -107,24 +107,134 @@ def fmt(x):
     return f"{x:.4g}"
 
 
+def fmt3(x):
+    """A number for the overview: 3 significant digits, whole numbers from 1000 on."""
+    return f"{x:.0f}" if abs(x) >= 1000 else f"{x:.3g}"
+
+
+def short(column):
+    """A column's name in the tables: without its `metrics.`."""
+    return column[len("metrics."):] if column.startswith("metrics.") else column
+
+
+# the overview's first metrics, when they differ between runs
+HEADLINE = ("metrics.fallen_fraction", "metrics.barriers_crossed", "metrics.distance_m",
+            "metrics.net_displacement_m", "metrics.mean_speed_mps", "metrics.mean_tle_last_min")
+OVERVIEW_METRICS = 8
+NOT_IN_OVERVIEW = ("simulated_s", "wall_s")
+
+
+def constants(values, columns, min_runs=2, zero_only=False):
+    """The columns whose value is the same number in every one of `values` (dicts of floats;
+    at least min_runs of them), and only zeros when zero_only: {column: value}."""
+    if len(values) < max(1, min_runs):
+        return {}
+    out = {}
+    for c in columns:
+        vs = {v.get(c) for v in values}
+        if len(vs) == 1 and None not in vs:
+            (x,) = vs
+            if not zero_only or x == 0:
+                out[c] = x
+    return out
+
+
+def constants_text(const):
+    """{column: value} as one sentence's list: `0 for a, b; 5 for c`."""
+    by_value = {}
+    for c, x in const.items():
+        by_value.setdefault(x, []).append(f"`{short(c)}`")
+    return "; ".join(f"{fmt(x)} for {', '.join(cs)}" for x, cs in by_value.items())
+
+
+def overview_columns(ok_values, by_setting, columns):
+    """The overview's metrics: those with a number in every ok run and not the same in all,
+    at most OVERVIEW_METRICS. HEADLINE first, then the rest by how far apart the settings'
+    medians are for the spread within the settings. A metric equal to an earlier one in every
+    run is left out."""
+    candidates = []
+    for c in sorted(columns, key=lambda c: HEADLINE.index(c) if c in HEADLINE else len(HEADLINE)):
+        if c in NOT_IN_OVERVIEW:
+            continue
+        vs = [v.get(c) for v in ok_values]
+        if not vs or None in vs or len(set(vs)) == 1:
+            continue
+        if any(all(v.get(c) == v.get(d) for v in ok_values) for d in candidates):
+            continue
+        candidates.append(c)
+
+    def score(c):
+        # how far apart the settings' medians are for the spread within the settings (the
+        # mean interquartile range of those with 2 runs or more), then the range for the size
+        vs = [v[c] for v in ok_values]
+        stats = [describe([x[c] for x in vals]) for vals in by_setting if vals]
+        between = max(d["median"] for d in stats) - min(d["median"] for d in stats)
+        within = [d["q3"] - d["q1"] for d in stats if d["n"] > 1]
+        within = sum(within) / len(within) if within else 0.0
+        return (between / (between + within) if between else 0.0,
+                (max(vs) - min(vs)) / (abs(max(vs)) + abs(min(vs))))
+
+    head = [c for c in HEADLINE if c in candidates]
+    rest = sorted((c for c in candidates if c not in head), key=score, reverse=True)
+    return (head + rest)[:OVERVIEW_METRICS]
+
+
+def overview_cell(vals):
+    """A setting's metric in the overview: the median, and `(q1..q3)` when they differ."""
+    if not vals:
+        return "-"
+    d = describe(vals)
+    if d["q1"] == d["q3"]:
+        return fmt3(d["median"])
+    return f"{fmt3(d['median'])} ({fmt3(d['q1'])}..{fmt3(d['q3'])})"
+
+
+# the survival curves' colours (Okabe and Ito's, told apart also by the colour-blind) and
+# dash types; setting i gets colour i mod 8 and dash type i mod 5, so no two of 40 settings
+# share both
+COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000",
+           "#999999")
+DASHES = 5
+
+
+def gp_string(text):
+    """A text as a gnuplot single-quoted string."""
+    return "'" + text.replace("'", "''") + "'"
+
+
 def survival_plot(out_dir, curves, barriers, labels):
     """Writes DIR/survival.gp and draws DIR/survival.png with gnuplot: per barrier, the
-    fraction of runs of each setting that had not crossed it yet over time. Returns an error
-    text, or None."""
+    fraction of runs of each setting that had not crossed it yet over time. Each setting has
+    its colour and dash type in every panel; a curve identical to an earlier setting's is drawn
+    over it and its legend says "(same as ...)". Returns an error text, or None."""
+    order = list(labels)
+    height = 330 + 16 * len(order)
     gp = ["# playful-sweep collect: the crossing times as survival curves",
           "set terminal pngcairo size " + str(max(480, 380 * len(barriers))) +
-          ",360 noenhanced font ',9'", "set output 'survival.png'"]
+          f",{height} noenhanced font ',9'", "set output 'survival.png'"]
     for (sid, b), curve in curves.items():
         gp.append(f"$s_{sid}_{b} << EOD")
         gp += [f"{t / 60:.6g} {s:.6g}" for t, s in curve]
         gp.append("EOD")
     gp += [f"set multiplot layout 1,{len(barriers)}", "set yrange [0:1.05]", "set grid",
-           "set key bottom left", "set xlabel 'simulated time (min)'"]
+           # the legend below each panel, a line per setting; the same room under every panel
+           f"set key below left Left reverse maxcols 1 maxrows {len(order)}",
+           f"set bmargin {4 + len(order)}", "set xlabel 'simulated time (min)'"]
     for i, b in enumerate(barriers):
         gp.append(f"set title 'barrier {int(b) + 1}: not crossed yet'")
         gp.append("set ylabel 'fraction of runs'" if i == 0 else "unset ylabel")
-        plots = [f"$s_{sid}_{b} using 1:2 with steps lw 2 title '{labels[sid]}'"
-                 for sid in labels if (sid, b) in curves]
+        plots = []
+        drawn = []
+        for k, sid in enumerate(order):
+            if (sid, b) not in curves:
+                continue
+            title = labels[sid]
+            same = [o for o in drawn if curves[(o, b)] == curves[(sid, b)]]
+            if same:
+                title += f" (same as {labels[same[0]]})"
+            drawn.append(sid)
+            plots.append(f"$s_{sid}_{b} using 1:2 with steps lw 2 lc rgb '{COLOURS[k % 8]}' "
+                         f"dt {k % DASHES + 1} title {gp_string(title)}")
         gp.append("plot " + ", ".join(plots))
     gp.append("unset multiplot")
     write_atomically(os.path.join(out_dir, "survival.gp"), "\n".join(gp) + "\n")
@@ -138,9 +248,10 @@ def survival_plot(out_dir, curves, barriers, labels):
 
 def collect(folder):
     """Writes a sweep folder's sweep.csv (one row per run, every metric flattened) and sweep.md
-    (per setting: count, median, quartiles and range of each metric; crossing times as
-    survival curves, drawn into survival.png); returns the number of runs. UsageError when
-    the folder is not a sweep's."""
+    (an overview of the settings side by side; the metrics the same in every run in one line;
+    per setting: count, median, quartiles and range of each metric that differs between its
+    runs; crossing times as survival curves, drawn into survival.png); returns the number of
+    runs. UsageError when the folder is not a sweep's."""
     grid_keys, rows = read_runs(folder)
     records = []
     metric_cols = []
@@ -178,7 +289,8 @@ def collect(folder):
         w.writerow([cell(rec.get(c)) for c in columns])
     write_atomically(os.path.join(folder, "sweep.csv"), buf.getvalue())
 
-    # the settings, in plan order, labelled by their grid values
+    # the settings, in plan order, labelled by their grid values; the keys whose values differ
+    # between settings name them in the overview and the plot
     settings = []
     for r in rows:
         if r["setting"] not in settings:
@@ -186,6 +298,35 @@ def collect(folder):
     first = {r["setting"]: r for r in reversed(rows)}
     labels = {s: (", ".join(f"{k}={first[s][k]}" for k in grid_keys) or "all runs")
               for s in settings}
+    varied = [k for k in grid_keys if len({first[s][k] for s in settings}) > 1]
+    tails = [k.rsplit(".", 1)[-1] for k in varied]
+    names = {k: (t if tails.count(t) == 1 else k) for k, t in zip(varied, tails)}
+    legend = {s: (", ".join(f"{names[k]}={first[s][k]}" for k in varied) or labels[s])
+              for s in settings}
+    if len(set(legend.values())) < len(settings):
+        legend = {s: f"{legend[s]} ({s})" for s in settings}
+
+    # each run's numbers: the columns of the statistics, and the barriers crossed
+    barriers = sorted({int(c.split(".")[-1]) for c in metric_cols
+                       if re.fullmatch(r"metrics\.barrier_crossed_s\.\d+", c)})
+    derived = bool(barriers) and "metrics.barriers_crossed" not in metric_cols
+    stat_cols = ["simulated_s", "wall_s"]
+    for c in metric_cols:
+        if derived and c == f"metrics.barrier_crossed_s.{barriers[0]}":
+            stat_cols.append("metrics.barriers_crossed")
+        stat_cols.append(c)
+    values = {}
+    for rec in records:
+        v = {c: number(rec.get(c)) for c in stat_cols}
+        if derived:
+            v["metrics.barriers_crossed"] = float(sum(
+                1 for b in barriers if number(rec.get(f"metrics.barrier_crossed_s.{b}"))
+                is not None))
+        values[rec["id"]] = v
+    ok_of = {s: [values[rec["id"]] for rec in records
+                 if rec["setting"] == s and rec["status"] == "ok"] for s in settings}
+    ok_values = [v for s in settings for v in ok_of[s]]
+    everywhere = constants(ok_values, stat_cols)
 
     md = ["# Sweep", ""]
     total = {}
@@ -195,6 +336,33 @@ def collect(folder):
               + ", ".join(f"{n} {s}" for s, n in sorted(total.items())) + ". "
               "Statistics over the runs whose status is ok; quartiles interpolated linearly "
               "between order statistics; `sweep.csv` has every run.")
+
+    # the overview: a row per setting
+    shown = overview_columns(ok_values, [ok_of[s] for s in settings], stat_cols)
+    counted = {"ok": ("ok",), "diverged": ("diverged",), "failed": ("failed", "interrupted"),
+               "running": ("running",), "missing": ("missing",)}
+    kinds = [k for k in counted if k in ("ok", "diverged", "failed")
+             or any(rec["status"] in counted[k] for rec in records)]
+    head = [*(names[k] for k in varied), "setting", "runs", *kinds, *(short(c) for c in shown)]
+    md += ["", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in settings:
+        recs = [rec for rec in records if rec["setting"] == s]
+        cells = [first[s][k] for k in varied] + [s, str(len(recs))]
+        cells += [str(sum(1 for rec in recs if rec["status"] in counted[k])) for k in kinds]
+        cells += [overview_cell([v[c] for v in ok_of[s] if v.get(c) is not None])
+                  for c in shown]
+        md.append("| " + " | ".join(cells) + " |")
+    if varied and any(names[k] != k for k in varied):
+        md += ["", "Columns: " + ", ".join(f"{names[k]} is `{k}`" for k in varied
+                                            if names[k] != k) + "."]
+    if shown:
+        md += ["", f"Cells: median (first..third quartile) over the ok runs. The columns are "
+               f"{len(shown)} of the {len(stat_cols)} metrics: the headline ones, then those "
+               "whose settings differ most for their spread."]
+    if everywhere:
+        md += ["", f"The same in all {len(ok_values)} ok runs, and not in the tables below: "
+               + constants_text(everywhere) + "."]
+
     resumed = [rec["id"] for rec in records if rec.get("resumed_from_s") is not None]
     if resumed:
         md.append("")
@@ -202,8 +370,6 @@ def collect(folder):
                   "cover the part after its checkpoint only.")
 
     # crossing times as survival curves (runs that finished, censored at their end)
-    barriers = sorted({int(c.split(".")[-1]) for c in metric_cols
-                       if re.fullmatch(r"metrics\.barrier_crossed_s\.\d+", c)})
     curves = {}
     km_rows = []
     for sid in settings:
@@ -225,7 +391,7 @@ def collect(folder):
         md += ["", "## Barrier crossings", "",
                "The fraction of runs that have not crossed each barrier yet, over simulated time "
                "(Kaplan-Meier: a run that never crossed counts until its end).", ""]
-        err = survival_plot(folder, curves, barriers, labels)
+        err = survival_plot(folder, curves, barriers, legend)
         if err:
             md.append(f"({err})")
             print(f"collect: {err}", file=sys.stderr)
@@ -236,23 +402,31 @@ def collect(folder):
 
     for sid in settings:
         recs = [rec for rec in records if rec["setting"] == sid]
-        ok = [rec for rec in recs if rec["status"] == "ok"]
+        ok = ok_of[sid]
         md += ["", f"## Setting {sid}: {labels[sid]}", "",
-               f"{len(recs)} runs, {len(ok)} ok (seeds "
-               f"{', '.join(rec['seed'] for rec in recs)}).", ""]
+               f"{len(recs)} run{'s' * (len(recs) != 1)}, {len(ok)} ok (seeds "
+               f"{', '.join(rec['seed'] for rec in recs)})."]
+        rest = [c for c in stat_cols if c not in everywhere]
+        here = constants(ok, rest, zero_only=len(ok) == 1, min_runs=1)
+        if here:
+            md[-1] += (" Zero in its ok run: " if len(ok) == 1 else
+                       f" The same in its {len(ok)} ok runs: ") + constants_text(here) + "."
+        md.append("")
         table = []
-        for c in ["simulated_s", "wall_s"] + metric_cols:
-            vals = [number(rec.get(c)) for rec in ok]
-            vals = [v for v in vals if v is not None]
+        for c in rest:
+            if c in here:
+                continue
+            vals = [v[c] for v in ok if v.get(c) is not None]
             if not vals:
                 continue
             d = describe(vals)
-            name = c[len("metrics."):] if c.startswith("metrics.") else c
-            table.append(f"| {name} | {d['n']} | {fmt(d['median'])} | {fmt(d['q1'])} | "
+            table.append(f"| {short(c)} | {d['n']} | {fmt(d['median'])} | {fmt(d['q1'])} | "
                          f"{fmt(d['q3'])} | {fmt(d['min'])} | {fmt(d['max'])} |")
         if table:
             md += ["| metric | n | median | q1 | q3 | min | max |",
                    "|---|---|---|---|---|---|---|"] + table
+        elif ok:
+            md.append("Every metric of this setting is given above.")
         else:
             md.append("No run of this setting is ok yet.")
     write_atomically(os.path.join(folder, "sweep.md"), "\n".join(md) + "\n")

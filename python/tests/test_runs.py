@@ -1,6 +1,7 @@
 """playful.runs, playful.spec and playful.collect: run and sweep folders read back (a small sweep
 written by the test with known numbers), the pure parts imported without the compiled module
-nor numpy, a spec checked and collect's statistics."""
+nor numpy, a spec checked, and collect's statistics, overview of the settings and choice of its
+columns."""
 
 import csv
 import fcntl
@@ -194,5 +195,36 @@ def test_collect_writes_the_statistics(tmp_path):
     # to 0.5 at 120 s (1 - 1/4, then 2/3 of it) = 2 min
     assert "| mean_speed_mps | 4 | 2.5 | 1.75 | 3.25 | 1 | 4 |" in md
     assert "| a | dog.x=1 | 1 | 3/4 | 2 |" in md
+    # the overview first: one setting, dog.x the same in all (no column), the metrics that differ
+    # (barrier_crossed_s.0 is null in a run: not a column)
+    lines = md.splitlines()
+    assert lines[4:7] == ["| setting | runs | ok | diverged | failed | barriers_crossed | "
+                          "mean_speed_mps |", "|---|---|---|---|---|---|---|",
+                          "| a | 4 | 4 | 0 | 0 | 1 (0.75..1) | 2.5 (1.75..3.25) |"]
+    assert "The same in all 4 ok runs, and not in the tables below: 600 for `simulated_s`." in md
+    assert "| simulated_s |" not in md
     curve = collect.kaplan_meier([(1.0, True), (2.0, False), (3.0, True)])
     assert curve == [(0.0, 1.0), (1.0, pytest.approx(2 / 3)), (3.0, 0.0)]
+
+
+def test_overview_columns_headline_first_then_the_settings_apart():
+    # 2 settings of 2 runs: "apart" differs between them 10 times more than within them, "noise"
+    # less than within; "copy" is distance_m in every run, "same" and "zero" never differ
+    def run(distance, apart, noise, fallen):
+        return {"wall_s": 5.0 + noise, "metrics.noise": noise, "metrics.copy": distance,
+                "metrics.apart": apart, "metrics.same": 3.0, "metrics.zero": 0.0,
+                "metrics.distance_m": distance, "metrics.fallen_fraction": fallen}
+
+    a = [run(1.0, 10.0, 0.0, 0.0), run(2.0, 11.0, 5.0, 0.1)]
+    b = [run(3.0, 20.0, 1.0, 0.0), run(4.0, 21.0, 6.0, 0.1)]
+    columns = list(a[0])
+    assert collect.overview_columns(a + b, [a, b], columns) == [
+        "metrics.fallen_fraction", "metrics.distance_m", "metrics.apart", "metrics.noise"]
+    # at most 8, the headline ones first
+    for run_ in a + b:
+        run_.update({f"metrics.x{i}": run_["metrics.apart"] * i for i in range(1, 11)})
+    shown = collect.overview_columns(a + b, [a, b], list(a[0]))
+    assert len(shown) == 8 and shown[:2] == ["metrics.fallen_fraction", "metrics.distance_m"]
+    # a metric missing in an ok run is not a column
+    del b[1]["metrics.apart"]
+    assert "metrics.apart" not in collect.overview_columns(a + b, [a, b], columns)

@@ -1,8 +1,8 @@
 """playful-sweep without a scheduler: plan (stable ids, one row per setting and seed, the
 command lines), bad specs (exit 2, one line naming the spec's line; too many runs refused before
 they are listed), the folder lock, exec's skipping of finished runs and keeping of a resumed
-run's parts, a sweep folder moved or copied, and collect's flattening and statistics on a
-hand-made folder.
+run's parts, a sweep folder moved or copied, and collect's flattening, statistics, overview
+of the settings, constant metrics and survival legend on hand-made folders.
   python3 sweep_units.py BIN_DIR SCRATCH_DIR
 """
 
@@ -421,6 +421,89 @@ class Collect(Scratch):
             self.assertIn("](survival.png)", md)
             with open(os.path.join(o, "survival.png"), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+
+class Overview(Scratch):
+    """collect's sweep.md opens with the settings side by side; the metrics the same in every
+    run are one line, not rows; the survival plot tells the settings apart."""
+
+    def make(self):
+        """A sweep folder of 3 settings (dog.mass the same in all): 3.0 with 3 ok runs, 3.5
+        with 2 ok and 1 diverged, 4.0 with 1 ok, 1 failed and 1 missing. falls is 0 and
+        modes.windows 10 in every run, walking 0 in every run of 3.0; 12 metrics differ."""
+        o = os.path.join(self.dir, "o")
+        rows = ["id\tsetting\tseed\tdog.damping_factor\tdog.mass\tcommand\tout"]
+        runs = [("aaaa", "3.0", 1, "ok", None, 1.0, 0.0), ("aaaa", "3.0", 2, "ok", None, 2.0, 0.0),
+                ("aaaa", "3.0", 3, "ok", None, 3.0, 0.0), ("bbbb", "3.5", 1, "ok", None, 5.0, 0.1),
+                ("bbbb", "3.5", 2, "ok", None, 6.0, 0.3),
+                ("bbbb", "3.5", 3, "diverged", None, 7.0, 0.2),
+                ("cccc", "4.0", 1, "ok", 60.0, 9.0, 0.5), ("cccc", "4.0", 2, "failed", None, 0, 0),
+                ("cccc", "4.0", 3, None, None, 0, 0)]
+        for sid, damping, seed, status, crossed, dist, walk in runs:
+            out = os.path.join(o, "runs", f"{sid}-s{seed}")
+            rows.append(f"{sid}-s{seed}\t{sid}\t{seed}\t{damping}\t1.0\ttrue\t{out}")
+            if status is None:
+                continue
+            metrics = {"distance_m": dist, "barrier_crossed_s": [crossed], "falls": 0.0,
+                       "modes": {"fractions": {"walk": walk, "rest": 1 - walk}, "windows": 10.0}}
+            metrics.update({f"extra_{i}": dist * (i + 1) + seed for i in range(10)})
+            write(os.path.join(out, "summary.json"), json.dumps(
+                {"status": status, "seed": seed, "simulated_s": 600.0, "wall_s": 1.0 + seed,
+                 "metrics": metrics}))
+        write(os.path.join(o, "runs.tsv"), "\n".join(rows) + "\n")
+        code, _, err = sweep("collect", o)
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(o, "sweep.md"), encoding="utf-8") as f:
+            return o, f.read()
+
+    def test_first_table_is_the_settings(self):
+        _, md = self.make()
+        lines = md.splitlines()
+        start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+        table = [line.split(" | ") for line in lines[start:start + 5]]
+        # the grid value that differs first (not dog.mass), the counts, then the metrics
+        self.assertEqual(table[0][:7], ["| damping_factor", "setting", "runs", "ok", "diverged",
+                                        "failed", "missing"])
+        metrics = [c.strip(" |") for c in table[0][7:]]
+        self.assertLessEqual(len(metrics), 8)
+        self.assertEqual(metrics[:2], ["barriers_crossed", "distance_m"])
+        for constant in ("falls", "modes.windows", "simulated_s", "mass", "dog.mass"):
+            self.assertNotIn(constant, metrics)
+        # a row per setting, in plan order: its counts and median (first..third quartile)
+        self.assertEqual([r[:7] for r in table[2:]], [
+            ["| 3.0", "aaaa", "3", "3", "0", "0", "0"], ["| 3.5", "bbbb", "3", "2", "1", "0", "0"],
+            ["| 4.0", "cccc", "3", "1", "0", "1", "1"]])
+        self.assertEqual([r[8] for r in table[2:]], ["2 (1.5..2.5)", "5.5 (5.25..5.75)", "9"])
+        self.assertFalse(lines[start + 5].startswith("|"))
+
+    def test_constant_metrics_are_one_line(self):
+        _, md = self.make()
+        self.assertIn("The same in all 6 ok runs, and not in the tables below: 600 for "
+                      "`simulated_s`; 0 for `falls`; 10 for `modes.windows`.", md)
+        for row in ("| falls |", "| modes.windows |", "| simulated_s |"):
+            self.assertNotIn(row, md)
+        # walking is 0 in every run of 3.0: a line of that setting, not a row
+        sections = md.split("\n## Setting ")
+        a = next(s for s in sections if s.startswith("aaaa"))
+        b = next(s for s in sections if s.startswith("bbbb"))
+        self.assertIn("The same in its 3 ok runs: 0 for `barriers_crossed`, "
+                      "`modes.fractions.walk`; 1 for `modes.fractions.rest`.", a)
+        self.assertNotIn("| modes.fractions.walk |", a)
+        self.assertIn("| modes.fractions.walk | 2 | 0.2 | 0.15 | 0.25 | 0.1 | 0.3 |", b)
+        self.assertIn("| distance_m | 3 | 2 | 1.5 | 2.5 | 1 | 3 |", a)
+
+    def test_survival_legend_names_every_setting(self):
+        o, _ = self.make()
+        with open(os.path.join(o, "survival.gp"), encoding="utf-8") as f:
+            plot = next(line for line in f if line.startswith("plot "))
+        lines = plot[len("plot "):].split(", $")
+        self.assertEqual([line.split(" title ")[1].strip().strip("'") for line in lines], [
+            "damping_factor=3.0", "damping_factor=3.5 (same as damping_factor=3.0)",
+            "damping_factor=4.0"])
+        # a colour and a dash type of its own each
+        styles = [line.split(" title ")[0].split(" lw ")[1] for line in lines]
+        self.assertEqual(len(set(styles)), 3, styles)
+        self.assertTrue(all(" lc rgb " in s and " dt " in s for s in styles), styles)
 
 
 if __name__ == "__main__":
