@@ -6,7 +6,6 @@
 'use strict';
 
 (function () {
-  const kPlotSeconds = 10;      // the plots show the last this many simulated seconds
   const kCachedChunks = 8;      // decoded chunks kept
   const kPalette = ['#e6194b', '#3cb44b', '#ffe119', '#4363d8', '#f58231', '#911eb4', '#46f0f0',
                     '#f032e6', '#bcf60c', '#fabebe', '#008080', '#e6beff', '#9a6324', '#fffac8'];
@@ -17,6 +16,7 @@
   let manifest = null;
   let threeMissing = false;
   const waiting = new Map();    // chunk index -> resolve of its script's data
+  const loading = new Map();    // chunk index -> Promise of its script's data, while it loads
   const decoded = new Map();    // chunk index -> Promise of Float32Array (frames x channels)
 
   function message(text) {
@@ -29,8 +29,10 @@
 
   function chunkName(i) { return 'chunks/chunk_' + String(i).padStart(6, '0') + '.js'; }
 
+  // one script per chunk at a time, shared by the frames shown and the reading of the whole run
   function chunkScript(i) {
-    return new Promise((resolve, reject) => {
+    if (loading.has(i)) return loading.get(i);
+    const p = new Promise((resolve, reject) => {
       waiting.set(i, resolve);
       const s = document.createElement('script');
       s.src = chunkName(i);
@@ -38,10 +40,16 @@
       s.onload = () => s.remove();
       document.head.appendChild(s);
     });
+    const done = () => { loading.delete(i); waiting.delete(i); };
+    p.then(done, done);
+    loading.set(i, p);
+    return p;
   }
 
-  async function decode(i, base64) {
-    const packed = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+  // the frames of chunk i, frames x channels; with `only` (channel indices) just those channels
+  async function decode(i, base64, only) {
+    const text = atob(base64), packed = new Uint8Array(text.length);
+    for (let k = 0; k < text.length; ++k) packed[k] = text.charCodeAt(k);
     const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('deflate'));
     const raw = new Uint8Array(await new Response(stream).arrayBuffer());
     const view = new DataView(raw.buffer);
@@ -51,7 +59,7 @@
     const levels = 12 + 8 * c, low = levels + 2 * c, high = low + c * n;
     const out = new Float32Array(n * c);
     // the differences summed back, then scaled into each channel's range
-    for (let ch = 0; ch < c; ++ch) {
+    for (const ch of only || Array.from({ length: c }, (_, k) => k)) {
       const lo = view.getFloat32(12 + 4 * ch, true), hi = view.getFloat32(12 + 4 * (c + ch), true);
       const step = (hi - lo) / view.getUint16(levels + 2 * ch, true);
       let q = 0;
@@ -61,6 +69,7 @@
         out[f * c + ch] = lo + step * q;
       }
     }
+    if (only) return out;
     // the robot shapes after the first were stored relative to it
     const shapes = manifest.shapes.length;
     for (let f = 0; f < n; ++f)
@@ -90,6 +99,7 @@
     if (ready.has(i) && decoded.has(i)) return ready.get(i);
     chunk(i).then((v) => {
       if (decoded.has(i)) ready.set(i, v);
+      absorb(i, v);
       draw();
     }, (e) => message(String(e)));
     return null;
@@ -257,8 +267,11 @@
     return [g, c.clientWidth, c.clientHeight];
   }
 
-  // the series columns of each plot
+  // the series columns of each plot; each plot holds the whole run, the least and the greatest
+  // value of each line per pixel column (lo, hi) and their sum (for the mean), filled in as the
+  // chunks are read
   const plots = [];
+  const absorbed = new Set();    // chunk indices whose frames are in the plots
   function choosePlots() {
     const cols = manifest.columns;
     const pick = (test) => cols.map((n, i) => [n, i]).filter(([n]) => test(n));
@@ -266,52 +279,162 @@
     plots.push({ id: 'plot-motors', lines: pick((n) => n.startsWith('y_')), range: [-1, 1] });
     const brain = pick((n) => ['E', 'xi_norm', 'feedback', 'norming', 'reward',
                                'learning_factor'].includes(n));
-    document.getElementById('brain-title').textContent =
-      brain.length ? brain.map(([n]) => n).join(', ') + ' (each scaled to its own range)' : 'brain';
+    document.getElementById('brain-title').textContent = brain.length
+      ? brain.map(([n]) => n).join(', ') + ' (each scaled to its own range over the run)' : 'brain';
     plots.push({ id: 'plot-brain', lines: brain, range: null });
+    // as many pixel columns as the canvas is wide, once
+    for (const p of plots) {
+      fitCanvas(document.getElementById(p.id));
+      p.bins = Math.max(1, document.getElementById(p.id).width);
+      p.lo = p.lines.map(() => new Float32Array(p.bins).fill(Infinity));
+      p.hi = p.lines.map(() => new Float32Array(p.bins).fill(-Infinity));
+      p.sum = p.lines.map(() => new Float64Array(p.bins));
+      p.count = p.lines.map(() => new Uint32Array(p.bins));
+      p.image = document.createElement('canvas');
+      p.dirty = true;
+    }
   }
 
-  function drawPlot(p, frame) {
-    const [g, w, h] = fitCanvas(document.getElementById(p.id));
-    g.clearRect(0, 0, w, h);
+  // the series channels the plots draw
+  function plotChannels() {
+    const at = manifest.layout.columns, set = new Set();
+    for (const p of plots) for (const [, k] of p.lines) set.add(at + k);
+    return [...set];
+  }
+
+  // puts chunk i's frames into the plots' pixel columns, once
+  function absorb(i, values) {
+    if (absorbed.has(i)) return;
+    absorbed.add(i);
+    const c = manifest.channels, at = manifest.layout.columns, frames = manifest.frames;
+    const first = i * manifest.chunk_frames;
+    const n = Math.min(manifest.chunk_frames, frames - first);
+    for (const p of plots) {
+      p.dirty = true;
+      p.lines.forEach(([, k], li) => {
+        const lo = p.lo[li], hi = p.hi[li], sum = p.sum[li], count = p.count[li];
+        for (let f = 0; f < n; ++f) {
+          const v = values[f * c + at + k];
+          if (!Number.isFinite(v)) continue;
+          const x = Math.floor((first + f) * p.bins / frames);
+          if (v < lo[x]) lo[x] = v;
+          if (v > hi[x]) hi[x] = v;
+          sum[x] += v;
+          ++count[x];
+        }
+      });
+    }
+  }
+
+  // reads every chunk in turn for the plots, after the first frame is drawn; only the plotted
+  // channels are decoded, and nothing is kept but the pixel columns. A paused page redraws its
+  // plots once a second meanwhile: each redraw costs the browser a whole page's composition
+  async function readRun() {
+    const only = plotChannels();
+    let shown = performance.now();
+    for (let i = 0; i < manifest.chunks; ++i) {
+      if (absorbed.has(i)) continue;
+      try {
+        const v = ready.get(i) || await decode(i, await chunkScript(i), only);
+        absorb(i, v);
+      } catch (e) {
+        message(String(e));
+        absorbed.add(i);
+      }
+      if (!state.playing && state.frame >= 0 && performance.now() - shown > 1000) {
+        drawPlots(state.frame);
+        shown = performance.now();
+      }
+    }
+    if (!state.playing && state.frame >= 0) drawPlots(state.frame);
+    timings.run = performance.now();
+  }
+
+  // the plot's picture of the whole run, at the canvas's size in device pixels
+  function renderPlot(p, c) {
+    const w = c.width, h = c.height, r = window.devicePixelRatio || 1;
+    p.image.width = w;
+    p.image.height = h;
+    const g = p.image.getContext('2d');
     g.fillStyle = '#111';
     g.fillRect(0, 0, w, h);
-    const span = Math.round(kPlotSeconds * manifest.fps);
-    const first = Math.max(0, frame - span);
-    const at = manifest.layout.columns;
-    // the frames shown, from the chunks loaded
-    const rows = [];
-    for (let f = first; f <= frame; ++f) {
-      const v = frameValues(f);
-      if (v) rows.push([f, v]);
-    }
     g.strokeStyle = '#333';
+    g.lineWidth = r;
     g.beginPath();
     g.moveTo(0, h / 2);
     g.lineTo(w, h / 2);
     g.stroke();
+    // an empty pixel column between two filled ones is bridged only where a frame is wider than
+    // a pixel column; elsewhere it is a chunk not read yet
+    const gap = Math.ceil(p.bins / Math.max(1, manifest.frames)) + 1;
+    // where a pixel column holds several frames, the span between least and greatest is pale and
+    // the mean a line over it, so that many lines stay apart
+    const dense = manifest.frames > 2 * p.bins;
     p.lines.forEach(([name, k], li) => {
+      const los = p.lo[li], his = p.hi[li], sum = p.sum[li], count = p.count[li];
       let lo = -1, hi = 1;
       if (!p.range) {
         lo = Infinity; hi = -Infinity;
-        for (const [, v] of rows) { lo = Math.min(lo, v[at + k]); hi = Math.max(hi, v[at + k]); }
-        if (!(hi > lo)) { lo -= 1; hi += 1; }
+        for (let x = 0; x < p.bins; ++x) { lo = Math.min(lo, los[x]); hi = Math.max(hi, his[x]); }
+        if (!(hi > lo)) { lo = (Number.isFinite(lo) ? lo : 0) - 1; hi = lo + 2; }
       }
+      const y = (v) => h - 2 * r - (v - lo) / (hi - lo) * (h - 4 * r);
       g.strokeStyle = kPalette[li % kPalette.length];
-      g.lineWidth = 1;
+      g.lineWidth = r;
+      g.globalAlpha = dense ? 0.25 : 1;
       g.beginPath();
-      rows.forEach(([f, v], j) => {
-        const x = w - (frame - f) / span * w;
-        const y = h - 2 - (v[at + k] - lo) / (hi - lo) * (h - 4);
-        if (j === 0) g.moveTo(x, y); else g.lineTo(x, y);
-      });
+      let last = -Infinity;
+      for (let x = 0; x < p.bins; ++x) {
+        if (!(his[x] >= los[x])) continue;
+        const px = (x + 0.5) * w / p.bins;
+        if (x - last > gap) g.moveTo(px, y(los[x])); else g.lineTo(px, y(los[x]));
+        g.lineTo(px, y(his[x]));
+        last = x;
+      }
       g.stroke();
+      g.globalAlpha = 1;
+      if (dense) {
+        g.beginPath();
+        last = -Infinity;
+        for (let x = 0; x < p.bins; ++x) {
+          if (!count[x]) continue;
+          const px = (x + 0.5) * w / p.bins, py = y(sum[x] / count[x]);
+          if (x - last > gap) g.moveTo(px, py); else g.lineTo(px, py);
+          last = x;
+        }
+        g.stroke();
+      }
       if (p.lines.length <= 6) {
+        g.font = `${10 * r}px sans-serif`;
         g.fillStyle = kPalette[li % kPalette.length];
-        g.fillText(name, 4 + 70 * li, 11);
+        g.fillText(name, (4 + 70 * li) * r, 11 * r);
       }
     });
+    if (absorbed.size < manifest.chunks) {
+      g.font = `${10 * r}px sans-serif`;
+      g.fillStyle = '#888';
+      g.textAlign = 'right';
+      g.fillText(`reading the run: ${Math.floor(100 * absorbed.size / manifest.chunks)} %`,
+                 w - 4 * r, h - 4 * r);
+    }
+    p.dirty = false;
   }
+
+  // the run's picture and a cursor at frame f
+  function drawPlot(p, frame) {
+    const c = document.getElementById(p.id);
+    fitCanvas(c);
+    if (p.dirty || p.image.width !== c.width || p.image.height !== c.height) renderPlot(p, c);
+    const g = c.getContext('2d');
+    g.setTransform(1, 0, 0, 1, 0, 0);
+    g.drawImage(p.image, 0, 0);
+    const r = Math.max(1, Math.round(window.devicePixelRatio || 1));
+    const x = Math.floor((Math.floor(frame * p.bins / manifest.frames) + 0.5) * c.width / p.bins);
+    g.fillStyle = '#e0e0e0';
+    g.fillRect(x - (r >> 1), 0, r, c.height);
+  }
+
+  function drawPlots(frame) { for (const p of plots) drawPlot(p, frame); }
 
   function drawHeat(k, values) {
     const m = manifest.matrices[k];
@@ -403,7 +526,7 @@
     const values = frameValues(frame);
     if (values) {
       if (renderer) drawScene(values);
-      for (const p of plots) drawPlot(p, frame);
+      drawPlots(frame);
       manifest.matrices.forEach((m, k) => drawHeat(k, values));
       state.frame = frame;
       // the next chunk ahead of time
@@ -417,13 +540,63 @@
     const scrub = document.getElementById('scrub');
     if (document.activeElement !== scrub || state.playing) scrub.value = state.time;
     if (state.playing || !values) draw();
-    else if (values) window.replayFrame = frame;
+    else if (values) {
+      window.replayFrame = frame;
+      keepAddress(frame);
+    }
   }
 
   function setPlaying(on) {
     state.playing = on;
     document.getElementById('play').textContent = on ? 'pause' : 'play';
     draw();
+  }
+
+  // play from the start again once the end is reached
+  function togglePlaying() {
+    if (!state.playing && state.time >= lastFrame() / manifest.fps) state.time = 0;
+    setPlaying(!state.playing);
+  }
+
+  // ---- the address: ?t=SECONDS (simulated time) opens there, ?play=1 plays
+
+  function formatTime(t) { return String(Number(t.toFixed(3))); }
+
+  function fromAddress() {
+    const q = new URLSearchParams(window.location.search);
+    const out = { time: 0, play: false };
+    if (q.has('t')) {
+      const t = q.get('t').trim() === '' ? NaN : Number(q.get('t'));
+      if (Number.isFinite(t)) out.time = t - manifest.start_time;
+      else console.warn(`playful replay: ?t=${q.get('t')} is not a time in seconds; ignored`);
+    }
+    if (q.has('play')) {
+      if (q.get('play') === '1') out.play = true;
+      else if (q.get('play') !== '0') console.warn(`playful replay: ?play=${q.get('play')} is not 0 or 1; ignored`);
+    }
+    return out;
+  }
+
+  // while paused the address follows the time shown, a quarter of a second after it settles, so
+  // that a copied link opens at the same moment
+  const address = { frame: -1, timer: 0 };
+  function keepAddress(frame) {
+    if (frame === address.frame) return;
+    address.frame = frame;
+    if (!window.replayReady) return;
+    clearTimeout(address.timer);
+    address.timer = setTimeout(() => {
+      // played meanwhile: the next pause writes it
+      if (state.playing) { address.frame = -1; return; }
+      const q = new URLSearchParams(window.location.search);
+      q.set('t', formatTime(manifest.start_time + frame / manifest.fps));
+      q.delete('play');
+      try {
+        history.replaceState(history.state, '', '?' + q.toString() + window.location.hash);
+      } catch (e) {
+        // a browser that refuses it for file:// pages keeps the address it opened with
+      }
+    }, 250);
   }
 
   // shows simulated time `t` (s since the first frame); resolves once it is drawn (for tests)
@@ -472,16 +645,24 @@
     scrub.max = lastFrame() / m.fps;
     scrub.step = 1 / m.fps;
     scrub.addEventListener('input', () => { state.time = Number(scrub.value); draw(); });
-    document.getElementById('play').addEventListener('click', () => {
-      if (!state.playing && state.time >= lastFrame() / m.fps) state.time = 0;
-      setPlaying(!state.playing);
+    document.getElementById('play').addEventListener('click', togglePlaying);
+    // space plays and pauses, wherever the focus is but in a list
+    window.addEventListener('keydown', (e) => {
+      if (e.code !== 'Space' || e.ctrlKey || e.altKey || e.metaKey) return;
+      if (e.target instanceof HTMLSelectElement) return;
+      e.preventDefault();
+      if (!e.repeat) togglePlaying();
     });
+    // a button's own space (its click comes on the key's release) is not a second toggle
+    window.addEventListener('keyup', (e) => { if (e.code === 'Space') e.preventDefault(); });
     document.getElementById('speed').addEventListener('change', (e) => {
       state.speed = Number(e.target.value);
+      e.target.blur();
     });
     document.getElementById('camera').addEventListener('change', (e) => {
       view.mode = e.target.value;
       view.distance = view.mode === 'follow' ? 2.5 : 3;
+      e.target.blur();
       draw();
     });
     window.addEventListener('resize', draw);
@@ -489,10 +670,14 @@
     window.replaySeek = seek;
     window.replayTime = () => state.time;
     window.replayManifest = m;
-    if (m.frames > 0) await seek(0);
+    window.replayRead = () => absorbed.size / Math.max(1, m.chunks);
+    const at = fromAddress();
+    if (m.frames > 0) await seek(at.time);
     timings.drawn = performance.now();
     window.replayTimings = timings;
     window.replayReady = true;
+    if (m.frames > 0 && at.play) togglePlaying();
+    if (m.frames > 0) await readRun();
   }
 
   window.playfulReplay = {

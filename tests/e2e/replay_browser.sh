@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The replay viewer (docs/viewer.md): --replay-fps is checked like every option; a short dog run
 # with --replay writes replay/, which chromium (headless, software WebGL, driven by
-# playwright-core) opens from the file system: replay_browser.mjs checks the page and keeps
-# screenshots in SCRATCH_DIR/shots. A missing chromium, node or npm package fails the test.
+# playwright-core) opens from the file system: replay_browser.mjs checks the page, and the
+# plots of a longer replay, and keeps screenshots in SCRATCH_DIR/shots. A missing chromium, node or npm package fails the test.
 #   replay_browser.sh BIN_DIR NODE_MODULES_DIR SCRATCH_DIR
 set -euo pipefail
 bin=$1 modules=$2 scratch=$3
@@ -32,4 +32,10 @@ done
 grep -q '"frames": 301' "$scratch/run/replay/manifest.json" ||
   { echo "FAIL: manifest.json does not say 301 frames"; exit 1; }
 
-node "$here/replay_browser.mjs" "$modules" "$scratch/run/replay" "$scratch/shots"
+# a minute at 50 frames per second: 3001 frames in 4 chunks, 8 or 9 frames per plot pixel column
+PLAYFUL_THREE_JS=$modules/three/build/three.cjs \
+  "$bin/dog_barriers" --quiet --simtime 60s --replay --replay-fps 50 --no-plots --out "$scratch/long"
+grep -q '"chunks": 4' "$scratch/long/replay/manifest.json" ||
+  { echo "FAIL: the minute's manifest.json does not say 4 chunks"; exit 1; }
+
+node "$here/replay_browser.mjs" "$modules" "$scratch/run/replay" "$scratch/shots" --long "$scratch/long/replay"
