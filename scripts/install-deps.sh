@@ -8,19 +8,43 @@
 # for the replay viewer (docs/viewer.md) chromium, nodejs and npm; then scripts/install-web.sh
 # installs the viewer's npm packages (three, playwright-core) into build/web.
 # Idempotent: installs nothing when everything is there. Uses sudo when not run as root.
+#   install-deps.sh            everything the demo and the tests need
+#   install-deps.sh --library  the library and the programs alone: the compiler, CMake, the
+#                              libraries, ffmpeg and gnuplot (build with -DPLAYFUL_BUILD_TESTS=OFF
+#                              -DPLAYFUL_BUILD_BENCHMARKS=OFF); no Python, Slurm, browser or npm
+#   install-deps.sh --print [--library]   the packages it checks, one a line; installs nothing
 set -euo pipefail
 
-packages=(
+library=(
   g++ make cmake pkg-config
   libode-dev libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0
-  libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev libcli11-dev nlohmann-json3-dev
-  ffmpeg gnuplot-nox clang-format-14
+  libpng-dev zlib1g-dev libcli11-dev nlohmann-json3-dev
+  ffmpeg gnuplot-nox
+)
+rest=(
+  libgtest-dev libbenchmark-dev clang-format-14
   python3 parallel slurm-wlm munge
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-setuptools
   python3-wheel python3-pandas python3-matplotlib
   chromium nodejs npm
 )
 root=$(cd "$(dirname "$0")/.." && pwd)
+only_library=false print=false
+for arg in "$@"; do
+  case $arg in
+    --library) only_library=true ;;
+    --print) print=true ;;
+    *) echo "error: install-deps.sh: unknown option '$arg' (--library, --print)" >&2; exit 2 ;;
+  esac
+done
+packages=("${library[@]}")
+$only_library || packages+=("${rest[@]}")
+if $print; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
+# the viewer's npm packages, for the whole set only
+web() { $only_library || "$root/scripts/install-web.sh"; }
 
 missing=()
 for p in "${packages[@]}"; do
@@ -32,7 +56,8 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages are installed"
-  exec "$root/scripts/install-web.sh"
+  web
+  exit 0
 fi
 
 as_root=()
@@ -45,4 +70,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${as_root[@]}" apt-get update -qq
 "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-"$root/scripts/install-web.sh"
+web

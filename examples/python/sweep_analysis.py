@@ -31,7 +31,7 @@ sweep = sweep[sweep["status"] == "ok"].rename(columns={"brain.homeokinesis.epsC"
 table = sweep.groupby("epsC").agg(
     runs=("seed", "size"),
     left_rest_s=("metrics.left_rest_s", "median"),
-    distance_m=("metrics.distance_m", "median"),
+    path_length_m=("metrics.path_length_m", "median"),
     crossed_1st=("metrics.barrier_crossed_s.0", "count"),
     crossed_2nd=("metrics.barrier_crossed_s.1", "count"),
 )

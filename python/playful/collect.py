@@ -18,7 +18,7 @@ import statistics
 import subprocess
 import sys
 
-from .runs import FINAL, read_json, read_runs, run_folder, run_state
+from .runs import FINAL, current_metrics, read_json, read_runs, run_folder, run_state
 
 
 def write_atomically(path, text):
@@ -118,7 +118,7 @@ def short(column):
 
 
 # the overview's first metrics, when they differ between runs
-HEADLINE = ("metrics.fallen_fraction", "metrics.barriers_crossed", "metrics.distance_m",
+HEADLINE = ("metrics.fallen_fraction", "metrics.barriers_crossed", "metrics.path_length_m",
             "metrics.net_displacement_m", "metrics.mean_speed_mps", "metrics.mean_tle_last_min")
 OVERVIEW_METRICS = 8
 NOT_IN_OVERVIEW = ("simulated_s", "wall_s")
@@ -270,7 +270,7 @@ def collect(folder):
         if summary:
             rec["simulated_s"] = summary.get("simulated_s")
             rec["wall_s"] = summary.get("wall_s")
-            flatten(summary.get("metrics", {}), "metrics", flat)
+            flatten(current_metrics(summary.get("metrics", {})), "metrics", flat)
         rec["resumed_from_s"] = info.get("resumed_from_s")
         for k in flat:
             if k not in seen:

@@ -55,6 +55,30 @@ def parameter_names(name: str) -> list[str]:
     return names
 
 
+# metrics that summary.json calls by another name now: old name -> new name
+RENAMED_METRICS = {"distance_m": "path_length_m", "head_distance_m": "head_path_length_m"}
+
+
+class Metrics(dict):
+    """summary.json's metrics, under today's names: a metric's old name raises a KeyError that
+    names the new one (``distance_m: renamed to path_length_m``)."""
+
+    def __getitem__(self, name):
+        if name in RENAMED_METRICS and not dict.__contains__(self, name):
+            raise KeyError(f"{name}: renamed to {RENAMED_METRICS[name]}")
+        return dict.__getitem__(self, name)
+
+    def get(self, name, default=None):
+        if name in RENAMED_METRICS and not dict.__contains__(self, name):
+            raise KeyError(f"{name}: renamed to {RENAMED_METRICS[name]}")
+        return dict.get(self, name, default)
+
+
+def current_metrics(metrics: dict) -> Metrics:
+    """A run's metrics with the names of older runs (``distance_m``) read as today's."""
+    return Metrics((RENAMED_METRICS.get(k, k), v) for k, v in metrics.items())
+
+
 def read_json(path: PathLike) -> Optional[dict]:
     """A JSON file's object, or None when it is missing, unreadable or not an object."""
     try:
@@ -145,6 +169,7 @@ class Run:
         if not summary.is_file():
             raise FileNotFoundError(f"{self.path}: no summary.json (not a run's folder?)")
         self.summary: dict = json.loads(summary.read_text())
+        self.summary["metrics"] = current_metrics(self.summary.get("metrics", {}))
 
     def __repr__(self) -> str:
         return (
@@ -163,9 +188,9 @@ class Run:
         return self.summary.get("status", "")
 
     @property
-    def metrics(self) -> dict:
-        """summary.json's metrics"""
-        return self.summary.get("metrics", {})
+    def metrics(self) -> Metrics:
+        """summary.json's metrics, older runs' under today's names (``path_length_m``)"""
+        return self.summary["metrics"]
 
     @property
     def parameters(self) -> dict:

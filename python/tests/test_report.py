@@ -321,7 +321,7 @@ def test_the_report_on_a_sweep_that_a_program_ran(bin_dir, tmp_path):
     for line, row in zip(table[1:], s.rows):
         m = s.run(row).metrics
         assert line[:3] == ["sphere_none", row["seed"], "ok (0 min)"]
-        assert line[4:6] == [f"{stats.fmt(m['distance_m'])} m",
+        assert line[4:6] == [f"{stats.fmt(m['path_length_m'])} m",
                              f"{stats.fmt(m['mean_speed_mps'])} m/s"]
     assert len(table) == 3
     # windows of 5 s: two in 12 s, each a label of the sphere's

@@ -79,7 +79,7 @@ def finished(tmp_path_factory):
 def test_load_run_without_pandas(finished):
     r = playful.load_run(finished, pandas=False)
     assert r.status == "ok" and r.program == "wheeled" and r.summary["seed"] == 2
-    assert "distance_m" in r.metrics and r.parameters["world.gravity"] == 9.81
+    assert "path_length_m" in r.metrics and r.parameters["world.gravity"] == 9.81
     s = r.series
     assert isinstance(s, np.ndarray) and s.dtype.names[0] == "t"
     assert all(s.dtype[n] == np.float64 for n in s.dtype.names)

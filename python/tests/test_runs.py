@@ -75,7 +75,10 @@ def test_a_sweep_folder_read_back(sweep):
     assert [s.state(r) for r in s.rows] == ["ok", "diverged", "failed", "missing"]
     assert s.run(row) is None and s.run(None) is None
     r = s.run(s.find(seed=1, kind="planar"))
-    assert r.status == "ok" and r.metrics["distance_m"] == 2.5
+    assert r.status == "ok" and r.metrics["path_length_m"] == 2.5
+    # an older run's name is read as today's; asked for, it names the new one
+    with pytest.raises(KeyError, match="distance_m: renamed to path_length_m"):
+        r.metrics["distance_m"]
 
 
 def test_a_running_run_is_running(sweep):
@@ -213,18 +216,18 @@ def test_overview_columns_headline_first_then_the_settings_apart():
     def run(distance, apart, noise, fallen):
         return {"wall_s": 5.0 + noise, "metrics.noise": noise, "metrics.copy": distance,
                 "metrics.apart": apart, "metrics.same": 3.0, "metrics.zero": 0.0,
-                "metrics.distance_m": distance, "metrics.fallen_fraction": fallen}
+                "metrics.path_length_m": distance, "metrics.fallen_fraction": fallen}
 
     a = [run(1.0, 10.0, 0.0, 0.0), run(2.0, 11.0, 5.0, 0.1)]
     b = [run(3.0, 20.0, 1.0, 0.0), run(4.0, 21.0, 6.0, 0.1)]
     columns = list(a[0])
     assert collect.overview_columns(a + b, [a, b], columns) == [
-        "metrics.fallen_fraction", "metrics.distance_m", "metrics.apart", "metrics.noise"]
+        "metrics.fallen_fraction", "metrics.path_length_m", "metrics.apart", "metrics.noise"]
     # at most 8, the headline ones first
     for run_ in a + b:
         run_.update({f"metrics.x{i}": run_["metrics.apart"] * i for i in range(1, 11)})
     shown = collect.overview_columns(a + b, [a, b], list(a[0]))
-    assert len(shown) == 8 and shown[:2] == ["metrics.fallen_fraction", "metrics.distance_m"]
+    assert len(shown) == 8 and shown[:2] == ["metrics.fallen_fraction", "metrics.path_length_m"]
     # a metric missing in an ok run is not a column
     del b[1]["metrics.apart"]
     assert "metrics.apart" not in collect.overview_columns(a + b, [a, b], columns)

@@ -99,7 +99,7 @@ void HeadMotionMetrics::observe(const Experiment& e) {
 
 void HeadMotionMetrics::report(MetricsSink& sink) const {
   if (!started_) return;
-  sink.number("head_distance_m", distance_);
+  sink.number("head_path_length_m", distance_);
   std::optional<double> median, ratio;
   int still = 0, jammed = 0;
   for (double w : window_paths_) jammed += w < cfg_.jam_distance;

@@ -11,7 +11,7 @@ namespace playful::sim {
 
 /// For a chain whose first part is its head (the snakes, parts() from head to tail): how the
 /// head keeps moving. The head's path in the ground plane is summed over consecutive windows of
-/// `window` seconds from the start: head_distance_m (the whole path), head_window_median_m (the
+/// `window` seconds from the start: head_path_length_m (the whole path), head_window_median_m (the
 /// median path of a full window), head_window_min_ratio (the least path of any `window` seconds,
 /// the window sliding in steps of a second, over that median), head_still_windows (full windows
 /// whose path is under `still_fraction` of the median), head_jammed_windows (full windows whose

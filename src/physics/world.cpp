@@ -467,15 +467,35 @@ std::string World::Impl::describe(dGeomID g) const {
   return buf;
 }
 
+namespace {
+// every geom in `space` and the spaces inside it, in the space's order
+void geoms_of(dSpaceID space, std::vector<dGeomID>& out) {
+  const int n = dSpaceGetNumGeoms(space);
+  for (int i = 0; i < n; ++i) {
+    dGeomID g = dSpaceGetGeom(space, i);
+    if (dGeomIsSpace(g))
+      geoms_of(reinterpret_cast<dSpaceID>(g), out);
+    else
+      out.push_back(g);
+  }
+}
+}  // namespace
+
 std::vector<Overlap> World::overlaps(double tolerance) const {
-  // one collision pass that records instead of making contacts
+  // every pair of a dynamic geom with a dynamic or static one, collided as a step would but
+  // recording instead of making contacts. Pair by pair, not through dSpaceCollide: that would
+  // clean the spaces, whose order of geoms (and so of contacts) the next steps depend on
   Impl& w = *impl_;
+  std::vector<dGeomID> dynamic, fixed;
+  geoms_of(w.space, dynamic);
+  geoms_of(w.static_space, fixed);
   std::vector<Overlap> found;
   w.probe = &found;
   w.probe_tolerance = tolerance;
-  dSpaceCollide(w.space, &w, &Impl::near_callback);
-  dSpaceCollide2(reinterpret_cast<dGeomID>(w.static_space), reinterpret_cast<dGeomID>(w.space), &w,
-                 &Impl::near_callback);
+  for (std::size_t i = 0; i < dynamic.size(); ++i) {
+    for (std::size_t j = i + 1; j < dynamic.size(); ++j) w.collide(dynamic[i], dynamic[j]);
+    for (dGeomID f : fixed) w.collide(f, dynamic[i]);
+  }
   w.probe = nullptr;
   std::stable_sort(found.begin(), found.end(),
                    [](const Overlap& x, const Overlap& y) { return x.depth > y.depth; });

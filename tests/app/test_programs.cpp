@@ -177,7 +177,7 @@ TEST(Programs, TheHurlingSnakesHeadMotion) {
   metric.report(sink);
   const auto& paths = sink.many.at("head_window_paths_m");
   ASSERT_EQ(paths.size(), 2u);
-  const double total = *sink.one.at("head_distance_m");
+  const double total = *sink.one.at("head_path_length_m");
   EXPECT_GT(total, 0);
   EXPECT_LE(*paths[0] + *paths[1], total + 1e-9);
   EXPECT_GT(total, *paths[0] + *paths[1]);  // and the 10 s after them

@@ -81,7 +81,7 @@ check_program() {
   if [ $code -eq 2 ]; then pass; else fail "$name: brain.homeokinesis.epsC=-1 -> exit $code"; fi
 }
 
-standard="left_rest_s mean_tle_last_min mean_model_error_last_min distance_m mean_speed_mps modes"
+standard="left_rest_s mean_tle_last_min mean_model_error_last_min path_length_m mean_speed_mps modes"
 barrier="barrier_crossed_s final_ring max_ring falls"
 
 # shellcheck disable=SC2086

@@ -389,7 +389,7 @@ class Collect(Scratch):
         first = table[0]
         self.assertEqual(list(first)[:9], ["id", "setting", "seed", "status",
                                             "dog.damping_factor", "simulated_s", "wall_s",
-                                            "resumed_from_s", "metrics.distance_m"])
+                                            "resumed_from_s", "metrics.path_length_m"])
         self.assertEqual(first["metrics.barrier_crossed_s.0"], "60.0")
         self.assertEqual(first["metrics.barrier_crossed_s.2"], "")
         self.assertEqual(first["metrics.modes.fractions.walk"], "0.5")
@@ -398,7 +398,7 @@ class Collect(Scratch):
         self.assertEqual(first["status"], "ok")
         self.assertEqual(table[5]["status"], "missing")
         self.assertEqual(table[5]["dog.damping_factor"], "3.5")
-        self.assertEqual(table[5]["metrics.distance_m"], "")
+        self.assertEqual(table[5]["metrics.path_length_m"], "")
 
     def test_statistics_and_survival(self):
         o = self.make()
@@ -406,7 +406,7 @@ class Collect(Scratch):
         with open(os.path.join(o, "sweep.md"), encoding="utf-8") as f:
             md = f.read()
         # distance 1, 2, 3, 4, 10: median 3, quartiles 2 and 4, range 1 .. 10
-        self.assertIn("| distance_m | 5 | 3 | 2 | 4 | 1 | 10 |", md)
+        self.assertIn("| path_length_m | 5 | 3 | 2 | 4 | 1 | 10 |", md)
         # walk 0.5, 0.25, 0, 1, 0.5: median 0.5, quartiles 0.25 and 0.5
         self.assertIn("| modes.fractions.walk | 5 | 0.5 | 0.25 | 0.5 | 0 | 1 |", md)
         # crossings of barrier 1 at 1, 2, 3, 4 min, one never: the median at 3 min
@@ -466,7 +466,7 @@ class Overview(Scratch):
                                         "failed", "missing"])
         metrics = [c.strip(" |") for c in table[0][7:]]
         self.assertLessEqual(len(metrics), 8)
-        self.assertEqual(metrics[:2], ["barriers_crossed", "distance_m"])
+        self.assertEqual(metrics[:2], ["barriers_crossed", "path_length_m"])
         for constant in ("falls", "modes.windows", "simulated_s", "mass", "dog.mass"):
             self.assertNotIn(constant, metrics)
         # a row per setting, in plan order: its counts and median (first..third quartile)
@@ -490,7 +490,7 @@ class Overview(Scratch):
                       "`modes.fractions.walk`; 1 for `modes.fractions.rest`.", a)
         self.assertNotIn("| modes.fractions.walk |", a)
         self.assertIn("| modes.fractions.walk | 2 | 0.2 | 0.15 | 0.25 | 0.1 | 0.3 |", b)
-        self.assertIn("| distance_m | 3 | 2 | 1.5 | 2.5 | 1 | 3 |", a)
+        self.assertIn("| path_length_m | 3 | 2 | 1.5 | 2.5 | 1 | 3 |", a)
 
     def test_survival_legend_names_every_setting(self):
         o, _ = self.make()

@@ -12,7 +12,7 @@ import tomllib
 from functools import cached_property
 from pathlib import Path
 
-from ..runs import Sweep, UsageError, read_json, read_rows
+from ..runs import Sweep, UsageError, current_metrics, read_json, read_rows
 from ..spec import format_value, parse_seeds
 
 
@@ -31,8 +31,11 @@ class Entry:
 
     @cached_property
     def summary(self):
-        """the run's summary.json, or None"""
-        return None if self.dir is None else read_json(self.dir / "summary.json")
+        """the run's summary.json (its metrics under today's names), or None"""
+        s = None if self.dir is None else read_json(self.dir / "summary.json")
+        if s is not None:
+            s["metrics"] = current_metrics(s.get("metrics", {}))
+        return s
 
     @cached_property
     def mode_rows(self) -> list[dict]:

@@ -139,7 +139,7 @@ def motion(data, d):
         m = s["metrics"]
         lines.append(
             f"| {r.label} | {s['seed']} | {s['status']} ({s['simulated_s'] / 60:.0f} min) "
-            f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('distance_m'))} m "
+            f"| {fmt(m.get('left_rest_s'))} s | {fmt(m.get('path_length_m'))} m "
             f"| {fmt(m.get('mean_speed_mps'))} m/s "
             f"| {fmt(m.get('net_displacement_m'))} m | {fmt(m.get('mean_activity'))} "
             f"| {fmt(m.get('mean_tle_last_min'))} | {fmt(m.get('mean_model_error_last_min'))} |")
@@ -170,7 +170,7 @@ def head(data, d):
         met += good
         lines.append(
             f"| {s['seed']} | {fmt(rest)}{'' if rest is None else ' s'} "
-            f"| {fmt(m.get('head_distance_m'))} m "
+            f"| {fmt(m.get('head_path_length_m'))} m "
             f"| {fmt(m.get('head_window_median_m'))} m | {fmt(ratio)} "
             f"| {fmt(m.get('head_still_windows'))} "
             f"| {fmt(m.get('head_jammed_windows'))} | {fmt(m.get('head_bursts'))} | {fmt(last)} "

@@ -119,7 +119,7 @@ void StandardMetrics::report(MetricsSink& sink) const {
                   : std::nullopt);
   sink.number("mean_tle_last_min", mean_of(last_e_, index_e_));
   sink.number("mean_model_error_last_min", mean_of(last_xi_, index_xi_));
-  sink.number("distance_m", distance_);
+  sink.number("path_length_m", distance_);
   sink.number("net_displacement_m", std::hypot(prev_x_ - start_x_, prev_y_ - start_y_));
   const double span = time_ - start_time_;
   sink.number("mean_speed_mps", span > 0 ? std::optional<double>(distance_ / span) : std::nullopt);

@@ -42,7 +42,7 @@ struct MetricsConfig {
 /// rest_threshold; measured from rest_settle seconds after the hold ends, when a body let go has
 /// settled on its legs), mean_activity (over the same span), mean_tle_last_min and
 /// mean_model_error_last_min (averages of the controller's inspectables "E" and "xi_norm" over the
-/// last last_window seconds; null when the controller has none), distance_m (path length of the
+/// last last_window seconds; null when the controller has none), path_length_m (path length of the
 /// main body in the ground plane, sampled every control step), net_displacement_m and
 /// mean_speed_mps.
 class StandardMetrics : public Metric {
