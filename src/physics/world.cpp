@@ -28,7 +28,12 @@ struct FaultedWorld {
   dJointGroupID contacts;
   dThreadingImplementationID threading;
 };
-std::vector<FaultedWorld> faulted_worlds;
+// on the heap and never freed, so that the handles stay reachable after static destructors run
+// (LeakSanitizer looks at exit)
+std::vector<FaultedWorld>& faulted_worlds() {
+  static auto* worlds = new std::vector<FaultedWorld>;
+  return *worlds;
+}
 
 // ode's message as one line, thrown: ode aborts when its error or debug handler returns
 [[noreturn]] void throw_ode_fault(const char* kind, int number, const char* format, va_list args) {
@@ -255,7 +260,7 @@ World::Impl::~Impl() {
     // ode left a step half way (a space locked, the step's jobs queued): destroying what it holds
     // would assert, so the handles are kept, reachable, until the process ends
     std::lock_guard<std::mutex> lock(ode_mutex);
-    faulted_worlds.push_back({world, space, static_space, contacts, threading});
+    faulted_worlds().push_back({world, space, static_space, contacts, threading});
   } else {
     dJointGroupDestroy(contacts);
     dSpaceDestroy(space);
