@@ -63,14 +63,16 @@ class Metrics(dict):
     """summary.json's metrics, under today's names: a metric's old name raises a KeyError that
     names the new one (``distance_m: renamed to path_length_m``)."""
 
-    def __getitem__(self, name):
+    def _check(self, name):
         if name in RENAMED_METRICS and not dict.__contains__(self, name):
             raise KeyError(f"{name}: renamed to {RENAMED_METRICS[name]}")
+
+    def __getitem__(self, name):
+        self._check(name)
         return dict.__getitem__(self, name)
 
     def get(self, name, default=None):
-        if name in RENAMED_METRICS and not dict.__contains__(self, name):
-            raise KeyError(f"{name}: renamed to {RENAMED_METRICS[name]}")
+        self._check(name)
         return dict.get(self, name, default)
 
 

@@ -25,6 +25,14 @@ namespace playful::base {
 
 namespace {
 
+// how a child ended, from waitpid's status
+ExitStatus exit_status(int status) {
+  ExitStatus s;
+  if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
+  return s;
+}
+
 // posix_spawn attributes and file actions, destroyed on scope exit
 struct SpawnSetup {
   posix_spawnattr_t attributes;
@@ -217,10 +225,7 @@ ExitStatus Process::wait() {
   const int e = errno;
   pid_ = -1;
   if (r < 0) throw std::runtime_error("waiting for '" + program_ + "' failed: " + std::strerror(e));
-  ExitStatus s;
-  if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
-  return s;
+  return exit_status(status);
 }
 
 ExitStatus Process::wait_for(double timeout_s) {
@@ -250,10 +255,7 @@ ExitStatus Process::wait_for(double timeout_s) {
     pause = std::min(pause * 2, std::chrono::milliseconds(50));
   }
   pid_ = -1;
-  ExitStatus s;
-  if (WIFEXITED(status)) s.code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) s.signal = WTERMSIG(status);
-  return s;
+  return exit_status(status);
 }
 
 void Process::reap() noexcept {

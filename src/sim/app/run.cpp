@@ -177,7 +177,7 @@ int Run::execute(Experiment& e) {
     close([&] { replay->finish(modes ? opts_.out / "modes.csv" : std::filesystem::path()); });
   PlotContext context{program_, {}};
   if (e.arena()) context.rings.assign(e.arena()->rings().begin(), e.arena()->rings().end());
-  std::string plots = opts_.plots ? "" : "off";
+  std::string plots;
   if (plot)
     close([&] {
       plots =
